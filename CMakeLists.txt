@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.20)
+project(inkfin VERSION 0.1.0 LANGUAGES C CXX)
+
+# Every option carries the project's prefix.
+option(INKFIN_BUILD_TOOLS "Build inkbake and emesh (needs the geometry libraries)" ON)
+option(INKFIN_BUILD_RUNTIME "Build inkview (needs GLFW, libepoxy, EGL, GLM)" ON)
+option(INKFIN_BUILD_TESTS "Build the test suite" ON)
+option(INKFIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(INKFIN_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The command-line contract: programs land in <build dir>/bin/.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra)
+add_compile_definitions(INKFIN_VERSION="${PROJECT_VERSION}")
+if(INKFIN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(INKFIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(format)
+if(INKFIN_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(INKFIN_BUILD_RUNTIME)
+  add_subdirectory(runtime)
+endif()
+if(INKFIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

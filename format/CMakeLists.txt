@@ -1,0 +1,10 @@
+# The format library: standard library (and POSIX) only, so the runtime can link it freely.
+add_library(inkfin_format STATIC
+  errors.cpp
+  xxh64.cpp
+  read.cpp
+  validate.cpp
+  write.cpp
+  mapped_file.cpp
+)
+target_include_directories(inkfin_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,254 @@
+// emesh.h — the `.emesh` edge-mesh file, version 1: layout, reader, writer, validator.
+//
+// This header is the library's documentation; format/SPEC.md is the byte-level specification
+// that it implements. The library depends on the C++ standard library (and POSIX for mmap and
+// atomic file replacement) only, so the runtime can link it without any geometry library.
+//
+// Trust boundary: emesh::open() and emesh::validate() are safe to call on untrusted bytes. They
+// never abort, never read outside [data, data + size), and report every problem as an Error
+// value with a stable code and a message naming the field and the numbers.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace emesh {
+
+// ---------------------------------------------------------------------------------------------
+// Fixed layout. All integers and floats are little-endian; the structs below are the bytes.
+
+constexpr uint16_t kMajorVersion = 1;
+constexpr uint16_t kMinorVersion = 0;
+constexpr uint64_t kSectionAlignment = 4096;  // every section payload starts on this boundary
+constexpr uint32_t kNoIndex = 0xFFFFFFFFu;    // "no face" / "no vertex" in index fields
+
+// 0x89 'E' 'M' 'S' CR LF 0x1A LF: the high byte catches 7-bit transfers, CR LF catches
+// line-ending conversion, 0x1A stops DOS `type`, the final LF catches LF -> CR LF.
+constexpr uint8_t kMagic[8] = {0x89, 'E', 'M', 'S', 0x0D, 0x0A, 0x1A, 0x0A};
+
+struct Header {
+    uint8_t magic[8];
+    uint16_t major;
+    uint16_t minor;
+    uint32_t header_size;      // bytes of this struct as written (128 in v1.0)
+    uint64_t file_size;        // total bytes of the file, padding included
+    uint64_t table_offset;     // byte offset of the section table
+    uint32_t section_count;    // entries in the section table
+    uint32_t entry_size;       // bytes per table entry (48 in v1.0)
+    uint32_t flags;            // none defined in v1; writers store 0, readers ignore
+    uint32_t reserved0;
+    float bbox_min[3];         // axis-aligned bounds of all vertex positions
+    float bbox_max[3];
+    float radius;              // largest distance of a vertex from the bbox center
+    uint32_t reserved1;
+    uint64_t table_hash;       // see header_table_hash(): covers the header and the section table
+    uint8_t reserved2[40];
+};
+static_assert(sizeof(Header) == 128, "Header is 128 bytes in v1");
+static_assert(offsetof(Header, file_size) == 16, "Header layout");
+static_assert(offsetof(Header, table_offset) == 24, "Header layout");
+static_assert(offsetof(Header, bbox_min) == 48, "Header layout");
+static_assert(offsetof(Header, radius) == 72, "Header layout");
+static_assert(offsetof(Header, table_hash) == 80, "Header layout");
+
+struct SectionEntry {
+    uint32_t tag;       // four ASCII characters, first character in the lowest byte
+    uint32_t flags;     // none defined in v1; writers store 0, readers ignore
+    uint64_t offset;    // payload start, a multiple of kSectionAlignment
+    uint64_t size;      // payload bytes, padding excluded; equals count * stride
+    uint64_t count;     // elements
+    uint32_t stride;    // bytes per element
+    uint32_t reserved;
+    uint64_t hash;      // XXH64 (seed 0) of the payload bytes
+};
+static_assert(sizeof(SectionEntry) == 48, "SectionEntry is 48 bytes in v1");
+static_assert(offsetof(SectionEntry, offset) == 8, "SectionEntry layout");
+static_assert(offsetof(SectionEntry, hash) == 40, "SectionEntry layout");
+
+constexpr uint32_t make_tag(char a, char b, char c, char d) {
+    return uint32_t(uint8_t(a)) | uint32_t(uint8_t(b)) << 8 | uint32_t(uint8_t(c)) << 16 |
+           uint32_t(uint8_t(d)) << 24;
+}
+std::string tag_name(uint32_t tag);  // "VERT", or "0x12345678" when not printable
+bool is_known_tag(uint32_t tag);     // a tag this version of the library reads
+
+// Required sections of v1.
+constexpr uint32_t kTagVertices = make_tag('V', 'E', 'R', 'T');   // Vertex
+constexpr uint32_t kTagTriangles = make_tag('T', 'R', 'I', 'S');  // Triangle
+constexpr uint32_t kTagEdges = make_tag('E', 'D', 'G', 'E');      // Edge
+constexpr uint32_t kTagEvos = make_tag('E', 'V', 'O', 'S');       // Evo
+// Optional sections.
+constexpr uint32_t kTagMetadata = make_tag('M', 'E', 'T', 'A');   // UTF-8 JSON, stride 1
+
+struct Vertex {
+    float position[3];
+    float normal[3];    // unit length
+};
+static_assert(sizeof(Vertex) == 24, "Vertex is 24 bytes");
+
+struct Triangle {
+    uint32_t v[3];      // counter-clockwise seen from outside, after orientation repair
+};
+static_assert(sizeof(Triangle) == 12, "Triangle is 12 bytes");
+
+enum EdgeFlags : uint32_t {
+    kEdgeBoundary = 1u << 0,      // exactly one triangle uses the edge
+    kEdgeNonManifold = 1u << 1,   // more than two triangles use the edge
+    kEdgeCrease = 1u << 2,        // dihedral angle above the bake's crease angle
+    kEdgeDiagonal = 1u << 3,      // made by triangulating a polygon: not an edge of the input
+    kEdgeInconsistent = 1u << 4,  // its two triangles traverse it in the same direction
+    kEdgeAlwaysDraw = 1u << 5,    // boundary or non-manifold: the EVO is built to be drawn
+    kEdgeKnownFlags = (1u << 6) - 1,
+};
+
+// Edge topology. v0 -> v1 is the direction in which face f0 traverses the edge; v2 is f0's third
+// vertex, v3 is f1's third vertex. Without a second face (boundary) f1 = v3 = kNoIndex. For a
+// non-manifold edge f0 and f1 are the first two faces in input order and the edge is flagged
+// kEdgeNonManifold | kEdgeAlwaysDraw. Indices are kept so a runtime can pull animated positions.
+struct Edge {
+    uint32_t v0, v1, v2, v3;
+    uint32_t f0, f1;
+    uint32_t flags;
+    uint32_t face_count;  // triangles using the edge (1 boundary, 2 manifold, >2 non-manifold)
+};
+static_assert(sizeof(Edge) == 32, "Edge is 32 bytes");
+
+// McGuire & Hughes' Edge Vertex Object: one per unique edge, same order as the EDGE section.
+// Face normals are (v1-v0)x(v2-v0) and (v3-v0)x(v1-v0); n0, n1 are the vertex normals at v0, v1.
+// Edges flagged kEdgeAlwaysDraw store v3 = v2, which makes the second face the first one
+// reversed, so exactly one of the two faces points at the camera and the fin is always drawn.
+struct Evo {
+    float v0[3], v1[3], v2[3], v3[3];
+    float n0[3], n1[3];
+};
+static_assert(sizeof(Evo) == 72, "Evo is 72 bytes");
+
+// ---------------------------------------------------------------------------------------------
+// Errors
+
+enum class ErrorCode : uint16_t {
+    ok = 0,
+    io = 1,                    // the file could not be opened, mapped, written or renamed
+    truncated = 2,             // fewer bytes than the header or the file_size field says
+    bad_magic = 3,
+    unsupported_major = 4,     // another major version: refused on purpose
+    bad_header = 5,            // header_size, entry_size, file_size or counts inconsistent
+    table_out_of_range = 6,
+    section_out_of_range = 7,
+    section_misaligned = 8,
+    section_overlap = 9,
+    bad_stride = 10,           // stride differs from the element size the tag requires
+    size_mismatch = 11,        // size != count * stride
+    missing_section = 12,
+    duplicate_section = 13,
+    index_out_of_range = 14,
+    hash_mismatch = 15,
+    non_finite = 16,           // NaN or infinity in a float field
+    bad_value = 17,            // a field holds a value the spec forbids (flags, padding, bbox)
+    too_large = 18,            // a count the writer or reader refuses to handle
+};
+const char* error_code_name(ErrorCode code);  // "truncated", ...
+
+struct Error {
+    ErrorCode code = ErrorCode::ok;
+    std::string message;  // names the field and the numbers; no file name (the caller adds it)
+    explicit operator bool() const { return code != ErrorCode::ok; }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+template <class T>
+struct Span {
+    const T* data = nullptr;
+    size_t size = 0;
+    const T* begin() const { return data; }
+    const T* end() const { return data + size; }
+    const T& operator[](size_t i) const { return data[i]; }
+    bool empty() const { return size == 0; }
+};
+
+// A checked, non-owning view of a file's bytes. Valid only while those bytes live.
+struct View {
+    const Header* header = nullptr;
+    Span<SectionEntry> sections;   // the whole table, unknown tags included
+    Span<Vertex> vertices;
+    Span<Triangle> triangles;
+    Span<Edge> edges;
+    Span<Evo> evos;
+    Span<char> metadata;           // empty when the file has no META section
+
+    // Locates a section by tag; nullptr when absent.
+    const SectionEntry* find(uint32_t tag) const;
+    // Payload bytes of a section; the entry must come from this view's table.
+    const uint8_t* payload(const SectionEntry& entry) const;
+    const uint8_t* base = nullptr;
+    size_t base_size = 0;
+};
+
+// Checks the header, the table, every known section's stride and size, and every index (triangle
+// and edge vertex and face indices in range), then fills `out`. Hashes, float finiteness and
+// padding are left to validate(): this is the fast load path. `data` must be 8-byte aligned.
+Error open(const void* data, size_t size, View& out);
+
+// Everything open() checks, plus per-section and table hashes, overlap, zero padding, finite
+// floats, unit normals, flags, consistency of EVOs with VERT/EDGE and of the header's bounds.
+// Returns every problem found (empty when the file is valid).
+std::vector<Error> validate(const void* data, size_t size);
+
+// A read-only memory map of a whole file. Moves, does not copy.
+class MappedFile {
+public:
+    MappedFile() = default;
+    ~MappedFile();
+    MappedFile(MappedFile&& other) noexcept;
+    MappedFile& operator=(MappedFile&& other) noexcept;
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+
+    // On failure returns code io with the system's reason.
+    Error map(const std::string& path);
+    const uint8_t* data() const { return data_; }
+    size_t size() const { return size_; }
+
+private:
+    const uint8_t* data_ = nullptr;
+    size_t size_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+struct SectionSource {
+    uint32_t tag;
+    uint32_t stride;
+    uint64_t count;
+    const void* data;  // count * stride bytes, not copied; must stay alive until write
+};
+
+struct WriteInput {
+    std::vector<SectionSource> sections;  // written in this order, each 4096-aligned
+    float bbox_min[3];
+    float bbox_max[3];
+    float radius;
+};
+
+// The complete file as bytes (tests and tools that want it in memory).
+std::vector<uint8_t> serialize(const WriteInput& input);
+
+// Writes the file atomically: a temporary file in the destination's directory, fsync, rename.
+// On any failure the temporary is removed and an existing file at `path` is left as it was.
+Error write_file_atomic(const std::string& path, const WriteInput& input);
+
+// Helpers shared by the writer, the validator and the tools.
+uint64_t xxh64(const void* data, size_t size, uint64_t seed = 0);
+// The header's table_hash: XXH64 of the table bytes, seeded with XXH64 (seed 0) of the first
+// header_size bytes of the file with the table_hash field itself read as zero. `file` must hold
+// the header and the table (the caller checks their bounds).
+uint64_t header_table_hash(const uint8_t* file);
+// Bounds and radius as the header stores them (radius about the bbox center).
+void compute_bounds(Span<Vertex> vertices, float bbox_min[3], float bbox_max[3], float& radius);
+
+}  // namespace emesh

@@ -1,0 +1,158 @@
+// write.cpp — the writer: layout, serialization, and atomic replacement of a file on disk.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "emesh.h"
+
+namespace emesh {
+namespace {
+
+uint64_t align_up(uint64_t v) { return (v + kSectionAlignment - 1) / kSectionAlignment * kSectionAlignment; }
+
+// Header and table for the input, with every payload's offset and hash filled in.
+struct Layout {
+    Header header;
+    std::vector<SectionEntry> entries;
+};
+
+Layout plan(const WriteInput& input) {
+    Layout layout;
+    Header& h = layout.header;
+    std::memset(&h, 0, sizeof h);
+    std::memcpy(h.magic, kMagic, 8);
+    h.major = kMajorVersion;
+    h.minor = kMinorVersion;
+    h.header_size = sizeof(Header);
+    h.table_offset = sizeof(Header);
+    h.section_count = uint32_t(input.sections.size());
+    h.entry_size = sizeof(SectionEntry);
+    std::memcpy(h.bbox_min, input.bbox_min, sizeof h.bbox_min);
+    std::memcpy(h.bbox_max, input.bbox_max, sizeof h.bbox_max);
+    h.radius = input.radius;
+    uint64_t cursor = align_up(h.table_offset + uint64_t(h.section_count) * h.entry_size);
+    for (const SectionSource& s : input.sections) {
+        SectionEntry e;
+        std::memset(&e, 0, sizeof e);
+        e.tag = s.tag;
+        e.offset = cursor;
+        e.count = s.count;
+        e.stride = s.stride;
+        e.size = s.count * s.stride;
+        e.hash = xxh64(s.data, size_t(e.size));
+        layout.entries.push_back(e);
+        cursor = align_up(cursor + e.size);
+    }
+    h.file_size = cursor;
+    // The hash covers the header and the table: lay both out contiguously to compute it.
+    std::vector<uint8_t> head(sizeof(Header) + layout.entries.size() * sizeof(SectionEntry));
+    std::memcpy(head.data(), &h, sizeof h);
+    std::memcpy(head.data() + sizeof h, layout.entries.data(), layout.entries.size() * sizeof(SectionEntry));
+    h.table_hash = header_table_hash(head.data());
+    return layout;
+}
+
+Error write_all(int fd, const void* data, size_t size, uint64_t offset) {
+    const char* p = static_cast<const char*>(data);
+    while (size) {
+        ssize_t n = pwrite(fd, p, size, off_t(offset));
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return {ErrorCode::io, std::string("cannot write: ") + std::strerror(errno)};
+        }
+        p += n;
+        size -= size_t(n);
+        offset += uint64_t(n);
+    }
+    return {};
+}
+
+}  // namespace
+
+void compute_bounds(Span<Vertex> vertices, float bbox_min[3], float bbox_max[3], float& radius) {
+    for (int a = 0; a < 3; ++a) {
+        bbox_min[a] = vertices.empty() ? 0.0f : INFINITY;
+        bbox_max[a] = vertices.empty() ? 0.0f : -INFINITY;
+    }
+    for (const Vertex& v : vertices)
+        for (int a = 0; a < 3; ++a) {
+            bbox_min[a] = std::fmin(bbox_min[a], v.position[a]);
+            bbox_max[a] = std::fmax(bbox_max[a], v.position[a]);
+        }
+    double center[3], r2 = 0;
+    for (int a = 0; a < 3; ++a) center[a] = 0.5 * (double(bbox_min[a]) + double(bbox_max[a]));
+    for (const Vertex& v : vertices) {
+        double d2 = 0;
+        for (int a = 0; a < 3; ++a) d2 += (v.position[a] - center[a]) * (v.position[a] - center[a]);
+        r2 = std::fmax(r2, d2);
+    }
+    radius = float(std::sqrt(r2));
+}
+
+std::vector<uint8_t> serialize(const WriteInput& input) {
+    Layout layout = plan(input);
+    std::vector<uint8_t> bytes(size_t(layout.header.file_size), 0);
+    std::memcpy(bytes.data(), &layout.header, sizeof(Header));
+    std::memcpy(bytes.data() + layout.header.table_offset, layout.entries.data(),
+                layout.entries.size() * sizeof(SectionEntry));
+    for (size_t i = 0; i < input.sections.size(); ++i)
+        if (layout.entries[i].size)
+            std::memcpy(bytes.data() + layout.entries[i].offset, input.sections[i].data, size_t(layout.entries[i].size));
+    return bytes;
+}
+
+Error write_file_atomic(const std::string& path, const WriteInput& input) {
+    Layout layout = plan(input);
+    // The temporary lives beside the destination, so rename() is atomic (same file system).
+    std::string dir = ".", base = path;
+    if (size_t slash = path.rfind('/'); slash != std::string::npos) {
+        dir = slash == 0 ? "/" : path.substr(0, slash);
+        base = path.substr(slash + 1);
+    }
+    std::string tmp = (dir == "/" ? "" : dir) + "/." + base + ".tmp.XXXXXX";
+    std::vector<char> tmp_name(tmp.begin(), tmp.end());
+    tmp_name.push_back('\0');
+    int fd = mkstemp(tmp_name.data());
+    if (fd < 0) return {ErrorCode::io, "cannot create a temporary file in '" + dir + "': " + std::strerror(errno)};
+    auto fail = [&](Error e) {
+        ::close(fd);
+        unlink(tmp_name.data());
+        return e;
+    };
+    // mkstemp makes the file 0600; give it the mode a plain create would have.
+    mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0) return fail({ErrorCode::io, std::string("cannot chmod: ") + std::strerror(errno)});
+    if (ftruncate(fd, off_t(layout.header.file_size)) != 0)  // zero padding for free
+        return fail({ErrorCode::io, std::string("cannot size the file: ") + std::strerror(errno)});
+    if (Error e = write_all(fd, &layout.header, sizeof(Header), 0)) return fail(e);
+    if (Error e = write_all(fd, layout.entries.data(), layout.entries.size() * sizeof(SectionEntry),
+                            layout.header.table_offset))
+        return fail(e);
+    for (size_t i = 0; i < input.sections.size(); ++i)
+        if (Error e = write_all(fd, input.sections[i].data, size_t(layout.entries[i].size), layout.entries[i].offset))
+            return fail(e);
+    if (fsync(fd) != 0) return fail({ErrorCode::io, std::string("cannot sync: ") + std::strerror(errno)});
+    if (::close(fd) != 0) {
+        unlink(tmp_name.data());
+        return {ErrorCode::io, std::string("cannot close: ") + std::strerror(errno)};
+    }
+    if (rename(tmp_name.data(), path.c_str()) != 0) {
+        Error e{ErrorCode::io, std::string("cannot rename into place: ") + std::strerror(errno)};
+        unlink(tmp_name.data());
+        return e;
+    }
+    // Make the rename itself durable.
+    int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+        fsync(dfd);
+        ::close(dfd);
+    }
+    return {};
+}
+
+}  // namespace emesh

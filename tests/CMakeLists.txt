@@ -1,0 +1,33 @@
+# The test suite. Each folder owns its own CMakeLists.txt and registers its tests with CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ../shared/testdata sits beside the checkout in CI and for developers, not on a user's machine:
+# tests that read it skip themselves (GTEST_SKIP) when it is absent.
+get_filename_component(INKFIN_TESTDATA_DIR "${CMAKE_SOURCE_DIR}/../shared/testdata" ABSOLUTE)
+set(INKFIN_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# inkfin_add_gtest(NAME SOURCES... [LIBS ...]): a GoogleTest executable that knows where the
+# test data, the project's own test files and the built programs are.
+function(inkfin_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${INKFIN_TESTS_DIR}/common)
+  target_compile_definitions(${name} PRIVATE
+    INKFIN_TESTDATA_DIR="${INKFIN_TESTDATA_DIR}"
+    INKFIN_TESTS_DIR="${INKFIN_TESTS_DIR}"
+    INKFIN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(format)
+if(INKFIN_BUILD_TOOLS)
+  add_subdirectory(import)
+  add_subdirectory(gltf)
+  add_subdirectory(bake)
+  add_subdirectory(cli)
+endif()
+if(INKFIN_BUILD_RUNTIME AND INKFIN_BUILD_TOOLS)
+  add_subdirectory(render)
+endif()

@@ -1,0 +1,25 @@
+# Format library tests, built twice: normally, and with AddressSanitizer + UBSan compiled into
+# the library's own sources, so truncation and bit-flip sweeps prove the reader never reads
+# outside its buffer.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+
+set(FORMAT_TEST_SOURCES
+  sample_files.cpp
+  xxh64_test.cpp
+  roundtrip_test.cpp
+  corruption_test.cpp
+  version_test.cpp
+  golden_test.cpp
+)
+inkfin_add_gtest(test_format SOURCES ${FORMAT_TEST_SOURCES} LIBS inkfin_format PkgConfig::XXHASH)
+
+get_target_property(FORMAT_SOURCES inkfin_format SOURCES)
+list(TRANSFORM FORMAT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/../../format/)
+inkfin_add_gtest(test_format_asan SOURCES ${FORMAT_TEST_SOURCES} ${FORMAT_SOURCES} LIBS PkgConfig::XXHASH)
+target_include_directories(test_format_asan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../format)
+if(NOT INKFIN_SANITIZE)
+  target_compile_options(test_format_asan PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(test_format_asan PRIVATE -fsanitize=address,undefined)
+endif()
