@@ -1,0 +1,131 @@
+// Edge records against the triangles they come from, orientation repair, creases and normals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <cstring>
+
+#include "soup_builders.h"
+
+using bake_test::bake_ok;
+
+namespace {
+
+// Whether triangle t runs a -> b.
+bool runs(const emesh::Triangle& t, uint32_t a, uint32_t b) {
+    for (int k = 0; k < 3; ++k)
+        if (t.v[k] == a && t.v[(k + 1) % 3] == b) return true;
+    return false;
+}
+uint32_t third(const emesh::Triangle& t, uint32_t a, uint32_t b) {
+    for (uint32_t v : t.v)
+        if (v != a && v != b) return v;
+    return emesh::kNoIndex;
+}
+
+void expect_edges_describe_triangles(const inkbake::BakedMesh& m) {
+    for (size_t i = 0; i < m.edges.size(); ++i) {
+        const emesh::Edge& e = m.edges[i];
+        ASSERT_LT(e.f0, m.triangles.size());
+        EXPECT_TRUE(runs(m.triangles[e.f0], e.v0, e.v1)) << "edge " << i;
+        EXPECT_EQ(third(m.triangles[e.f0], e.v0, e.v1), e.v2);
+        if (e.f1 != emesh::kNoIndex) {
+            EXPECT_GT(e.f1, e.f0);
+            EXPECT_EQ(third(m.triangles[e.f1], e.v0, e.v1), e.v3);
+            if (!(e.flags & emesh::kEdgeInconsistent)) {
+                EXPECT_TRUE(runs(m.triangles[e.f1], e.v1, e.v0)) << "edge " << i;
+            }
+        }
+        // The EVO is the edge's vertices and normals, bit for bit.
+        const uint32_t v3 = (e.flags & emesh::kEdgeAlwaysDraw) ? e.v2 : e.v3;
+        EXPECT_EQ(0, std::memcmp(m.evos[i].v0, m.vertices[e.v0].position, 12));
+        EXPECT_EQ(0, std::memcmp(m.evos[i].v3, m.vertices[v3].position, 12));
+        EXPECT_EQ(0, std::memcmp(m.evos[i].n1, m.vertices[e.v1].normal, 12));
+    }
+}
+
+}  // namespace
+
+TEST(Topology, EveryEdgeRecordMatchesItsTriangles) {
+    expect_edges_describe_triangles(bake_ok(bake_test::uv_sphere(9, 13)));
+    expect_edges_describe_triangles(bake_ok(bake_test::grid(5, 2)));
+    expect_edges_describe_triangles(bake_ok(bake_test::cube_quads()));
+}
+
+TEST(Topology, EdgesAreSortedAndUnique) {
+    inkbake::BakedMesh m = bake_ok(bake_test::uv_sphere(6, 8));
+    for (size_t i = 1; i < m.edges.size(); ++i) {
+        auto key = [](const emesh::Edge& e) {
+            return std::make_pair(std::min(e.v0, e.v1), std::max(e.v0, e.v1));
+        };
+        EXPECT_LT(key(m.edges[i - 1]), key(m.edges[i]));
+    }
+}
+
+TEST(Topology, OneReversedQuadIsRepairedAndReported) {
+    inkbake::PolygonSoup s = bake_test::cube_quads();
+    // Reverse the first quad's corners.
+    std::swap(s.corner_position[1], s.corner_position[3]);
+    inkbake::BakedMesh m = bake_ok(std::move(s));
+    EXPECT_EQ(m.stats.inconsistent_edges_found, 4u);
+    EXPECT_EQ(m.stats.flipped_triangles, 2u);
+    EXPECT_EQ(m.stats.inconsistent_edges, 0u);
+    EXPECT_GT(bake_test::signed_volume(m), 0.0);
+    ASSERT_FALSE(m.warnings.empty());
+    EXPECT_NE(m.warnings.back().find("4 edges join triangles of opposite winding"), std::string::npos) << m.warnings.back();
+    expect_edges_describe_triangles(m);
+}
+
+TEST(Topology, ReversedQuadIsOnlyFlaggedWithKeepOrientation) {
+    inkbake::PolygonSoup s = bake_test::cube_quads();
+    std::swap(s.corner_position[1], s.corner_position[3]);
+    inkbake::BakeOptions o;
+    o.fix_orientation = false;
+    inkbake::BakedMesh m = bake_ok(std::move(s), o);
+    EXPECT_EQ(m.stats.flipped_triangles, 0u);
+    EXPECT_EQ(m.stats.inconsistent_edges, 4u);
+    size_t flagged = 0;
+    for (const auto& e : m.edges) flagged += (e.flags & emesh::kEdgeInconsistent) != 0;
+    EXPECT_EQ(flagged, 4u);
+}
+
+TEST(Topology, InsideOutClosedMeshIsTurnedOutward) {
+    inkbake::PolygonSoup s = bake_test::cube_quads();
+    for (size_t f = 0; f < s.polygon_count(); ++f)
+        std::reverse(s.corner_position.begin() + s.face_offsets[f], s.corner_position.begin() + s.face_offsets[f + 1]);
+    inkbake::BakedMesh m = bake_ok(std::move(s));
+    EXPECT_EQ(m.stats.flipped_triangles, 12u);
+    EXPECT_GT(bake_test::signed_volume(m), 0.0);
+}
+
+TEST(Topology, ComputedNormalsAreAngleWeightedAndUnit) {
+    inkbake::BakedMesh m = bake_ok(bake_test::cube_quads());
+    // At a cube corner the three faces meet at right angles; angle weighting gives the diagonal
+    // whatever the triangulation (area or count weighting would not).
+    for (const auto& v : m.vertices)
+        for (int a = 0; a < 3; ++a) EXPECT_NEAR(v.normal[a], (v.position[a] > 0 ? 1 : -1) / std::sqrt(3.0f), 1e-6);
+    EXPECT_EQ(m.stats.computed_normals, 8u);
+}
+
+TEST(Topology, GivenNormalsAreKeptAndNormalized) {
+    inkbake::PolygonSoup s = bake_test::soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {});
+    s.normals = {{0, 0, 2}, {0, 0.6f, 0.8f}};
+    const uint32_t pos[3] = {0, 1, 2}, nrm[3] = {0, 1, 0};
+    s.add_polygon(pos, nrm, 3);
+    inkbake::BakedMesh m = bake_ok(std::move(s));
+    EXPECT_FLOAT_EQ(m.vertices[0].normal[2], 1.0f);
+    EXPECT_FLOAT_EQ(m.vertices[1].normal[1], 0.6f);
+    EXPECT_FLOAT_EQ(m.vertices[1].normal[2], 0.8f);
+    EXPECT_EQ(m.stats.given_normals_used, 3u);
+}
+
+TEST(Topology, UpZTurnsZToY) {
+    inkbake::BakeOptions o;
+    o.up = inkbake::UpAxis::z;
+    inkbake::BakedMesh m = bake_ok(bake_test::soup({{0, 0, 0}, {1, 0, 0}, {0, 0, 2}}, {{0, 1, 2}}), o);
+    EXPECT_EQ(m.vertices[2].position[0], 0.0f);
+    EXPECT_EQ(m.vertices[2].position[1], 2.0f);
+    EXPECT_EQ(m.vertices[2].position[2], 0.0f);
+    // The triangle faced -Y in the Z-up file (x cross z = -y); turned, it faces +Z.
+    EXPECT_NEAR(m.vertices[0].normal[2], 1.0f, 1e-6);
+}

@@ -1,0 +1,168 @@
+// bake.cpp — the pipeline's order of work; each step lives in its own file.
+#include "bake.h"
+
+#include <cmath>
+
+#include "evo.h"
+#include "normals.h"
+#include "orientation.h"
+#include "topology.h"
+#include "triangulate.h"
+#include "weld.h"
+
+namespace inkbake {
+namespace {
+
+inline bool finite(const Vec3f& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// Z-up to Y-up: a rotation of -90 degrees about X, (x, y, z) -> (x, z, -y). Exact in floats.
+void turn_z_up_to_y_up(std::vector<Vec3f>& vs) {
+    for (Vec3f& v : vs) v = Vec3f{v.x, v.z, -v.y};
+}
+
+std::string plural(uint64_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
+
+BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, const ProgressFn& progress) {
+    auto stage = [&](const char* name, double f) {
+        if (progress) progress(name, f);
+    };
+    out = BakedMesh();
+    BakeStats& st = out.stats;
+    out.warnings = std::move(soup.warnings);
+    st.input_positions = soup.positions.size();
+    st.input_polygons = soup.polygon_count();
+
+    if (options.up == UpAxis::z) {
+        turn_z_up_to_y_up(soup.positions);
+        turn_z_up_to_y_up(soup.normals);
+    }
+
+    stage("weld", 0.1);
+    WeldResult weld = weld_positions(soup.positions, options.weld_epsilon);
+    st.welded_positions = weld.positions.size();
+    for (const Vec3f& p : soup.positions)
+        if (!finite(p)) ++st.nonfinite_positions;
+
+    stage("triangulate", 0.25);
+    std::vector<SoupTriangle> tris;
+    tris.reserve(soup.corner_position.size());
+    {
+        TriangulateScratch scratch;
+        std::vector<uint32_t> welded_corners;
+        const bool has_normals = !soup.corner_normal.empty();
+        for (size_t f = 0; f < soup.polygon_count(); ++f) {
+            const uint32_t begin = soup.face_offsets[f], end = soup.face_offsets[f + 1];
+            welded_corners.clear();
+            bool ok = true;
+            for (uint32_t c = begin; c < end; ++c) {
+                const uint32_t p = soup.corner_position[c];
+                if (p >= soup.positions.size() || !finite(soup.positions[p])) {
+                    ok = false;
+                    break;
+                }
+                welded_corners.push_back(weld.remap[p]);
+            }
+            if (!ok) {
+                ++st.nonfinite_faces_dropped;
+                continue;
+            }
+            triangulate_polygon(welded_corners.data(), has_normals ? soup.corner_normal.data() + begin : nullptr,
+                                welded_corners.size(), weld.positions, tris, scratch);
+        }
+    }
+    if (st.nonfinite_positions)
+        out.warnings.push_back("dropped " + plural(st.nonfinite_positions, "position", "positions") +
+                               " with NaN or infinite coordinates and the " +
+                               plural(st.nonfinite_faces_dropped, "polygon", "polygons") + " using them");
+
+    // Degenerate triangles (a repeated welded vertex) go; the rest keep input order.
+    size_t kept = 0;
+    for (const SoupTriangle& t : tris) {
+        if (t.v[0] == t.v[1] || t.v[1] == t.v[2] || t.v[2] == t.v[0]) {
+            ++st.degenerate_dropped;
+            continue;
+        }
+        tris[kept++] = t;
+    }
+    tris.resize(kept);
+    if (st.degenerate_dropped)
+        out.warnings.push_back("dropped " + plural(st.degenerate_dropped, "degenerate triangle", "degenerate triangles") +
+                               " (a vertex repeated after welding)");
+    if (tris.empty()) {
+        if (st.input_polygons == 0) return {"no triangles: the file holds no faces"};
+        return {"no triangles: all " + plural(st.input_polygons, "polygon is", "polygons are") +
+                " degenerate or use non-finite positions"};
+    }
+    if (tris.size() > emesh::kNoIndex / 3) return {"too many triangles for 32-bit indices"};
+
+    // Vertices: welded positions used by a kept triangle, in welded (input) order.
+    std::vector<uint32_t> compact(weld.positions.size(), emesh::kNoIndex);
+    for (const SoupTriangle& t : tris)
+        for (uint32_t v : t.v) compact[v] = 0;
+    for (size_t i = 0; i < compact.size(); ++i) {
+        if (compact[i] == emesh::kNoIndex) continue;
+        compact[i] = uint32_t(out.vertices.size());
+        emesh::Vertex v{};
+        v.position[0] = weld.positions[i].x;
+        v.position[1] = weld.positions[i].y;
+        v.position[2] = weld.positions[i].z;
+        out.vertices.push_back(v);
+    }
+    out.triangles.resize(tris.size());
+    std::vector<uint8_t> input_edges(tris.size());
+    for (size_t t = 0; t < tris.size(); ++t) {
+        for (int k = 0; k < 3; ++k) tris[t].v[k] = compact[tris[t].v[k]];
+        for (int k = 0; k < 3; ++k) out.triangles[t].v[k] = tris[t].v[k];
+        input_edges[t] = tris[t].input_edge_mask;
+    }
+
+    stage("edges", 0.45);
+    EdgeGroups groups = group_edges(out.triangles, out.vertices.size());
+    OrientationResult orient = orient_triangles(groups, out.triangles, input_edges, out.vertices, options.fix_orientation);
+    st.inconsistent_edges_found = orient.inconsistent_edges;
+    st.flipped_triangles = orient.flipped;
+    st.components = orient.components;
+    if (orient.flipped) groups = group_edges(out.triangles, out.vertices.size());  // sides moved
+
+    stage("normals", 0.65);
+    compute_vertex_normals(out.vertices, out.triangles, tris, soup.normals, st);
+
+    stage("edges", 0.8);
+    out.edges = build_edges(groups, out.triangles, input_edges, out.vertices, options.crease_angle_deg, st);
+    out.evos = build_evos(out.edges, out.vertices);
+
+    if (st.inconsistent_edges_found) {
+        std::string what = plural(st.inconsistent_edges_found, "edge joins", "edges join") +
+                           " triangles of opposite winding";
+        if (options.fix_orientation)
+            what += ": reversed " + plural(st.flipped_triangles, "triangle", "triangles") +
+                    (st.inconsistent_edges ? ", " + std::to_string(st.inconsistent_edges) +
+                                                 " remain (the surface is not orientable)"
+                                           : std::string());
+        out.warnings.push_back(what);
+    }
+    if (st.fallback_normals)
+        out.warnings.push_back(plural(st.fallback_normals, "vertex has", "vertices have") +
+                               " no usable normal (only zero-area triangles): set to +Y");
+    stage("done", 1.0);
+    return {};
+}
+
+emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const std::string& metadata) {
+    emesh::WriteInput input;
+    input.sections = {
+        {emesh::kTagVertices, sizeof(emesh::Vertex), mesh.vertices.size(), mesh.vertices.data()},
+        {emesh::kTagTriangles, sizeof(emesh::Triangle), mesh.triangles.size(), mesh.triangles.data()},
+        {emesh::kTagEdges, sizeof(emesh::Edge), mesh.edges.size(), mesh.edges.data()},
+        {emesh::kTagEvos, sizeof(emesh::Evo), mesh.evos.size(), mesh.evos.data()},
+        {emesh::kTagMetadata, 1, metadata.size(), metadata.data()},
+    };
+    emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max, input.radius);
+    return emesh::write_file_atomic(path, input);
+}
+
+}  // namespace inkbake

@@ -1,0 +1,90 @@
+// metadata.cpp — the JSON of the META section. Deterministic: no time stamps, so the same input
+// and options always give the same bytes.
+#include <cstdio>
+#include <string>
+
+#include "bake.h"
+
+namespace inkbake {
+namespace {
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\n': out += "\\n"; break;
+            case '\r': out += "\\r"; break;
+            case '\t': out += "\\t"; break;
+            default:
+                if (c < 0x20) {
+                    char buf[8];
+                    snprintf(buf, sizeof buf, "\\u%04x", c);
+                    out += buf;
+                } else {
+                    out += char(c);  // UTF-8 passes through; invalid bytes are replaced below
+                }
+        }
+    }
+    return out + "\"";
+}
+
+// Invalid UTF-8 in a file name would make the META section invalid: replace it with '?'.
+std::string sanitize_utf8(const std::string& s) {
+    std::string out;
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = s[i];
+        size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+        bool ok = len && len <= s.size() - i && !(len == 2 && c < 0xC2) && c <= 0xF4;
+        for (size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xC0) == 0x80;
+        if (ok && len == 3) {
+            const unsigned char d = s[i + 1];
+            ok = !(c == 0xE0 && d < 0xA0) && !(c == 0xED && d >= 0xA0);
+        }
+        if (ok && len == 4) {
+            const unsigned char d = s[i + 1];
+            ok = !(c == 0xF0 && d < 0x90) && !(c == 0xF4 && d >= 0x90);
+        }
+        if (!ok) {
+            out += '?';
+            ++i;
+            continue;
+        }
+        out.append(s, i, len);
+        i += len;
+    }
+    return out;
+}
+
+std::string field(const char* name, uint64_t v) { return std::string("\"") + name + "\":" + std::to_string(v); }
+
+}  // namespace
+
+std::string bake_metadata(const std::string& source_name, const BakeOptions& o, const BakedMesh& m) {
+    const BakeStats& s = m.stats;
+    char buf[64];
+    std::string j = "{";
+    j += "\"generator\":" + json_string("inkbake " INKFIN_VERSION) + ",";
+    j += "\"source\":" + json_string(sanitize_utf8(source_name)) + ",";
+    snprintf(buf, sizeof buf, "%.9g", double(o.weld_epsilon));
+    j += std::string("\"options\":{\"weld\":") + buf;
+    j += std::string(",\"up\":\"") + (o.up == UpAxis::z ? "z" : "y") + "\"";
+    snprintf(buf, sizeof buf, "%.9g", double(o.crease_angle_deg));
+    j += std::string(",\"crease_angle\":") + buf;
+    j += std::string(",\"fix_orientation\":") + (o.fix_orientation ? "true" : "false") + "},";
+    j += "\"stats\":{" + field("input_positions", s.input_positions) + "," + field("input_polygons", s.input_polygons) +
+         "," + field("vertices", m.vertices.size()) + "," + field("triangles", m.triangles.size()) + "," +
+         field("edges", m.edges.size()) + "," + field("boundary_edges", s.boundary_edges) + "," +
+         field("nonmanifold_edges", s.nonmanifold_edges) + "," + field("crease_edges", s.crease_edges) + "," +
+         field("diagonal_edges", s.diagonal_edges) + "," + field("degenerate_dropped", s.degenerate_dropped) + "," +
+         field("nonfinite_positions", s.nonfinite_positions) + "," +
+         field("inconsistent_edges_found", s.inconsistent_edges_found) + "," +
+         field("inconsistent_edges", s.inconsistent_edges) + "," + field("flipped_triangles", s.flipped_triangles) +
+         "," + field("components", s.components) + "," + field("given_normals", s.given_normals_used) + "," +
+         field("computed_normals", s.computed_normals) + "}";
+    j += "}";
+    return j;
+}
+
+}  // namespace inkbake

@@ -1,0 +1,77 @@
+// normals.cpp — given normals averaged per vertex, else angle-weighted face normals.
+#include "normals.h"
+
+#include <cmath>
+
+namespace inkbake {
+namespace {
+
+struct D3 {
+    double x = 0, y = 0, z = 0;
+};
+inline D3 sub(const float* a, const float* b) { return {double(a[0]) - b[0], double(a[1]) - b[1], double(a[2]) - b[2]}; }
+inline D3 cross(const D3& a, const D3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+inline double dot(const D3& a, const D3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline double length(const D3& a) { return std::sqrt(dot(a, a)); }
+
+}  // namespace
+
+void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vector<emesh::Triangle>& triangles,
+                            const std::vector<SoupTriangle>& corner_normals, const std::vector<Vec3f>& given,
+                            BakeStats& stats) {
+    const size_t nv = vertices.size();
+    std::vector<D3> given_sum(nv), computed_sum(nv);
+    std::vector<uint8_t> has_given(nv, 0);
+    for (size_t t = 0; t < triangles.size(); ++t) {
+        const emesh::Triangle& tri = triangles[t];
+        // Given normals are looked up by vertex, so the orientation repair's corner swap is harmless.
+        const SoupTriangle& src = corner_normals[t];
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t ni = src.n[k];
+            if (ni == kNoNormal || ni >= given.size()) continue;
+            const Vec3f& g = given[ni];
+            const double len = std::sqrt(double(g.x) * g.x + double(g.y) * g.y + double(g.z) * g.z);
+            if (!(len > 0) || !std::isfinite(len)) continue;
+            D3& sum = given_sum[src.v[k]];
+            sum.x += g.x / len;
+            sum.y += g.y / len;
+            sum.z += g.z / len;
+            has_given[src.v[k]] = 1;
+        }
+        const float* p[3] = {vertices[tri.v[0]].position, vertices[tri.v[1]].position, vertices[tri.v[2]].position};
+        D3 n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+        const double nl = length(n);
+        if (!(nl > 0)) continue;  // zero area: no direction to contribute
+        for (int k = 0; k < 3; ++k) {
+            D3 e1 = sub(p[(k + 1) % 3], p[k]), e2 = sub(p[(k + 2) % 3], p[k]);
+            const double l1 = length(e1), l2 = length(e2);
+            if (!(l1 > 0 && l2 > 0)) continue;
+            const double c = std::fmax(-1.0, std::fmin(1.0, dot(e1, e2) / (l1 * l2)));
+            const double w = std::acos(c) / nl;  // angle times the unit normal
+            D3& sum = computed_sum[tri.v[k]];
+            sum.x += n.x * w;
+            sum.y += n.y * w;
+            sum.z += n.z * w;
+        }
+    }
+    for (size_t i = 0; i < nv; ++i) {
+        float* out = vertices[i].normal;
+        const D3* pick = nullptr;
+        if (has_given[i] && length(given_sum[i]) > 1e-6) {
+            pick = &given_sum[i];
+            ++stats.given_normals_used;
+        } else if (length(computed_sum[i]) > 0) {
+            pick = &computed_sum[i];
+            ++stats.computed_normals;
+        }
+        if (!pick) {
+            out[0] = 0, out[1] = 1, out[2] = 0;
+            ++stats.fallback_normals;
+            continue;
+        }
+        const double l = length(*pick);
+        out[0] = float(pick->x / l), out[1] = float(pick->y / l), out[2] = float(pick->z / l);
+    }
+}
+
+}  // namespace inkbake
