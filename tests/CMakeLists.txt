@@ -9,10 +9,15 @@ set(INKFIN_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # inkfin_add_gtest(NAME SOURCES... [LIBS ...]): a GoogleTest executable that knows where the
 # test data, the project's own test files and the built programs are.
+# Helpers for tests that run the built programs (tests/common/run_command.h).
+add_library(inkfin_test_support STATIC common/run_command.cpp)
+target_compile_definitions(inkfin_test_support PRIVATE INKFIN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+target_include_directories(inkfin_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
 function(inkfin_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main inkfin_test_support ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${INKFIN_TESTS_DIR}/common)
   target_compile_definitions(${name} PRIVATE
     INKFIN_TESTDATA_DIR="${INKFIN_TESTDATA_DIR}"

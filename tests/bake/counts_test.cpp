@@ -126,3 +126,20 @@ TEST(Counts, ThreeTrianglesOnOneEdgeMakeANonManifoldEdgeThatIsAlwaysDrawn) {
         EXPECT_EQ(0, std::memcmp(m.evos[i].v3, m.evos[i].v2, 12)) << "always-draw EVOs repeat v2 as v3";
     }
 }
+
+TEST(Counts, DoubletQuadsDoNotMakeANonManifoldDiagonal) {
+    // Suzanne's doublet (suzanne.obj vertices 71, 197, 139, 138, 198): two quads folded around
+    // vertex 3 share sides 0-3 and 3-2, so both have 0-2 as their shorter diagonal. Splitting both
+    // along it would put four triangles on edge 0-2; one of them must take its other diagonal.
+    inkbake::BakedMesh m = bake_ok(bake_test::soup({{-2.494062f, 1.064186f, 4.900767f},
+                                                    {-2.455f, 1.126686f, 4.885142f},
+                                                    {-2.494062f, 1.111061f, 4.84608f},
+                                                    {-2.494062f, 1.056373f, 4.853892f},
+                                                    {-2.533125f, 1.126686f, 4.885142f}},
+                                                   {{0, 1, 2, 3}, {0, 3, 2, 4}}));
+    EXPECT_EQ(m.triangles.size(), 4u);
+    EXPECT_EQ(m.stats.nonmanifold_edges, 0u);
+    EXPECT_EQ(m.stats.resplit_quads, 1u);
+    EXPECT_EQ(m.edges.size(), 6u + 2u);  // six distinct quad sides, two diagonals
+    EXPECT_EQ(m.stats.boundary_edges, 4u);
+}

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "diagonals.h"
 #include "evo.h"
 #include "normals.h"
 #include "orientation.h"
@@ -70,7 +71,7 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
                 ++st.nonfinite_faces_dropped;
                 continue;
             }
-            triangulate_polygon(welded_corners.data(), has_normals ? soup.corner_normal.data() + begin : nullptr,
+            triangulate_polygon(uint32_t(f), welded_corners.data(), has_normals ? soup.corner_normal.data() + begin : nullptr,
                                 welded_corners.size(), weld.positions, tris, scratch);
         }
     }
@@ -114,14 +115,17 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     }
     out.triangles.resize(tris.size());
     std::vector<uint8_t> input_edges(tris.size());
+    std::vector<uint32_t> polygon_of(tris.size());
     for (size_t t = 0; t < tris.size(); ++t) {
         for (int k = 0; k < 3; ++k) tris[t].v[k] = compact[tris[t].v[k]];
         for (int k = 0; k < 3; ++k) out.triangles[t].v[k] = tris[t].v[k];
         input_edges[t] = tris[t].input_edge_mask;
+        polygon_of[t] = tris[t].polygon;
     }
 
     stage("edges", 0.45);
     EdgeGroups groups = group_edges(out.triangles, out.vertices.size());
+    st.resplit_quads = resolve_diagonal_collisions(out.triangles, input_edges, polygon_of, out.vertices, groups);
     OrientationResult orient = orient_triangles(groups, out.triangles, input_edges, out.vertices, options.fix_orientation);
     st.inconsistent_edges_found = orient.inconsistent_edges;
     st.flipped_triangles = orient.flipped;

@@ -31,6 +31,7 @@ struct BakeStats {
     uint64_t inconsistent_edges_found = 0;  // before orientation repair
     uint64_t inconsistent_edges = 0;        // after (non-orientable parts keep some)
     uint64_t flipped_triangles = 0;
+    uint64_t resplit_quads = 0;             // quads re-split so their diagonals do not collide
     uint64_t components = 0;
 };
 

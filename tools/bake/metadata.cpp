@@ -80,7 +80,7 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
          field("diagonal_edges", s.diagonal_edges) + "," + field("degenerate_dropped", s.degenerate_dropped) + "," +
          field("nonfinite_positions", s.nonfinite_positions) + "," +
          field("inconsistent_edges_found", s.inconsistent_edges_found) + "," +
-         field("inconsistent_edges", s.inconsistent_edges) + "," + field("flipped_triangles", s.flipped_triangles) +
+         field("inconsistent_edges", s.inconsistent_edges) + "," + field("flipped_triangles", s.flipped_triangles) + "," + field("resplit_quads", s.resplit_quads) +
          "," + field("components", s.components) + "," + field("given_normals", s.given_normals_used) + "," +
          field("computed_normals", s.computed_normals) + "}";
     j += "}";

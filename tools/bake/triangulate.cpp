@@ -6,10 +6,11 @@
 namespace inkbake {
 namespace {
 
-void emit(std::vector<SoupTriangle>& out, const uint32_t* v, const uint32_t* n, const std::vector<uint32_t>& corners,
+void emit(std::vector<SoupTriangle>& out, uint32_t polygon, const uint32_t* v, const uint32_t* n, const std::vector<uint32_t>& corners,
           size_t a, size_t b, size_t c, size_t count) {
     auto adjacent = [count](size_t i, size_t j) { return (i + 1) % count == j; };
     SoupTriangle t;
+    t.polygon = polygon;
     const size_t idx[3] = {a, b, c};
     for (int k = 0; k < 3; ++k) {
         t.v[k] = v[corners[idx[k]]];
@@ -26,7 +27,7 @@ inline double cross2(double ax, double ay, double bx, double by, double cx, doub
 
 }  // namespace
 
-void triangulate_polygon(const uint32_t* v, const uint32_t* n, size_t count, const std::vector<Vec3f>& positions,
+void triangulate_polygon(uint32_t polygon, const uint32_t* v, const uint32_t* n, size_t count, const std::vector<Vec3f>& positions,
                          std::vector<SoupTriangle>& out, TriangulateScratch& s) {
     // Corners, minus consecutive repeats of a welded vertex (cyclically).
     std::vector<uint32_t>& corners = s.corners;
@@ -37,11 +38,11 @@ void triangulate_polygon(const uint32_t* v, const uint32_t* n, size_t count, con
     const size_t m = corners.size();
     if (m < 3) {
         // Nothing but a repeated vertex: still report it as a degenerate triangle for the stats.
-        if (count >= 3) emit(out, v, n, {0, 1, 2}, 0, 1, 2, 3);
+        if (count >= 3) emit(out, polygon, v, n, {0, 1, 2}, 0, 1, 2, 3);
         return;
     }
     if (m == 3) {
-        emit(out, v, n, corners, 0, 1, 2, m);
+        emit(out, polygon, v, n, corners, 0, 1, 2, m);
         return;
     }
 
@@ -56,10 +57,11 @@ void triangulate_polygon(const uint32_t* v, const uint32_t* n, size_t count, con
     }
     const double ax = std::fabs(nx), ay = std::fabs(ny), az = std::fabs(nz);
     if (!(ax + ay + az > 0)) {  // zero area or NaN: no plane to work in
-        for (size_t i = 1; i + 1 < m; ++i) emit(out, v, n, corners, 0, i, i + 1, m);
+        for (size_t i = 1; i + 1 < m; ++i) emit(out, polygon, v, n, corners, 0, i, i + 1, m);
         return;
     }
     // Project by dropping the dominant axis, keeping the orientation counter-clockwise.
+    // (The quad path below and ear clipping both work on this projection.)
     s.u.resize(m);
     s.w.resize(m);
     for (size_t i = 0; i < m; ++i) {
@@ -73,6 +75,32 @@ void triangulate_polygon(const uint32_t* v, const uint32_t* n, size_t count, con
         } else {
             s.u[i] = p.z;
             s.w[i] = ny > 0 ? p.x : -double(p.x);
+        }
+    }
+    if (m == 4) {
+        // A quad splits along the shorter of its valid diagonals: a choice made by the geometry,
+        // not by which corner the file listed first, so the same surface triangulates the same
+        // way from any file (and the split is the better-shaped one).
+        auto positive = [&](size_t a, size_t b, size_t c) {
+            return cross2(s.u[a], s.w[a], s.u[b], s.w[b], s.u[c], s.w[c]) > 0;
+        };
+        auto length2 = [&](size_t a, size_t b) {
+            const Vec3f& p = positions[v[corners[a]]];
+            const Vec3f& q = positions[v[corners[b]]];
+            const double dx = double(p.x) - q.x, dy = double(p.y) - q.y, dz = double(p.z) - q.z;
+            return dx * dx + dy * dy + dz * dz;
+        };
+        const bool split02 = positive(0, 1, 2) && positive(0, 2, 3);
+        const bool split13 = positive(1, 2, 3) && positive(1, 3, 0);
+        if (split02 || split13) {
+            if (split02 && (!split13 || length2(0, 2) <= length2(1, 3))) {
+                emit(out, polygon, v, n, corners, 0, 1, 2, m);
+                emit(out, polygon, v, n, corners, 0, 2, 3, m);
+            } else {
+                emit(out, polygon, v, n, corners, 1, 2, 3, m);
+                emit(out, polygon, v, n, corners, 1, 3, 0, m);
+            }
+            return;
         }
     }
     s.prev.resize(m);
@@ -101,7 +129,7 @@ void triangulate_polygon(const uint32_t* v, const uint32_t* n, size_t count, con
     size_t since_last_ear = 0;
     while (remaining > 3) {
         if (is_ear(cur)) {
-            emit(out, v, n, corners, s.prev[cur], cur, s.next[cur], m);
+            emit(out, polygon, v, n, corners, s.prev[cur], cur, s.next[cur], m);
             const uint32_t a = s.prev[cur], c = s.next[cur];
             s.next[a] = c;
             s.prev[c] = a;
@@ -115,11 +143,11 @@ void triangulate_polygon(const uint32_t* v, const uint32_t* n, size_t count, con
             // No ear anywhere: the rest is not a simple polygon. Finish it as a fan.
             const uint32_t start = cur;
             for (uint32_t b = s.next[start]; s.next[b] != start; b = s.next[b])
-                emit(out, v, n, corners, start, b, s.next[b], m);
+                emit(out, polygon, v, n, corners, start, b, s.next[b], m);
             return;
         }
     }
-    emit(out, v, n, corners, s.prev[cur], cur, s.next[cur], m);
+    emit(out, polygon, v, n, corners, s.prev[cur], cur, s.next[cur], m);
 }
 
 }  // namespace inkbake

@@ -1,0 +1,96 @@
+// emesh info / validate / dump as a user or a script runs them.
+#include <gtest/gtest.h>
+
+#include "cli_support.h"
+
+using cli_test::emesh;
+using inkfin_test::fresh_dir;
+using inkfin_test::read_file;
+using inkfin_test::write_file;
+
+namespace {
+
+std::string baked_cube(const std::string& dir) {
+    write_file(dir + "/cube.obj",
+               "v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\n"
+               "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n");
+    EXPECT_EQ(cli_test::inkbake({dir + "/cube.obj", "-o", dir + "/cube.emesh"}).exit_code, 0);
+    return dir + "/cube.emesh";
+}
+
+}  // namespace
+
+TEST(EmeshCli, ValidFileValidates) {
+    const std::string path = baked_cube(fresh_dir("valid"));
+    auto r = emesh({"validate", path});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, path + ": valid\n");
+    r = emesh({"validate", path, "--json"});
+    EXPECT_EQ(r.exit_code, 0);
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["valid"], true);
+    EXPECT_TRUE(j["problems"].empty());
+}
+
+TEST(EmeshCli, CorruptPayloadFailsValidationNamingTheSection) {
+    const std::string path = baked_cube(fresh_dir("corrupt"));
+    std::string bytes = read_file(path);
+    bytes[4096 + 3] ^= 0x40;  // inside the first section's payload (VERT)
+    write_file(path, bytes);
+    auto r = emesh({"validate", path});
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_NE(r.err.find("emesh: error: " + path + ": hash_mismatch: section 0 (VERT)"), std::string::npos) << r.err;
+    r = emesh({"validate", path, "--json"});
+    EXPECT_EQ(r.exit_code, 3);
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["valid"], false);
+    EXPECT_FALSE(j["problems"].empty());
+}
+
+TEST(EmeshCli, TruncatedFileIsOneCleanError) {
+    const std::string path = baked_cube(fresh_dir("truncated"));
+    std::string bytes = read_file(path);
+    write_file(path, bytes.substr(0, 9000));
+    for (const char* cmd : {"info", "validate"}) {
+        auto r = emesh({cmd, path});
+        EXPECT_EQ(r.exit_code, 3) << cmd;
+        EXPECT_EQ(r.signal, 0);
+        EXPECT_EQ(cli_test::count_lines_with(r.err, "emesh: error: " + path + ": truncated"), 1) << r.err;
+    }
+}
+
+TEST(EmeshCli, NotAnEmeshFileSaysSo) {
+    const std::string dir = fresh_dir("notemesh");
+    write_file(dir + "/x.emesh", "solid cube\nendsolid\n");
+    auto r = emesh({"info", dir + "/x.emesh"});
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_EQ(r.err, "emesh: error: " + dir + "/x.emesh: bad_magic: not an .emesh file (magic bytes differ)\n");
+}
+
+TEST(EmeshCli, MissingFileIsAnIoError) {
+    auto r = emesh({"info", "/nonexistent/x.emesh"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "emesh: error: /nonexistent/x.emesh: cannot open: No such file or directory\n");
+}
+
+TEST(EmeshCli, HumanInfoNamesCountsAndSections) {
+    const std::string path = baked_cube(fresh_dir("human"));
+    auto r = emesh({"info", path});
+    EXPECT_EQ(r.exit_code, 0);
+    for (const char* s : {"vertices   8", "triangles  12", "edges      18", "VERT", "TRIS", "EDGE", "EVOS", "META"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(EmeshCli, DumpGivesSectionContents) {
+    const std::string path = baked_cube(fresh_dir("dump"));
+    auto r = emesh({"dump", path, "vertices", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    nlohmann::json v = nlohmann::json::parse(r.out);
+    EXPECT_EQ(v["positions"].size(), 8u);
+    EXPECT_EQ(v["positions"][0], nlohmann::json({-1.0, -1.0, -1.0}));
+    r = emesh({"dump", path, "edges", "--json"});
+    nlohmann::json e = nlohmann::json::parse(r.out);
+    EXPECT_EQ(e["edges"].size(), 18u);
+    EXPECT_EQ(e["edges"][0]["face_count"], 2);
+    EXPECT_EQ(emesh({"dump", path, "nonsense", "--json"}).exit_code, 1);
+}

@@ -1,0 +1,40 @@
+# Importers: parse a file into a PolygonSoup, nothing more.
+find_package(TinyGLTF REQUIRED)
+find_package(draco REQUIRED)
+
+add_library(inkbake_import STATIC
+  import/polygon_soup.cpp
+  import/import_any.cpp
+  import/obj.cpp
+  import/ply.cpp
+  import/off.cpp
+  import/stl.cpp
+  import/gltf.cpp
+  import/file_bytes.cpp
+)
+target_include_directories(inkbake_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import)
+target_link_libraries(inkbake_import PRIVATE TinyGLTF::TinyGLTF draco::draco)
+
+# The bake pipeline: weld, triangulate, normals, edges, EVOs, file.
+add_library(inkbake_core STATIC
+  bake/weld.cpp
+  bake/triangulate.cpp
+  bake/diagonals.cpp
+  bake/normals.cpp
+  bake/topology.cpp
+  bake/orientation.cpp
+  bake/evo.cpp
+  bake/bake.cpp
+  bake/metadata.cpp
+)
+target_include_directories(inkbake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bake)
+target_link_libraries(inkbake_core PUBLIC inkbake_import inkfin_format)
+
+find_package(CLI11 CONFIG REQUIRED)
+
+add_executable(inkbake inkbake_main.cpp progress.cpp)
+target_link_libraries(inkbake PRIVATE inkbake_core CLI11::CLI11)
+
+find_package(nlohmann_json REQUIRED)
+add_executable(emesh emesh_main.cpp emesh_info.cpp emesh_dump.cpp)
+target_link_libraries(emesh PRIVATE inkfin_format CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,58 @@
+// emesh — inspects and validates .emesh files.
+//
+//   emesh info FILE [--json]        counts, bounds and sections
+//   emesh validate FILE [--json]    exit 0 when valid, 3 otherwise, naming every problem
+//   emesh dump FILE KIND --json     a section's contents (vertices, triangles, edges, metadata)
+//
+// Exit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "emesh_commands.h"
+
+namespace emesh_tool {
+
+int fail(int code, const std::string& file, const std::string& what) {
+    fprintf(stderr, "emesh: error: %s: %s\n", file.c_str(), what.c_str());
+    return code;
+}
+
+}  // namespace emesh_tool
+
+int main(int argc, char** argv) {
+    using namespace emesh_tool;
+    CLI::App app{"emesh: inspect and validate .emesh edge-mesh files", "emesh"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "emesh " INKFIN_VERSION);
+    std::string path, kind;
+    bool json = false;
+    CLI::App* info = app.add_subcommand("info", "Print counts, bounds and the section table");
+    info->add_option("file", path, "The .emesh file")->required();
+    info->add_flag("--json", json, "One JSON object on stdout");
+    CLI::App* validate = app.add_subcommand("validate", "Check everything: structure, indices, hashes, values");
+    validate->add_option("file", path, "The .emesh file")->required();
+    validate->add_flag("--json", json, "One JSON object on stdout");
+    CLI::App* dump = app.add_subcommand("dump", "Print a section's contents");
+    dump->add_option("file", path, "The .emesh file")->required();
+    dump->add_option("kind", kind, "vertices, triangles, edges or metadata")
+        ->required()
+        ->check(CLI::IsMember({"vertices", "triangles", "edges", "metadata"}));
+    dump->add_flag("--json", json, "JSON output (the only format)");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        fprintf(stderr, "emesh: error: %s\nRun 'emesh --help' for the commands.\n", e.what());
+        return kUsage;
+    }
+
+    emesh::MappedFile file;
+    if (emesh::Error e = file.map(path)) return fail(kIo, path, e.message);
+    if (*validate) return run_validate(path, file, json);
+    emesh::View view;
+    if (emesh::Error e = emesh::open(file.data(), file.size(), view))
+        return fail(kInvalid, path, std::string(emesh::error_code_name(e.code)) + ": " + e.message);
+    if (*info) return run_info(path, view, json);
+    return run_dump(path, view, kind);
+}

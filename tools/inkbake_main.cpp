@@ -1,0 +1,137 @@
+// inkbake — converts OBJ, PLY, OFF, STL, glTF and GLB into an .emesh edge-mesh file.
+//
+// Exit codes (the command-line contract): 0 ok, 1 usage, 2 I/O, 3 invalid input, 4 internal.
+// Errors go to stderr as "inkbake: error: <file>: <what>". On failure the output file is not
+// created and an existing one is left untouched (the writer replaces it atomically).
+#include <sys/stat.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <new>
+#include <string>
+
+#include "bake.h"
+#include "importers.h"
+#include "progress.h"
+
+namespace {
+
+enum Exit { kOk = 0, kUsage = 1, kIo = 2, kInvalid = 3, kInternal = 4 };
+
+int fail(int code, const std::string& file, const std::string& what) {
+    fprintf(stderr, "inkbake: error: %s: %s\n", file.c_str(), what.c_str());
+    return code;
+}
+
+std::string base_name(const std::string& path) {
+    size_t slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+void print_stats(const std::string& output, const inkbake::BakedMesh& m, double import_ms, double bake_ms,
+                 double write_ms) {
+    const inkbake::BakeStats& s = m.stats;
+    printf("%s\n", output.c_str());
+    printf("  input       %llu positions, %llu polygons\n", (unsigned long long)s.input_positions,
+           (unsigned long long)s.input_polygons);
+    printf("  vertices    %zu (welded from %llu)\n", m.vertices.size(), (unsigned long long)s.welded_positions);
+    printf("  triangles   %zu (%llu degenerate dropped, %llu quads re-split to keep diagonals apart)\n",
+           m.triangles.size(), (unsigned long long)s.degenerate_dropped, (unsigned long long)s.resplit_quads);
+    printf("  edges       %zu: %llu boundary, %llu non-manifold, %llu crease, %llu diagonal\n", m.edges.size(),
+           (unsigned long long)s.boundary_edges, (unsigned long long)s.nonmanifold_edges,
+           (unsigned long long)s.crease_edges, (unsigned long long)s.diagonal_edges);
+    printf("  orientation %llu components, %llu inconsistent edges found, %llu triangles flipped, %llu remain\n",
+           (unsigned long long)s.components, (unsigned long long)s.inconsistent_edges_found,
+           (unsigned long long)s.flipped_triangles, (unsigned long long)s.inconsistent_edges);
+    printf("  normals     %llu given, %llu computed, %llu fallback\n", (unsigned long long)s.given_normals_used,
+           (unsigned long long)s.computed_normals, (unsigned long long)s.fallback_normals);
+    printf("  time        import %.1f ms, bake %.1f ms, write %.1f ms\n", import_ms, bake_ms, write_ms);
+}
+
+int run(int argc, char** argv) {
+    CLI::App app{"inkbake: bake a mesh (OBJ, PLY, OFF, STL, glTF, GLB with Draco) into an .emesh edge-mesh file",
+                 "inkbake"};
+    std::string input, output;
+    inkbake::BakeOptions options;
+    std::string up = "y";
+    bool keep_orientation = false, verbose = false, quiet = false;
+    app.add_option("input", input, "Mesh to read: .obj .ply .off .stl .gltf .glb")->required()->group("Basics");
+    app.add_option("-o,--output", output, "The .emesh file to write (replaced atomically)")->required()->group("Basics");
+    app.add_flag("-v,--verbose", verbose, "Print statistics and timings to stdout")->group("Basics");
+    app.add_flag("-q,--quiet", quiet, "No warnings, no progress bar")->group("Basics");
+    app.set_version_flag("--version", "inkbake " INKFIN_VERSION);
+    app.add_option("--weld", options.weld_epsilon,
+                   "Weld positions closer than EPS (default: 0, bit-identical positions only)")
+        ->check(CLI::NonNegativeNumber)
+        ->type_name("EPS")
+        ->group("Geometry");
+    app.add_option("--up", up, "Up axis of the input; z turns a Z-up model to inkfin's Y-up (default: y)")
+        ->check(CLI::IsMember({"y", "z"}))
+        ->group("Geometry");
+    app.add_option("--crease-angle", options.crease_angle_deg,
+                   "Flag edges with a dihedral angle above DEG as creases (default: 40, range 0 to 180)")
+        ->check(CLI::Range(0.0f, 180.0f))
+        ->type_name("DEG")
+        ->group("Geometry");
+    app.add_flag("--keep-orientation", keep_orientation,
+                 "Keep the input's triangle winding (default: make it consistent, outward when closed)")
+        ->group("Geometry");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        fprintf(stderr, "inkbake: error: %s\nRun 'inkbake --help' for the options.\n", e.what());
+        return kUsage;
+    }
+    options.up = up == "z" ? inkbake::UpAxis::z : inkbake::UpAxis::y;
+    options.fix_orientation = !keep_orientation;
+
+    struct stat st;
+    if (stat(output.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) return fail(kIo, output, "is a directory");
+
+    inkbake::Progress progress(!quiet);
+    auto t0 = std::chrono::steady_clock::now();
+    progress.update("read", 0.0);
+    inkbake::PolygonSoup soup;
+    if (inkbake::ImportError e = inkbake::import_any(input, soup)) {
+        progress.finish();
+        return fail(e.kind == inkbake::ImportError::io ? kIo : kInvalid, input, e.message);
+    }
+    const double import_ms = ms_since(t0);
+
+    auto t1 = std::chrono::steady_clock::now();
+    inkbake::BakedMesh mesh;
+    inkbake::BakeError be =
+        inkbake::bake(std::move(soup), options, mesh, [&](const char* s, double f) { progress.update(s, 0.1 + 0.8 * f); });
+    progress.finish();
+    if (!quiet)
+        for (const std::string& w : mesh.warnings) fprintf(stderr, "inkbake: warning: %s: %s\n", input.c_str(), w.c_str());
+    if (be) return fail(kInvalid, input, be.message);
+    const double bake_ms = ms_since(t1);
+
+    auto t2 = std::chrono::steady_clock::now();
+    const std::string meta = inkbake::bake_metadata(base_name(input), options, mesh);
+    if (emesh::Error e = inkbake::write_baked(output, mesh, meta)) return fail(kIo, output, e.message);
+    if (verbose) print_stats(output, mesh, import_ms, bake_ms, ms_since(t2));
+    return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        fprintf(stderr, "inkbake: error: out of memory\n");
+    } catch (const std::exception& e) {
+        fprintf(stderr, "inkbake: error: internal: %s\n", e.what());
+    }
+    return kInternal;
+}
