@@ -2,6 +2,7 @@
 //
 // The format library depends on nothing but the standard library, so it carries its own hash;
 // tests check it against Debian's libxxhash. Bytes are read little-endian, as the file is.
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <vector>
@@ -88,7 +89,8 @@ uint64_t xxh64(const void* data, size_t size, uint64_t seed) {
 uint64_t header_table_hash(const uint8_t* file) {
     Header h;
     std::memcpy(&h, file, sizeof h);
-    std::vector<uint8_t> header_bytes(file, file + h.header_size);
+    // header_size >= sizeof(Header) is the caller's to check; stay in bounds regardless.
+    std::vector<uint8_t> header_bytes(file, file + std::max<size_t>(h.header_size, sizeof(Header)));
     std::memset(header_bytes.data() + offsetof(Header, table_hash), 0, sizeof h.table_hash);
     const uint64_t seed = xxh64(header_bytes.data(), header_bytes.size());
     return xxh64(file + h.table_offset, size_t(uint64_t(h.section_count) * h.entry_size), seed);

@@ -70,3 +70,15 @@ TEST(Repair, PolygonWithRepeatedCornersStillTriangulates) {
     EXPECT_EQ(m.triangles.size(), 2u);
     EXPECT_EQ(m.edges.size(), 5u);
 }
+
+TEST(Repair, UnusableGivenNormalsAreRecomputedWithAWarning) {
+    inkbake::PolygonSoup s = bake_test::soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {});
+    s.normals = {{std::nanf(""), 0, 0}, {0, 0, 0}};
+    const uint32_t pos[3] = {0, 1, 2}, nrm[3] = {0, 1, inkbake::kNoNormal};
+    s.add_polygon(pos, nrm, 3);
+    inkbake::BakedMesh m = bake_test::bake_ok(std::move(s));
+    for (const auto& v : m.vertices) EXPECT_NEAR(v.normal[2], 1.0f, 1e-6);
+    EXPECT_EQ(m.stats.unusable_given_normals, 2u);
+    ASSERT_FALSE(m.warnings.empty());
+    EXPECT_EQ(m.warnings.back(), "ignored 2 given normals that are zero, NaN or infinite (computed from the faces instead)");
+}

@@ -128,11 +128,9 @@ TEST(Corruption, SectionRunningPastTheEndIsOutOfRange) {
 }
 
 TEST(Corruption, MisalignedBufferIsAnErrorNotACrash) {
-    std::vector<uint8_t> bytes = format_test::cube_file();
-    std::vector<uint8_t> shifted(bytes.size() + 1);
-    std::memcpy(shifted.data() + 1, bytes.data(), bytes.size());
+    const std::vector<uint8_t> bytes = format_test::cube_file();
+    AlignedBytes file(bytes);  // 8-aligned storage with at least 8 spare bytes at the end
+    std::memmove(file.data() + 1, file.data(), bytes.size());
     emesh::View view;
-    const uint8_t* p = shifted.data() + 1;
-    if (reinterpret_cast<uintptr_t>(p) % 8 == 0) ++p;  // vector storage is aligned; make sure
-    EXPECT_EQ(emesh::open(p, bytes.size(), view).code, emesh::ErrorCode::bad_value);
+    EXPECT_EQ(emesh::open(file.data() + 1, bytes.size(), view).code, emesh::ErrorCode::bad_value);
 }

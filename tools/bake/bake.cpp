@@ -149,6 +149,9 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
                                            : std::string());
         out.warnings.push_back(what);
     }
+    if (st.unusable_given_normals)
+        out.warnings.push_back("ignored " + plural(st.unusable_given_normals, "given normal", "given normals") +
+                               " that are zero, NaN or infinite (computed from the faces instead)");
     if (st.fallback_normals)
         out.warnings.push_back(plural(st.fallback_normals, "vertex has", "vertices have") +
                                " no usable normal (only zero-area triangles): set to +Y");

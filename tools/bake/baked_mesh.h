@@ -27,6 +27,7 @@ struct BakeStats {
     uint64_t nonfinite_positions = 0;       // positions with NaN/inf, dropped with their faces
     uint64_t nonfinite_faces_dropped = 0;
     uint64_t given_normals_used = 0, computed_normals = 0, fallback_normals = 0;
+    uint64_t unusable_given_normals = 0;    // corners whose given normal is zero, NaN or infinite
     uint64_t boundary_edges = 0, nonmanifold_edges = 0, crease_edges = 0, diagonal_edges = 0;
     uint64_t inconsistent_edges_found = 0;  // before orientation repair
     uint64_t inconsistent_edges = 0;        // after (non-orientable parts keep some)

@@ -31,7 +31,10 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
             if (ni == kNoNormal || ni >= given.size()) continue;
             const Vec3f& g = given[ni];
             const double len = std::sqrt(double(g.x) * g.x + double(g.y) * g.y + double(g.z) * g.z);
-            if (!(len > 0) || !std::isfinite(len)) continue;
+            if (!(len > 0) || !std::isfinite(len)) {
+                ++stats.unusable_given_normals;
+                continue;
+            }
             D3& sum = given_sum[src.v[k]];
             sum.x += g.x / len;
             sum.y += g.y / len;

@@ -11,7 +11,8 @@ namespace inkbake {
 // Given normals win: a vertex with at least one finite given normal on a kept triangle gets the
 // normalized sum of those (corners that split a vertex's normals are averaged, since the file has
 // one normal per welded vertex). Other vertices get the angle-weighted sum of their triangles'
-// unit normals (Thuermer & Wuethrich 1998). A vertex where both vanish gets +Y, counted in
+// unit normals (Thuermer & Wuethrich 1998). Given normals that are zero or not finite are
+// ignored and counted in stats.unusable_given_normals. A vertex where both vanish gets +Y, counted in
 // stats.fallback_normals, so no NaN ever reaches the file.
 void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vector<emesh::Triangle>& triangles,
                             const std::vector<SoupTriangle>& corner_normals, const std::vector<Vec3f>& given,
