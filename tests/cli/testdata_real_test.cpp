@@ -26,6 +26,9 @@ const RealMesh kRealMeshes[] = {
     {"suzanne.ply", -1}, {"sword-quad-dominant.obj", -1}, {"teapot.obj", -1}, {"woody.obj", -1},
 };
 
+// Names the file in ctest's output instead of the bytes of the struct.
+void PrintTo(const RealMesh& mesh, std::ostream* os) { *os << mesh.file; }
+
 class RealMeshTest : public ::testing::TestWithParam<RealMesh> {};
 
 std::string name_of(const ::testing::TestParamInfo<RealMesh>& info) {
