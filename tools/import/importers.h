@@ -1,0 +1,24 @@
+// importers.h — one function per input format, and the dispatcher that picks one by extension.
+//
+// Each importer appends to `out` and returns an ImportError on failure. Bad data is an error
+// value, never a crash, an abort or an unbounded allocation: counts read from a file are checked
+// against the bytes that are actually there before anything is reserved.
+#pragma once
+
+#include <string>
+
+#include "polygon_soup.h"
+
+namespace inkbake {
+
+ImportError import_obj(const std::string& path, PolygonSoup& out);
+ImportError import_ply(const std::string& path, PolygonSoup& out);   // ascii, binary LE and BE
+ImportError import_off(const std::string& path, PolygonSoup& out);
+ImportError import_stl(const std::string& path, PolygonSoup& out);   // ascii and binary
+ImportError import_gltf(const std::string& path, PolygonSoup& out);  // .gltf and .glb, Draco
+
+// Picks the importer by the file's extension (case-insensitive), falling back to sniffing the
+// first bytes ("ply", "OFF", "solid", "glTF") when the extension is unknown.
+ImportError import_any(const std::string& path, PolygonSoup& out);
+
+}  // namespace inkbake

@@ -1,0 +1,42 @@
+// polygon_soup.h — what every importer produces: polygons over an unwelded position list.
+//
+// Importers only parse. They do not weld, triangulate, compute normals or drop degenerate
+// faces: the bake pipeline (tools/bake/) does that once, for every format alike, so the
+// counting rules in DESIGN.md hold whatever the input was.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace inkbake {
+
+struct Vec3f {
+    float x, y, z;
+};
+
+constexpr uint32_t kNoNormal = 0xFFFFFFFFu;
+
+struct PolygonSoup {
+    std::vector<Vec3f> positions;      // as read (world space for scenes), may hold NaN/inf
+    std::vector<Vec3f> normals;        // given normals, indexed by corner_normal
+    // Polygon i has corners [face_offsets[i], face_offsets[i+1]) in corner_position.
+    // face_offsets starts with 0 and has one more entry than there are polygons.
+    std::vector<uint32_t> face_offsets{0};
+    std::vector<uint32_t> corner_position;  // indices into positions, checked by the importer
+    std::vector<uint32_t> corner_normal;    // empty, or one per corner (kNoNormal where none)
+    std::vector<std::string> warnings;      // one line each, no file name, no "warning:" prefix
+
+    size_t polygon_count() const { return face_offsets.size() - 1; }
+    // Appends one polygon; `normals` may be null (no given normals for it).
+    void add_polygon(const uint32_t* positions_idx, const uint32_t* normals_idx, size_t n);
+};
+
+// Import failure: `kind` picks the exit code (io -> 2, invalid -> 3); `message` has no file name.
+struct ImportError {
+    enum Kind { none, io, invalid } kind = none;
+    std::string message;
+    explicit operator bool() const { return kind != none; }
+};
+
+}  // namespace inkbake
