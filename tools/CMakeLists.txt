@@ -1,6 +1,7 @@
 # Importers: parse a file into a PolygonSoup, nothing more.
 find_package(TinyGLTF REQUIRED)
 find_package(draco REQUIRED)
+find_package(nlohmann_json REQUIRED)  # the glTF pre-pass reads the JSON before tinygltf does
 
 add_library(inkbake_import STATIC
   import/polygon_soup.cpp
@@ -10,10 +11,20 @@ add_library(inkbake_import STATIC
   import/off.cpp
   import/stl.cpp
   import/gltf.cpp
+  import/gltf_accessor.cpp
+  import/gltf_buffer_files.cpp
+  import/gltf_container.cpp
+  import/gltf_draco.cpp
+  import/gltf_geometry.cpp
+  import/gltf_json_prepass.cpp
+  import/gltf_load.cpp
+  import/gltf_primitive.cpp
+  import/gltf_scene.cpp
+  import/gltf_transform.cpp
   import/file_bytes.cpp
 )
 target_include_directories(inkbake_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import)
-target_link_libraries(inkbake_import PRIVATE TinyGLTF::TinyGLTF draco::draco)
+target_link_libraries(inkbake_import PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 
 # The bake pipeline: weld, triangulate, normals, edges, EVOs, file.
 add_library(inkbake_core STATIC
@@ -35,6 +46,5 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(inkbake inkbake_main.cpp progress.cpp)
 target_link_libraries(inkbake PRIVATE inkbake_core CLI11::CLI11)
 
-find_package(nlohmann_json REQUIRED)
 add_executable(emesh emesh_main.cpp emesh_info.cpp emesh_dump.cpp)
 target_link_libraries(emesh PRIVATE inkfin_format CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,17 @@
+# The glTF importer's tests: sample models, primitive modes, accessors, the scene graph, and bad
+# input (cut, corrupted and malformed files). The tests write small glTF files with nlohmann/json.
+find_package(nlohmann_json 3 REQUIRED)
+
+inkfin_add_gtest(test_gltf
+  SOURCES
+    gltf_test_support.cpp
+    gltf_samples_test.cpp
+    gltf_modes_test.cpp
+    gltf_accessor_test.cpp
+    gltf_scene_test.cpp
+    gltf_container_test.cpp
+    gltf_buffers_test.cpp
+    gltf_draco_test.cpp
+    gltf_bad_files_test.cpp
+  LIBS inkbake_import nlohmann_json::nlohmann_json
+)
