@@ -1,0 +1,92 @@
+# inkview: the light runtime. It links the format library, GL (through libepoxy), GLFW, EGL,
+# GLM and stb only; never a geometry library.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(INKFIN_EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(INKFIN_STB REQUIRED IMPORTED_TARGET stb)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+set(INKFIN_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shaders)
+# Every file the program needs at run time is compiled into it, so it runs from any directory.
+set(INKFIN_SHADERS
+  fill.vert
+  fill.frag
+  fin_paper.vert
+  fin_pulled.vert
+  fin_geometry.vert
+  fin_geometry.geom
+  fin.frag
+  paper_expand.comp
+)
+set(INKFIN_SHADER_INCLUDES fin_common.glsl)
+
+set(INKFIN_EMBED_INPUTS)
+foreach(shader IN LISTS INKFIN_SHADERS)
+  list(APPEND INKFIN_EMBED_INPUTS ${INKFIN_SHADER_DIR}/${shader})
+endforeach()
+set(INKFIN_STROKE_TEXTURE ${CMAKE_CURRENT_SOURCE_DIR}/../samples/ink_stroke.png)
+list(APPEND INKFIN_EMBED_INPUTS ${INKFIN_STROKE_TEXTURE})
+set(INKFIN_EMBED_DEPENDS ${INKFIN_EMBED_INPUTS})
+foreach(include IN LISTS INKFIN_SHADER_INCLUDES)
+  list(APPEND INKFIN_EMBED_DEPENDS ${INKFIN_SHADER_DIR}/${include})
+endforeach()
+
+# The shaders with their #include lines resolved: what the program compiles, and what the
+# glslangValidator tests check (tests/render reads this property).
+set(INKFIN_EXPANDED_SHADER_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+set(INKFIN_EXPANDED_SHADERS)
+foreach(shader IN LISTS INKFIN_SHADERS)
+  list(APPEND INKFIN_EXPANDED_SHADERS ${INKFIN_EXPANDED_SHADER_DIR}/${shader})
+endforeach()
+set_property(GLOBAL PROPERTY INKFIN_EXPANDED_SHADERS ${INKFIN_EXPANDED_SHADERS})
+
+set(INKFIN_EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cpp)
+string(REPLACE ";" "|" INKFIN_EMBED_ARG "${INKFIN_EMBED_INPUTS}")
+add_custom_command(
+  OUTPUT ${INKFIN_EMBEDDED_CPP} ${INKFIN_EXPANDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND}
+    -DINPUTS=${INKFIN_EMBED_ARG}
+    -DINCLUDE_DIR=${INKFIN_SHADER_DIR}
+    -DEXPANDED_DIR=${INKFIN_EXPANDED_SHADER_DIR}
+    -DOUTPUT=${INKFIN_EMBEDDED_CPP}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${INKFIN_EMBED_DEPENDS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding shaders and the stroke texture into inkview"
+  VERBATIM)
+
+# The parts without GL (command line, camera, window controls): unit-tested without a context.
+add_library(inkview_logic STATIC
+  options.cpp
+  camera.cpp
+  window_controls.cpp
+)
+target_include_directories(inkview_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(inkview_logic PUBLIC glm::glm PRIVATE CLI11::CLI11)
+
+add_executable(inkview
+  main.cpp
+  loaded_mesh.cpp
+  context_egl.cpp
+  context_glfw.cpp
+  gl_check.cpp
+  shader_program.cpp
+  gpu_mesh.cpp
+  framebuffer.cpp
+  stroke_texture.cpp
+  pass_fill.cpp
+  pass_outline.cpp
+  renderer.cpp
+  png_writer.cpp
+  headless_app.cpp
+  window_app.cpp
+  embedded_lookup.cpp
+  ${INKFIN_EMBEDDED_CPP}
+)
+target_link_libraries(inkview PRIVATE
+  inkview_logic inkfin_format PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
+
+# Regenerates samples/ink_stroke.png (deterministic; the PNG is committed, so this is only
+# built on request: `ninja inkfin_make_ink_stroke`).
+add_executable(inkfin_make_ink_stroke EXCLUDE_FROM_ALL tools/make_ink_stroke.cpp)
+target_link_libraries(inkfin_make_ink_stroke PRIVATE PkgConfig::INKFIN_STB)

@@ -1,0 +1,26 @@
+// A window with an OpenGL 4.5 core context (GLFW). Its default framebuffer has the offscreen
+// one's formats (RGBA8, 24-bit depth, one sample), so both draw the same pixels.
+#pragma once
+
+#define GLFW_INCLUDE_NONE
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include <string>
+
+namespace inkfin {
+
+class GlfwWindow {
+public:
+    // Throws InternalError when there is no display or no 4.5 context.
+    GlfwWindow(int width, int height, const std::string& title, int samples = 0);
+    ~GlfwWindow();
+    GlfwWindow(const GlfwWindow&) = delete;
+    GlfwWindow& operator=(const GlfwWindow&) = delete;
+    GLFWwindow* get() const { return window_; }
+
+private:
+    GLFWwindow* window_ = nullptr;
+};
+
+}  // namespace inkfin

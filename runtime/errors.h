@@ -1,0 +1,40 @@
+// The program's failures, each with the exit code of the command-line contract, so that every
+// layer can throw and main() alone decides what reaches stderr.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace inkfin {
+
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitUsage = 1,
+    kExitIo = 2,
+    kExitInvalidFile = 3,
+    kExitInternal = 4,  // GL and everything else that is not the user's or the file's fault
+};
+
+class Failure : public std::runtime_error {
+public:
+    // `subject` is the file the message is about (input mesh, output PNG); it leads the line.
+    Failure(ExitCode code, std::string subject, const std::string& what)
+        : std::runtime_error(what), code_(code), subject_(std::move(subject)) {}
+    ExitCode code() const { return code_; }
+    const std::string& subject() const { return subject_; }
+    void set_subject_if_empty(const std::string& subject) {
+        if (subject_.empty()) subject_ = subject;
+    }
+
+private:
+    ExitCode code_;
+    std::string subject_;
+};
+
+// A GL, context or build problem; the subject is filled in by whoever knows the file.
+class InternalError : public Failure {
+public:
+    explicit InternalError(const std::string& what) : Failure(kExitInternal, "", what) {}
+};
+
+}  // namespace inkfin

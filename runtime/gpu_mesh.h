@@ -1,0 +1,43 @@
+// The GPU side of a loaded mesh: immutable buffers made straight from the mapped file's
+// sections. This is the one bridge from file data to GL; passes take a GpuMesh, never the file.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "gl_objects.h"
+
+namespace inkfin {
+
+struct LoadedMesh;
+
+struct GpuMesh {
+    // The byte layouts of the buffers (they are the file's, see format/emesh.h). Passes use
+    // these to describe vertex formats and shader storage without including the format header.
+    static constexpr GLsizei kVertexStride = 24;       // position xyz, normal xyz
+    static constexpr GLuint kVertexNormalOffset = 12;
+    static constexpr GLsizei kEvoStride = 72;          // v0, v1, v2, v3, n0, n1 (vec3 each)
+    static constexpr int kEvoFloats = 18;
+
+    GlBuffer vertices;   // 0 when the mesh has none
+    GlBuffer triangles;  // uint32 indices, 3 per triangle
+    GlBuffer evos;       // one Edge Vertex Object per unique edge
+    uint32_t vertex_count = 0;
+    uint32_t triangle_count = 0;
+    uint32_t edge_count = 0;
+    glm::vec3 center{0.0f};
+    float radius = 1.0f;
+
+    size_t bytes() const {
+        return size_t(vertex_count) * kVertexStride + size_t(triangle_count) * 12 +
+               size_t(edge_count) * kEvoStride;
+    }
+};
+
+// Hands the mapped sections to glNamedBufferStorage (no copy on our side). The counts were
+// checked by emesh::open(); this adds the limits of GL's signed draw counts. Throws Failure.
+GpuMesh upload_mesh(const LoadedMesh& mesh);
+
+}  // namespace inkfin

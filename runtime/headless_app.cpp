@@ -1,0 +1,143 @@
+// `inkview FILE --headless -o OUT.png`: EGL surfaceless context, offscreen framebuffer, PNG.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "apps.h"
+#include "context_egl.h"
+#include "errors.h"
+#include "framebuffer.h"
+#include "gl_check.h"
+#include "gpu_mesh.h"
+#include "loaded_mesh.h"
+#include "png_writer.h"
+#include "renderer.h"
+
+namespace inkfin {
+
+namespace {
+
+double milliseconds_since(Clock::time_point since) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+// --bench: each pass alone, each fin mode, and all together, N frames of each. The cases take
+// turns frame by frame, so a burst of other work on the machine slows all of them alike, and
+// each frame is timed alone: the median and the fastest are robust where a mean is not.
+// glFinish after every frame: llvmpipe does its work there, and frames must not overlap.
+void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
+    struct Case {
+        const char* name;
+        bool fill, outline;
+        FinMode fins;
+        std::vector<double> times;
+    };
+    Case cases[] = {
+        {"fill", true, false, base.fins, {}},
+        {"outline (paper, with depth pre-pass)", false, true, FinMode::paper, {}},
+        {"outline (pulled, with depth pre-pass)", false, true, FinMode::pulled, {}},
+        {"outline (geometry, with depth pre-pass)", false, true, FinMode::geometry, {}},
+        {"fill+outline (paper)", true, true, FinMode::paper, {}},
+        {"fill+outline (pulled)", true, true, FinMode::pulled, {}},
+        {"fill+outline (geometry)", true, true, FinMode::geometry, {}},
+    };
+    auto settings_of = [&](const Case& c) {
+        RenderSettings settings = base;
+        settings.passes = {c.fill, c.outline};
+        settings.fins = c.fins;
+        return settings;
+    };
+    for (const Case& c : cases) {  // warm-up: lazy programs, the paper layout, shader JIT
+        renderer.draw(settings_of(c), base.width, base.height);
+        glFinish();
+    }
+    for (int i = 0; i < frames; ++i) {
+        for (Case& c : cases) {
+            const RenderSettings settings = settings_of(c);
+            const auto start = Clock::now();
+            renderer.draw(settings, base.width, base.height);
+            glFinish();
+            c.times.push_back(milliseconds_since(start));
+        }
+    }
+    std::fprintf(stderr, "bench: %dx%d, %d frames each, %u triangles, %u edges\n", base.width, base.height,
+                 frames, renderer.mesh().triangle_count, renderer.mesh().edge_count);
+    double fill_ms = 0.0;
+    for (Case& c : cases) {
+        std::sort(c.times.begin(), c.times.end());
+        const double median = c.times[c.times.size() / 2];
+        if (c.fill && !c.outline) fill_ms = c.times.front();
+        std::fprintf(stderr, "bench: %-40s median %8.2f ms  fastest %8.2f ms  (fastest %.2fx fill)\n", c.name,
+                     median, c.times.front(), fill_ms > 0 ? c.times.front() / fill_ms : 0.0);
+    }
+    const uint32_t edges = renderer.mesh().edge_count;
+    std::fprintf(stderr, "bench: GPU memory: mesh buffers %zu bytes (EVO section %zu); fin extra: paper %zu, "
+                 "pulled %zu, geometry %zu\n",
+                 renderer.mesh().bytes(), size_t(edges) * GpuMesh::kEvoStride,
+                 OutlinePass::extra_bytes(FinMode::paper, edges), OutlinePass::extra_bytes(FinMode::pulled, edges),
+                 OutlinePass::extra_bytes(FinMode::geometry, edges));
+}
+
+}  // namespace
+
+int run_headless(const Options& options, Clock::time_point start) {
+    const RenderSettings& settings = options.render;
+    // The file is checked before there is a context: a bad file never meets GL.
+    auto step = Clock::now();
+    LoadedMesh mesh = load_mesh(options.input);
+    const double map_ms = milliseconds_since(step);
+
+    step = Clock::now();
+    EglContext context;
+    require_gl_45();
+    OffscreenFramebuffer framebuffer(settings.width, settings.height, settings.msaa);
+    glFinish();
+    const double context_ms = milliseconds_since(step);
+
+    step = Clock::now();
+    Renderer renderer;
+    glFinish();
+    const double programs_ms = milliseconds_since(step);
+
+    step = Clock::now();
+    renderer.set_mesh(upload_mesh(mesh));
+    glFinish();
+    const double upload_ms = milliseconds_since(step);
+
+    step = Clock::now();
+    renderer.prepare(settings);  // the fin program; for paper fins, the expanded layout
+    glFinish();
+    const double prepare_ms = milliseconds_since(step);
+
+    step = Clock::now();
+    framebuffer.bind();
+    renderer.draw(settings, settings.width, settings.height);
+    glFinish();
+    check_gl("drawing the frame");
+    const double draw_ms = milliseconds_since(step);
+    const double first_frame_ms = milliseconds_since(start);
+
+    step = Clock::now();
+    framebuffer.resolve();
+    Image image = read_pixels(settings.width, settings.height);
+    write_png_atomic(options.output, image);
+    const double write_ms = milliseconds_since(step);
+
+    if (options.profile) {
+        std::fprintf(stderr,
+                     "profile: %s, %s\n"
+                     "profile: %u vertices, %u triangles, %u edges, %zu bytes in GPU buffers\n"
+                     "profile: map+check %.2f ms, EGL context %.2f ms, fill program+stroke texture %.2f ms, "
+                     "upload %.2f ms, fin program+layout %.2f ms (%s fins), first draw %.2f ms -> "
+                     "first frame %.2f ms after start; readback+png %.2f ms\n",
+                     gl_renderer_name(), gl_version_name(), renderer.mesh().vertex_count,
+                     renderer.mesh().triangle_count, renderer.mesh().edge_count, renderer.mesh().bytes(),
+                     map_ms, context_ms, programs_ms, upload_ms, prepare_ms, fin_mode_name(settings.fins), draw_ms,
+                     first_frame_ms, write_ms);
+    }
+    if (options.bench_frames > 0) run_bench(renderer, settings, options.bench_frames);
+    return kExitOk;
+}
+
+}  // namespace inkfin

@@ -1,0 +1,38 @@
+#include "loaded_mesh.h"
+
+#include <cmath>
+
+#include "errors.h"
+
+namespace inkfin {
+
+LoadedMesh load_mesh(const std::string& path) {
+    LoadedMesh mesh;
+    mesh.path = path;
+    if (emesh::Error error = mesh.file.map(path)) throw Failure(kExitIo, path, error.message);
+    if (emesh::Error error = emesh::open(mesh.file.data(), mesh.file.size(), mesh.view))
+        throw Failure(kExitInvalidFile, path,
+                      std::string(emesh::error_code_name(error.code)) + ": " + error.message);
+
+    // The camera is built from the header's bounds; open() leaves float checks to validate(),
+    // so the few floats this program does compute with are checked here.
+    const emesh::Header& header = *mesh.view.header;
+    for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(header.bbox_min[i]) || !std::isfinite(header.bbox_max[i]) ||
+            header.bbox_min[i] > header.bbox_max[i])
+            throw Failure(kExitInvalidFile, path,
+                          "bad_value: header bbox axis " + std::to_string(i) + " is [" +
+                              std::to_string(header.bbox_min[i]) + ", " +
+                              std::to_string(header.bbox_max[i]) + "]");
+    }
+    if (!std::isfinite(header.radius) || header.radius < 0.0f)
+        throw Failure(kExitInvalidFile, path,
+                      "bad_value: header radius is " + std::to_string(header.radius));
+    mesh.bbox_center = 0.5f * (glm::vec3(header.bbox_min[0], header.bbox_min[1], header.bbox_min[2]) +
+                               glm::vec3(header.bbox_max[0], header.bbox_max[1], header.bbox_max[2]));
+    // A single point (or an empty mesh) still gets a camera.
+    mesh.radius = header.radius > 0.0f ? header.radius : 1.0f;
+    return mesh;
+}
+
+}  // namespace inkfin

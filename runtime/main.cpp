@@ -1,0 +1,30 @@
+// inkview: draws a baked .emesh as an ink drawing, in a window or headless into a PNG.
+// Every failure leaves as one line, `inkview: error: <file>: <what>`, and the contract's exit
+// code (1 usage, 2 I/O, 3 invalid file, 4 GL or internal).
+#include <cstdio>
+#include <exception>
+#include <new>
+
+#include "apps.h"
+#include "errors.h"
+#include "options.h"
+
+int main(int argc, char** argv) {
+    const auto start = inkfin::Clock::now();
+    inkfin::ParseResult parsed = inkfin::parse_options(argc, argv);
+    if (parsed.exit_code) return *parsed.exit_code;
+    const inkfin::Options& options = parsed.options;
+    try {
+        return options.headless ? inkfin::run_headless(options, start) : inkfin::run_window(options, start);
+    } catch (const inkfin::Failure& failure) {
+        const std::string& subject = failure.subject().empty() ? options.input : failure.subject();
+        std::fprintf(stderr, "inkview: error: %s: %s\n", subject.c_str(), failure.what());
+        return failure.code();
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "inkview: error: %s: out of memory\n", options.input.c_str());
+        return inkfin::kExitInternal;
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "inkview: error: %s: %s\n", options.input.c_str(), error.what());
+        return inkfin::kExitInternal;
+    }
+}

@@ -1,0 +1,277 @@
+#include "options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+namespace inkfin {
+
+const char* fin_mode_name(FinMode mode) {
+    switch (mode) {
+    case FinMode::paper: return "paper";
+    case FinMode::pulled: return "pulled";
+    case FinMode::geometry: return "geometry";
+    }
+    return "?";
+}
+
+const char* const kWindowKeysHelp =
+    "Window controls:\n"
+    "  left drag        orbit (azimuth, elevation)\n"
+    "  right drag       pan\n"
+    "  wheel            zoom (changes --fit)\n"
+    "  1 / 2            toggle the fill / outline pass\n"
+    "  [ / ]            alpha (shadow cutoff) down / up by 0.05\n"
+    "  - / =            line width down / up by 0.5 px\n"
+    "  arrow keys       move the light (turn it about the view's axes)\n"
+    "  F                next fin mode (paper, pulled, geometry)\n"
+    "  C                creases on (at 60 degrees unless --crease-angle) / off\n"
+    "  O                orthographic / perspective\n"
+    "  Home             back to the start view\n"
+    "  S                save a screenshot (inkview-NNN.png in the current directory)\n"
+    "  R                reload the file\n"
+    "  H                print these keys\n"
+    "  Esc, Q           quit\n";
+
+namespace {
+
+// The pass names of DESIGN.md. Only the first two are drawn by this program; the others are
+// named so that asking for one gets "not implemented" rather than "unknown".
+constexpr const char* kImplementedPasses[] = {"fill", "outline"};
+constexpr const char* kPlannedPasses[] = {"smooth-silhouette", "shadow", "marks", "hatch"};
+
+struct UsageError {
+    std::string message;
+};
+
+// Strict float parse: the whole text, finite.
+float parse_float(const std::string& text, const std::string& option) {
+    if (text.empty()) throw UsageError{option + ": expected a number, got nothing"};
+    char* end = nullptr;
+    errno = 0;
+    float value = std::strtof(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+        throw UsageError{option + ": '" + text + "' is not a finite number"};
+    return value;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::string part;
+    std::istringstream stream(text);
+    while (std::getline(stream, part, separator)) parts.push_back(part);
+    if (!text.empty() && text.back() == separator) parts.emplace_back();
+    return parts;
+}
+
+std::vector<float> parse_floats(const std::string& text, size_t count, const std::string& option,
+                                const std::string& shape) {
+    std::vector<std::string> parts = split(text, ',');
+    if (parts.size() != count)
+        throw UsageError{option + ": expected " + shape + ", got '" + text + "'"};
+    std::vector<float> values;
+    for (const std::string& part : parts) values.push_back(parse_float(part, option));
+    return values;
+}
+
+void parse_size(const std::string& text, RenderSettings& render) {
+    std::vector<std::string> parts = split(text, 'x');
+    if (parts.size() != 2) throw UsageError{"--size: expected WxH (e.g. 1024x768), got '" + text + "'"};
+    int sides[2];
+    for (int i = 0; i < 2; ++i) {
+        char* end = nullptr;
+        long value = std::strtol(parts[i].c_str(), &end, 10);
+        if (parts[i].empty() || end != parts[i].c_str() + parts[i].size() || value < 1 ||
+            value > 16384)
+            throw UsageError{"--size: each side must be a whole number from 1 to 16384, got '" +
+                             text + "'"};
+        sides[i] = int(value);
+    }
+    render.width = sides[0];
+    render.height = sides[1];
+}
+
+glm::vec3 parse_color(const std::string& text) {
+    std::string hex = text;
+    if (!hex.empty() && hex[0] == '#') hex.erase(0, 1);
+    bool ok = hex.size() == 6;
+    for (char c : hex) ok = ok && std::isxdigit(static_cast<unsigned char>(c));
+    if (!ok) throw UsageError{"--background: expected RRGGBB in hex (e.g. ffffff), got '" + text + "'"};
+    unsigned long rgb = std::strtoul(hex.c_str(), nullptr, 16);
+    return glm::vec3(float((rgb >> 16) & 0xff), float((rgb >> 8) & 0xff), float(rgb & 0xff)) /
+           255.0f;
+}
+
+PassSelection parse_passes(const std::string& text) {
+    PassSelection passes{false, false};
+    for (const std::string& name : split(text, ',')) {
+        if (name == "fill") {
+            passes.fill = true;
+        } else if (name == "outline") {
+            passes.outline = true;
+        } else {
+            bool planned = false;
+            for (const char* p : kPlannedPasses) planned = planned || name == p;
+            std::string available = "available:";
+            for (const char* p : kImplementedPasses) available += std::string(available.back() == ':' ? " " : ", ") + p;
+            if (planned)
+                throw UsageError{"--passes: the pass '" + name +
+                                 "' is not implemented in this build (" + available + ")"};
+            throw UsageError{"--passes: unknown pass '" + name + "' (" + available + ")"};
+        }
+    }
+    if (!passes.fill && !passes.outline) throw UsageError{"--passes: name at least one pass"};
+    return passes;
+}
+
+}  // namespace
+
+ParseResult parse_options(int argc, char** argv) {
+    ParseResult result;
+    Options& options = result.options;
+    RenderSettings& render = options.render;
+
+    CLI::App app{"inkview: draws a baked .emesh model as an ink drawing (Mike Mignola's style),\n"
+                 "in a window, or headless into a PNG.",
+                 "inkview"};
+    app.footer(std::string("\n") + kWindowKeysHelp +
+               "\nExit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file, 4 GL or internal error.");
+    app.get_formatter()->column_width(30);
+
+    std::string size_text, view_text, light_text, passes_text, background_text, fins_text;
+    std::optional<float> crease;
+
+    app.add_option("file", options.input, "A .emesh file (made by inkbake)")->required();
+
+    auto* output_group = "Output";
+    app.add_flag("--headless", options.headless,
+                 "Render one frame without a window (EGL, no display needed); needs -o")
+        ->group(output_group);
+    app.add_option("-o,--output", options.output, "PNG to write (headless)")->group(output_group);
+    app.add_option("--size", size_text, "Image size WxH in pixels (default: 1024x1024)")
+        ->group(output_group);
+    app.add_option("--background", background_text, "Paper color RRGGBB (default: ffffff)")
+        ->group(output_group);
+
+    auto* view_group = "View";
+    app.add_option("--view", view_text,
+                   "AZ,EL in degrees. 0,0 looks from +Z toward -Z; AZ turns toward +X, EL "
+                   "raises toward +Y (default: 0,0)")
+        ->group(view_group);
+    app.add_flag("--ortho", render.ortho, "Orthographic projection (default: perspective)")
+        ->group(view_group);
+    app.add_option("--fit", render.fit,
+                   "The model's radius spans F of half the shorter side (default: 0.9; F > 0)")
+        ->group(view_group);
+
+    auto* look_group = "Look";
+    app.add_option("--light", light_text,
+                   "X,Y,Z toward the light in camera space: x right, y up, z toward the viewer "
+                   "(default: -1,1,1)")
+        ->group(look_group);
+    app.add_option("--alpha", render.alpha,
+                   "Shadow cutoff: black where n.l < A (default: 0.35)")
+        ->group(look_group);
+    app.add_option("--passes", passes_text,
+                   "Comma-separated passes: fill, outline (default: fill,outline)")
+        ->group(look_group);
+    app.add_option("--line-width", render.line_width_px,
+                   "Outline width in pixels, any distance or size (default: 4; 0 < PX <= 256)")
+        ->group(look_group);
+    app.add_option("--fins", fins_text,
+                   "How outline fins reach the GPU: paper (each edge 4 times, the paper's "
+                   "layout), pulled (one per edge, vertex pulling), geometry (geometry shader); "
+                   "same image (default: pulled)")
+        ->group(look_group);
+    app.add_option("--crease-angle", crease,
+                   "Also draw edges whose two face normals differ by more than DEG degrees (default: off; "
+                   "0..180)")
+        ->group(look_group);
+
+    app.add_option("--msaa", render.msaa,
+                   "Antialiasing samples per pixel: 0 (off: hard-edged, exactly repeatable), 2, 4 "
+                   "or 8 where the GL has them (llvmpipe: up to 4) (default: 0)")
+        ->group(output_group);
+
+    auto* window_group = "Window";
+    app.add_option("--screenshot", options.screenshot,
+                   "Save the window's last frame to this PNG, then quit (with --frames)")
+        ->group(window_group);
+    app.add_option("--frames", options.frames, "Quit after N frames (default: run until closed)")
+        ->group(window_group);
+
+    auto* measure_group = "Measuring";
+    app.add_flag("--profile", options.profile,
+                 "Print the time of each step (map, context, upload, first draw, write) to stderr")
+        ->group(measure_group);
+    app.add_option("--bench", options.bench_frames,
+                   "Headless: also time N frames of each pass and fin mode; prints median and fastest")
+        ->group(measure_group);
+
+    try {
+        app.parse(argc, argv);
+        if (!size_text.empty()) parse_size(size_text, render);
+        if (!view_text.empty()) {
+            std::vector<float> view = parse_floats(view_text, 2, "--view", "AZ,EL");
+            render.azimuth_deg = view[0];
+            render.elevation_deg = view[1];
+        }
+        if (!light_text.empty()) {
+            std::vector<float> l = parse_floats(light_text, 3, "--light", "X,Y,Z");
+            render.light = glm::vec3(l[0], l[1], l[2]);
+            if (l[0] == 0 && l[1] == 0 && l[2] == 0)
+                throw UsageError{"--light: the direction must not be 0,0,0"};
+        }
+        if (!background_text.empty()) render.background = parse_color(background_text);
+        if (app.count("--passes")) render.passes = parse_passes(passes_text);
+        if (!fins_text.empty()) {
+            if (fins_text == "paper") render.fins = FinMode::paper;
+            else if (fins_text == "pulled") render.fins = FinMode::pulled;
+            else if (fins_text == "geometry") render.fins = FinMode::geometry;
+            else
+                throw UsageError{"--fins: unknown mode '" + fins_text +
+                                 "' (paper, pulled or geometry)"};
+        }
+        if (!(render.fit > 0.0f) || !std::isfinite(render.fit))
+            throw UsageError{"--fit: must be a number above 0"};
+        if (!std::isfinite(render.alpha)) throw UsageError{"--alpha: must be a finite number"};
+        if (!(render.line_width_px > 0.0f && render.line_width_px <= 256.0f))
+            throw UsageError{"--line-width: must be above 0 and at most 256 pixels"};
+        if (crease) {
+            if (!(*crease >= 0.0f && *crease <= 180.0f))
+                throw UsageError{"--crease-angle: must be from 0 to 180 degrees"};
+            render.crease_angle_deg = crease;
+        }
+        if (options.headless && options.output.empty())
+            throw UsageError{"--headless needs -o OUT.png"};
+        if (!options.headless && !options.output.empty())
+            throw UsageError{"-o is for --headless; in the window use --screenshot or the S key"};
+        if (options.headless && (!options.screenshot.empty() || options.frames != 0))
+            throw UsageError{"--screenshot and --frames are for the window, not --headless"};
+        if (render.msaa != 0 && render.msaa != 2 && render.msaa != 4 && render.msaa != 8)
+            throw UsageError{"--msaa: must be 0, 2, 4 or 8"};
+        if (options.frames < 0) throw UsageError{"--frames: must be 0 or more"};
+        if (!options.screenshot.empty() && options.frames == 0) options.frames = 1;
+        if (options.bench_frames < 0 || options.bench_frames > 100000)
+            throw UsageError{"--bench: must be from 0 to 100000"};
+        if (options.bench_frames > 0 && !options.headless)
+            throw UsageError{"--bench is for --headless"};
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();
+        result.exit_code = 0;
+    } catch (const CLI::ParseError& error) {
+        std::cerr << "inkview: error: " << error.what() << "\nRun with --help for more information.\n";
+        result.exit_code = 1;
+    } catch (const UsageError& error) {
+        std::cerr << "inkview: error: " << error.message << "\n";
+        result.exit_code = 1;
+    }
+    return result;
+}
+
+}  // namespace inkfin

@@ -1,0 +1,59 @@
+#include "pass_fill.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shader_program.h"
+
+namespace inkfin {
+
+namespace {
+// Uniform locations of fill.vert / fill.frag.
+constexpr GLint kViewProjection = 0;
+constexpr GLint kWorldToCamera = 4;
+constexpr GLint kLightCamera = 8;
+constexpr GLint kAlpha = 9;
+constexpr GLint kSoftEdges = 10;
+}  // namespace
+
+FillPass::FillPass()
+    : program_(build_program({{GL_VERTEX_SHADER, "fill.vert"}, {GL_FRAGMENT_SHADER, "fill.frag"}})) {}
+
+void FillPass::attach(const GpuMesh& mesh) {
+    vertex_array_ = create_vertex_array();
+    if (!mesh.vertices || !mesh.triangles) return;
+    const GLuint vao = vertex_array_.get();
+    glVertexArrayVertexBuffer(vao, 0, mesh.vertices.get(), 0, GpuMesh::kVertexStride);
+    glVertexArrayElementBuffer(vao, mesh.triangles.get());
+    glEnableVertexArrayAttrib(vao, 0);
+    glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, 0, 0);
+    glEnableVertexArrayAttrib(vao, 1);
+    glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, GpuMesh::kVertexNormalOffset);
+    glVertexArrayAttribBinding(vao, 1, 0);
+}
+
+void FillPass::draw(const GpuMesh& mesh, const Camera& camera, const FillSettings& settings,
+                    bool depth_only) const {
+    if (mesh.triangle_count == 0 || !mesh.vertices) return;
+    const GLuint program = program_.get();
+    glProgramUniformMatrix4fv(program, kViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
+    glProgramUniformMatrix3fv(program, kWorldToCamera, 1, GL_FALSE,
+                              glm::value_ptr(camera.world_to_camera_rotation));
+    glProgramUniform3fv(program, kLightCamera, 1, glm::value_ptr(settings.light_camera));
+    glProgramUniform1f(program, kAlpha, settings.alpha);
+    glProgramUniform1i(program, kSoftEdges, settings.soft_edges ? 1 : 0);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(settings.depth_offset_px, 2.0f);
+    if (depth_only) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glUseProgram(program);
+    glBindVertexArray(vertex_array_.get());
+    glDrawElements(GL_TRIANGLES, GLsizei(mesh.triangle_count * 3), GL_UNSIGNED_INT, nullptr);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+}  // namespace inkfin

@@ -1,0 +1,60 @@
+// The `outline` pass: the paper's fins from the EVO section, in one of three modes that draw
+// the same image (see fin_common.glsl):
+//   paper    every EVO four times with a corner index (McGuire & Hughes' layout), expanded on the
+//            GPU from the EVO section the first time the mode is used; 304 + 24 bytes per edge
+//   pulled   the EVO section itself as a storage buffer, edge and corner from gl_VertexID, drawn
+//            in batches over one shared 192 KiB index pattern (so each corner is shaded once)
+//   geometry the EVO section as vertex attributes, one point per edge, a geometry shader emits
+//            the quad; no extra memory
+// Lines are depth-tested (not written) against what the fill or its depth pre-pass left.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "camera.h"
+#include "gl_objects.h"
+#include "gpu_mesh.h"
+#include "options.h"
+#include "stroke_texture.h"
+
+namespace inkfin {
+
+struct OutlineSettings {
+    FinMode mode = FinMode::pulled;
+    float line_width_px = 3.0f;
+    std::optional<float> crease_angle_deg;
+    glm::vec3 ink{0.0f};
+    int viewport_width = 1;
+    int viewport_height = 1;
+    bool soft_edges = false;  // multisampled target: edges as coverage (alpha to coverage)
+};
+
+class OutlinePass {
+public:
+    OutlinePass();
+    void attach(const GpuMesh& mesh);  // forgets the previous mesh's buffers
+    // Compiles the mode's program and, for paper, builds its layout: what the first draw would
+    // otherwise do on the way. Throws InternalError when the mesh is beyond this GL's limits.
+    void prepare(const GpuMesh& mesh, FinMode mode);
+    // Throws InternalError when the mesh is beyond this GL's limits for the mode.
+    void draw(const GpuMesh& mesh, const Camera& camera, const OutlineSettings& settings);
+    // GPU memory the mode needs beyond the mesh's own buffers (its EVO section included there).
+    static size_t extra_bytes(FinMode mode, uint32_t edge_count);
+
+private:
+    const GlProgram& program_for(FinMode mode);
+    void build_paper_layout(const GpuMesh& mesh);
+    void check_storage_limit(size_t bytes, const char* what) const;
+
+    StrokeTexture stroke_;
+    GlProgram paper_program_, pulled_program_, geometry_program_, expand_program_;  // made when first used
+    GlVertexArray empty_vertex_array_;     // pulled: no attributes, only the index pattern
+    GlVertexArray evo_vertex_array_;       // geometry: the EVO section as attributes
+    GlVertexArray paper_vertex_array_;     // paper: the expanded corners and their indices
+    GlBuffer paper_corners_, paper_indices_;
+    GlBuffer pulled_pattern_;  // pulled: the two triangles of kPulledBatchEdges fins, shared by all batches
+    GLint max_storage_block_bytes_ = 0;
+};
+
+}  // namespace inkfin

@@ -1,0 +1,32 @@
+// One frame of inkview, whatever the context: the passes in order over one GpuMesh, drawn into
+// the bound framebuffer. Headless and window code differ only in where they get that.
+#pragma once
+
+#include "camera.h"
+#include "gpu_mesh.h"
+#include "options.h"
+#include "pass_fill.h"
+#include "pass_outline.h"
+
+namespace inkfin {
+
+class Renderer {
+public:
+    Renderer();  // compiles the fill program, loads the stroke texture; needs a current context
+    void set_mesh(GpuMesh mesh);
+    const GpuMesh& mesh() const { return mesh_; }
+
+    // Compiles and builds what drawing `settings` needs, so the first draw is only drawing.
+    void prepare(const RenderSettings& settings);
+    // The camera the settings ask for (window panning added), for a width x height target.
+    Camera camera_for(const RenderSettings& settings, int width, int height, glm::vec2 pan = {}) const;
+    // Clears and draws the selected passes into the bound framebuffer (viewport set here).
+    void draw(const RenderSettings& settings, int width, int height, glm::vec2 pan = {});
+
+private:
+    GpuMesh mesh_;
+    FillPass fill_;
+    OutlinePass outline_;
+};
+
+}  // namespace inkfin

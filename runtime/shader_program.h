@@ -1,0 +1,20 @@
+// Links GL programs from the shaders embedded at build time (shaders/, includes resolved).
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <initializer_list>
+
+#include "gl_objects.h"
+
+namespace inkfin {
+
+struct ShaderStage {
+    GLenum type;       // GL_VERTEX_SHADER, ...
+    const char* name;  // embedded file name, e.g. "fill.vert"
+};
+
+// Compiles and links; throws InternalError with the driver's log on failure.
+GlProgram build_program(std::initializer_list<ShaderStage> stages);
+
+}  // namespace inkfin

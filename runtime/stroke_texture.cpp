@@ -1,0 +1,39 @@
+#include "stroke_texture.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <stb_image.h>
+
+#include "embedded_files.h"
+#include "errors.h"
+#include "gl_check.h"
+
+namespace inkfin {
+
+StrokeTexture load_stroke_texture() {
+    const EmbeddedFile& png = embedded_file("ink_stroke.png");
+    int width = 0, height = 0, channels = 0;
+    stbi_uc* pixels = stbi_load_from_memory(png.data, int(png.size), &width, &height, &channels, 1);
+    if (!pixels) throw InternalError("the embedded ink_stroke.png does not decode");
+
+    StrokeTexture stroke;
+    stroke.aspect = float(width) / float(height);
+    GLuint name = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &name);
+    stroke.texture = GlTexture(name);
+    const int levels = 1 + int(std::floor(std::log2(float(std::max(width, height)))));
+    glTextureStorage2D(name, levels, GL_R8, width, height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(name, 0, 0, 0, width, height, GL_RED, GL_UNSIGNED_BYTE, pixels);
+    stbi_image_free(pixels);
+    glGenerateTextureMipmap(name);
+    glTextureParameteri(name, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(name, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    check_gl("loading the stroke texture");
+    return stroke;
+}
+
+}  // namespace inkfin

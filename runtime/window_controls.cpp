@@ -1,0 +1,79 @@
+#include "window_controls.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace inkfin {
+
+namespace {
+
+// Turns the camera-space light direction about a camera axis.
+glm::vec3 turn(glm::vec3 v, float degrees, glm::vec3 axis) {
+    return glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), axis) * glm::vec4(v, 0.0f));
+}
+
+FinMode next(FinMode mode) {
+    switch (mode) {
+    case FinMode::paper: return FinMode::pulled;
+    case FinMode::pulled: return FinMode::geometry;
+    case FinMode::geometry: break;
+    }
+    return FinMode::paper;
+}
+
+}  // namespace
+
+bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
+    RenderSettings& s = c.settings;
+    switch (key) {
+    case ControlKey::quit: c.quit = true; return false;
+    case ControlKey::screenshot: c.screenshot = true; return false;
+    case ControlKey::reload: c.reload = true; return false;
+    case ControlKey::help: c.help = true; return false;
+    case ControlKey::toggle_fill: s.passes.fill = !s.passes.fill; break;
+    case ControlKey::toggle_outline: s.passes.outline = !s.passes.outline; break;
+    case ControlKey::alpha_down: s.alpha -= kAlphaStep; break;
+    case ControlKey::alpha_up: s.alpha += kAlphaStep; break;
+    case ControlKey::line_thinner: s.line_width_px = std::max(kLineWidthStep, s.line_width_px - kLineWidthStep); break;
+    case ControlKey::line_wider: s.line_width_px = std::min(256.0f, s.line_width_px + kLineWidthStep); break;
+    // Left/right turn the light about the camera's y axis, up/down about its x axis.
+    case ControlKey::light_left: s.light = turn(s.light, -kLightStepDeg, {0, 1, 0}); break;
+    case ControlKey::light_right: s.light = turn(s.light, kLightStepDeg, {0, 1, 0}); break;
+    case ControlKey::light_up: s.light = turn(s.light, -kLightStepDeg, {1, 0, 0}); break;
+    case ControlKey::light_down: s.light = turn(s.light, kLightStepDeg, {1, 0, 0}); break;
+    case ControlKey::next_fin_mode: s.fins = next(s.fins); break;
+    case ControlKey::toggle_creases:
+        if (s.crease_angle_deg) s.crease_angle_deg.reset();
+        else s.crease_angle_deg = start.crease_angle_deg.value_or(kDefaultCreaseDeg);
+        break;
+    case ControlKey::toggle_ortho: s.ortho = !s.ortho; break;
+    case ControlKey::reset_view:
+        s.azimuth_deg = start.azimuth_deg;
+        s.elevation_deg = start.elevation_deg;
+        s.fit = start.fit;
+        c.pan = glm::vec2(0.0f);
+        break;
+    }
+    return true;
+}
+
+void orbit(ViewControls& c, float dx, float dy) {
+    // Dragging right turns the model right: the camera goes the other way round.
+    c.settings.azimuth_deg -= dx * kOrbitDegPerPixel;
+    c.settings.elevation_deg = std::clamp(c.settings.elevation_deg + dy * kOrbitDegPerPixel, -90.0f, 90.0f);
+}
+
+void pan(ViewControls& c, float dx, float dy, int window_width, int window_height) {
+    // A pixel is 2 / (fit * shorter side) radii at the target (exactly so under ortho), so the
+    // model follows the cursor.
+    const float radii_per_pixel = 2.0f / (c.settings.fit * float(std::max(1, std::min(window_width, window_height))));
+    c.pan += glm::vec2(-dx, dy) * radii_per_pixel;
+}
+
+void zoom(ViewControls& c, float wheel_steps) {
+    c.settings.fit = std::clamp(c.settings.fit * std::pow(kZoomPerWheelStep, wheel_steps), 0.01f, 100.0f);
+}
+
+}  // namespace inkfin

@@ -1,0 +1,40 @@
+// What the window's mouse and keys do to the settings, apart from GLFW and GL, so it can be
+// tested without a display (tests/render/window_controls_test.cpp). window_app.cpp forwards
+// GLFW's events here.
+#pragma once
+
+#include <glm/vec2.hpp>
+
+#include "options.h"
+
+namespace inkfin {
+
+// Keys the window understands, named by what they do (GLFW key codes are mapped in window_app).
+enum class ControlKey {
+    quit, toggle_fill, toggle_outline, alpha_down, alpha_up, line_thinner, line_wider,
+    light_left, light_right, light_up, light_down, next_fin_mode, toggle_creases,
+    toggle_ortho, reset_view, screenshot, reload, help,
+};
+
+struct ViewControls {
+    RenderSettings settings;
+    glm::vec2 pan{0.0f};  // model radii, along the camera's right and up
+    bool quit = false, screenshot = false, reload = false, help = false;  // requests, cleared by the caller
+};
+
+constexpr float kOrbitDegPerPixel = 0.4f;
+constexpr float kZoomPerWheelStep = 1.1f;
+constexpr float kLightStepDeg = 10.0f;
+constexpr float kAlphaStep = 0.05f;
+constexpr float kLineWidthStep = 0.5f;
+constexpr float kDefaultCreaseDeg = 60.0f;
+
+// `start` is the command line's settings: Home returns to its view, C uses its crease angle.
+// Returns whether the picture's settings changed.
+bool apply_key(ViewControls& controls, ControlKey key, const RenderSettings& start);
+// Mouse drags in window pixels (x right, y down), for a window of the given size.
+void orbit(ViewControls& controls, float dx, float dy);
+void pan(ViewControls& controls, float dx, float dy, int window_width, int window_height);
+void zoom(ViewControls& controls, float wheel_steps);
+
+}  // namespace inkfin

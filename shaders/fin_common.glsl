@@ -1,0 +1,84 @@
+// The outline fin of one edge, shared by the three fin modes (included by fin_paper.vert,
+// fin_pulled.vert and fin_geometry.geom), so that they compute the same corners bit for bit.
+//
+// McGuire & Hughes' Edge Vertex Object holds the edge (v0, v1), the third vertices of its two
+// faces (v2, v3) and the vertex normals. The edge is drawn when exactly one of its faces looks
+// at the camera (a silhouette; boundary EVOs have v3 = v2, so always), or, with creases on, when
+// the faces meet at more than the crease angle. Brown's fin: in screen space
+// p = normalize(s0.y - s1.y, s1.x - s0.x) and the corners s0 + p, s1 + p, s1 - p, s0 - p; here
+// s is in pixels (after the perspective divide), p is scaled to half the line width, and the
+// quad is also extended by half the width past both ends, where fin.frag rounds it off, so
+// neighbouring fins overlap at their joints instead of leaving notches.
+
+layout(location = 0) uniform mat4 u_view_projection;
+layout(location = 4) uniform vec3 u_eye;            // world position of the camera (perspective)
+layout(location = 5) uniform vec3 u_toward_viewer;  // world direction to the camera (ortho)
+layout(location = 6) uniform int u_ortho;
+layout(location = 7) uniform vec2 u_viewport;       // pixels
+layout(location = 8) uniform float u_half_width;    // pixels
+layout(location = 9) uniform float u_crease_cos;    // below this cosine of the face angle: crease; -2 turns creases off
+layout(location = 10) uniform float u_depth_bias;   // NDC depth pulled toward the camera
+
+struct Evo {
+    vec3 v0, v1, v2, v3, n0, n1;
+};
+
+struct FinVertex {
+    vec4 clip;
+    vec2 stroke_px;  // along the edge from s0, across it from its center line; pixels
+    float length_px; // |s1 - s0|
+    vec2 u_frame;    // stroke u (pixels) at s0 and the sign that makes u run the same way on every edge
+};
+
+// Where fins that are not drawn go: past the far plane, all four corners on one point, so
+// the rasterizer drops them without a fragment.
+const vec4 kNotDrawn = vec4(0.0, 0.0, 2.0, 1.0);
+
+bool fin_is_drawn(Evo e) {
+    vec3 face0 = cross(e.v1 - e.v0, e.v2 - e.v0);
+    vec3 face1 = cross(e.v3 - e.v0, e.v1 - e.v0);
+    vec3 to_viewer = u_ortho != 0 ? u_toward_viewer : u_eye - e.v0;
+    bool front0 = dot(face0, to_viewer) > 0.0;
+    bool front1 = dot(face1, to_viewer) > 0.0;
+    if (front0 != front1) return true;
+    // Creases are drawn only where they can be seen: at least one face toward the camera.
+    float lengths = length(face0) * length(face1);
+    return front0 && lengths > 0.0 && dot(face0, face1) < u_crease_cos * lengths;
+}
+
+// corner 0: s0 + p, 1: s1 + p, 2: s1 - p, 3: s0 - p (Brown's order).
+FinVertex fin_vertex(Evo e, int corner) {
+    FinVertex fin;
+    vec4 c0 = u_view_projection * vec4(e.v0, 1.0);
+    vec4 c1 = u_view_projection * vec4(e.v1, 1.0);
+    // An end behind the eye has no screen position; such edges cross the near plane only when
+    // the camera is inside the model, and are left out.
+    if (c0.w <= 0.0 || c1.w <= 0.0) {
+        fin.clip = kNotDrawn;
+        fin.stroke_px = vec2(0.0);
+        fin.length_px = 0.0;
+        fin.u_frame = vec2(0.0);
+        return fin;
+    }
+    vec2 half_viewport = 0.5 * u_viewport;
+    vec2 s0 = c0.xy / c0.w * half_viewport;
+    vec2 s1 = c1.xy / c1.w * half_viewport;
+    vec2 d = s1 - s0;
+    float len = length(d);
+    vec2 dir = len > 1e-6 ? d / len : vec2(1.0, 0.0);
+    vec2 p = vec2(-dir.y, dir.x);
+
+    bool at_end1 = corner == 1 || corner == 2;
+    float side = corner < 2 ? 1.0 : -1.0;
+    vec4 c = at_end1 ? c1 : c0;
+    vec2 offset_px = u_half_width * (side * p + (at_end1 ? dir : -dir));
+    fin.clip = c + vec4(offset_px / half_viewport * c.w, 0.0, 0.0);
+    fin.clip.z -= u_depth_bias * fin.clip.w;
+    fin.stroke_px = vec2(at_end1 ? len + u_half_width : -u_half_width, side * u_half_width);
+    fin.length_px = len;
+    // u follows a fixed screen direction family: edges that continue each other (whichever way
+    // their vertices run) get nearly continuous texture coordinates.
+    float flip = (dir.x > 0.0 || (dir.x == 0.0 && dir.y > 0.0)) ? 1.0 : -1.0;
+    fin.u_frame = vec2(flip * dot(s0, dir), flip);
+    return fin;
+}

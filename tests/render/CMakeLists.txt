@@ -1,0 +1,37 @@
+# Render tests: inkview run as a program (headless on Mesa's llvmpipe, and in a window under
+# Xvfb), its PNGs checked against geometry and against stored images.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(INKFIN_TEST_STB REQUIRED IMPORTED_TARGET stb)
+
+inkfin_add_gtest(test_render
+  SOURCES
+    test_meshes.cpp
+    render_harness.cpp
+    sphere_test.cpp
+    outline_test.cpp
+    fin_modes_test.cpp
+    reference_test.cpp
+    window_test.cpp
+    bad_input_test.cpp
+    logic_test.cpp
+    edge_case_test.cpp
+  LIBS inkfin_format inkview_logic PkgConfig::INKFIN_TEST_STB)
+target_compile_definitions(test_render PRIVATE
+  INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+# The tests run the programs, so building the tests builds them.
+add_dependencies(test_render inkview)
+if(TARGET inkbake)
+  add_dependencies(test_render inkbake)
+endif()
+
+# Every shader as the program compiles it (includes resolved), checked by the reference compiler.
+find_program(INKFIN_GLSLANG_VALIDATOR glslangValidator)
+get_property(INKFIN_EXPANDED_SHADERS GLOBAL PROPERTY INKFIN_EXPANDED_SHADERS)
+if(INKFIN_GLSLANG_VALIDATOR)
+  foreach(shader IN LISTS INKFIN_EXPANDED_SHADERS)
+    get_filename_component(name ${shader} NAME)
+    add_test(NAME glslang.${name} COMMAND ${INKFIN_GLSLANG_VALIDATOR} ${shader})
+  endforeach()
+else()
+  message(WARNING "glslangValidator not found (Debian: glslang-tools): shader checks are not registered")
+endif()

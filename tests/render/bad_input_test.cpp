@@ -1,0 +1,149 @@
+// Bad files and bad command lines: one clean error line, the contract's exit code, no crash,
+// no PNG (and an existing one left as it was). emesh::open() is the gate; these pin that
+// inkview uses it before anything reaches GL.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include "emesh.h"
+#include "render_harness.h"
+#include "test_meshes.h"
+
+namespace inkfin_test {
+namespace {
+
+std::vector<uint8_t> sphere_bytes() {
+    static const std::vector<uint8_t> bytes = to_emesh_bytes(make_uv_sphere(16, 8));
+    return bytes;
+}
+
+std::string write_bytes(const std::string& name, const std::vector<uint8_t>& bytes) {
+    const std::string path = scratch_dir() + name;
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    return path;
+}
+
+std::string read_all(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Renders `input` into an output that already holds "keep"; checks the exit code, the error
+// line's shape and that the output is untouched.
+void expect_clean_failure(const std::string& input, int exit_code, const std::string& needle = "") {
+    const std::string out = scratch_dir() + "must_stay.png";
+    { std::ofstream(out, std::ios::trunc) << "keep"; }
+    RunResult run = run_inkview({input, "--headless", "-o", out, "--size", "32x32"});
+    EXPECT_EQ(run.exit_code, exit_code) << run.stderr_text;
+    const std::string prefix = "inkview: error: " + input + ": ";
+    EXPECT_EQ(run.stderr_text.rfind(prefix, 0), 0u) << run.stderr_text;
+    EXPECT_EQ(std::count(run.stderr_text.begin(), run.stderr_text.end(), '\n'), 1) << run.stderr_text;
+    if (!needle.empty()) {
+        EXPECT_NE(run.stderr_text.find(needle), std::string::npos) << run.stderr_text;
+    }
+    EXPECT_EQ(read_all(out), "keep");
+}
+
+TEST(InkviewBadInput, MissingFileIsAnIoError) {
+    expect_clean_failure(scratch_dir() + "no_such.emesh", 2);
+}
+
+TEST(InkviewBadInput, DirectoryIsAnIoError) {
+    expect_clean_failure(scratch_dir(), 2);
+}
+
+TEST(InkviewBadInput, TruncatedFilesAreInvalid) {
+    const std::vector<uint8_t> bytes = sphere_bytes();
+    for (size_t length : {size_t(0), size_t(7), size_t(64), size_t(127), size_t(4096), bytes.size() / 2,
+                          bytes.size() - 1}) {
+        SCOPED_TRACE("cut at " + std::to_string(length));
+        expect_clean_failure(write_bytes("cut.emesh", {bytes.begin(), bytes.begin() + length}), 3);
+    }
+}
+
+TEST(InkviewBadInput, WrongMagicIsInvalid) {
+    std::vector<uint8_t> bytes = sphere_bytes();
+    bytes[1] = 'X';
+    expect_clean_failure(write_bytes("magic.emesh", bytes), 3, "magic");
+}
+
+// A triangle index past the vertex count must be refused before any buffer is made.
+TEST(InkviewBadInput, IndexOutOfRangeIsInvalid) {
+    std::vector<uint8_t> bytes = sphere_bytes();
+    emesh::View view;
+    ASSERT_FALSE(emesh::open(bytes.data(), bytes.size(), view));
+    const size_t offset = size_t(reinterpret_cast<const uint8_t*>(view.triangles.data) - bytes.data());
+    const uint32_t huge = 0x7fffffff;
+    std::memcpy(&bytes[offset + 4], &huge, sizeof huge);
+    expect_clean_failure(write_bytes("index.emesh", bytes), 3, "index");
+}
+
+TEST(InkviewBadInput, BrokenHeaderBoundsAreInvalid) {
+    std::vector<uint8_t> bytes = sphere_bytes();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::memcpy(&bytes[offsetof(emesh::Header, radius)], &nan, sizeof nan);
+    expect_clean_failure(write_bytes("radius.emesh", bytes), 3, "radius");
+}
+
+// Single bytes of the header and section table changed (fixed seed): the file is refused or
+// drawn, never a crash, and a refusal leaves no PNG.
+TEST(InkviewBadInput, FlippedHeaderAndTableBytesNeverCrash) {
+    const std::vector<uint8_t> clean = sphere_bytes();
+    uint32_t state = 12345;
+    auto next = [&] { return state = state * 1664525u + 1013904223u; };
+    for (int trial = 0; trial < 24; ++trial) {
+        std::vector<uint8_t> bytes = clean;
+        const size_t at = next() % 320;  // the 128-byte header and the start of the table
+        bytes[at] ^= uint8_t(1u << (next() % 8));
+        const std::string input = write_bytes("flip.emesh", bytes);
+        const std::string out = scratch_dir() + "flip.png";
+        std::remove(out.c_str());
+        RunResult run = run_inkview({input, "--headless", "-o", out, "--size", "32x32"});
+        SCOPED_TRACE("byte " + std::to_string(at) + ": " + run.stderr_text);
+        EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 3);
+        EXPECT_EQ(file_exists(out), run.exit_code == 0);
+    }
+}
+
+TEST(InkviewBadInput, UnwritableOutputIsAnIoError) {
+    const std::string out = scratch_dir() + "no_such_dir/out.png";
+    RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "32x32"});
+    EXPECT_EQ(run.exit_code, 2) << run.stderr_text;
+    EXPECT_EQ(run.stderr_text.rfind("inkview: error: " + out + ": ", 0), 0u) << run.stderr_text;
+}
+
+TEST(InkviewBadCommandLine, UnknownAndUnimplementedPassesAreUsageErrors) {
+    const std::string out = scratch_dir() + "never.png";
+    RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--passes", "fill,sparkle"});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.stderr_text.find("unknown pass 'sparkle'"), std::string::npos) << run.stderr_text;
+    run = run_inkview({sphere_file(), "--headless", "-o", out, "--passes", "shadow"});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.stderr_text.find("not implemented"), std::string::npos) << run.stderr_text;
+    EXPECT_FALSE(file_exists(out));
+}
+
+TEST(InkviewBadCommandLine, BadValuesAreUsageErrors) {
+    const std::string out = scratch_dir() + "never.png";
+    for (const std::vector<std::string>& extra :
+         std::vector<std::vector<std::string>>{{"--size", "0x10"}, {"--size", "10"}, {"--view", "1"},
+                                               {"--light", "0,0,0"}, {"--fit", "-1"}, {"--line-width", "0"},
+                                               {"--background", "12345g"}, {"--fins", "lines"},
+                                               {"--crease-angle", "200"}, {"--alpha", "nan"}}) {
+        std::vector<std::string> args = {sphere_file(), "--headless", "-o", out};
+        args.insert(args.end(), extra.begin(), extra.end());
+        RunResult run = run_inkview(args);
+        EXPECT_EQ(run.exit_code, 1) << extra[0] << " " << extra[1] << ": " << run.stderr_text;
+        EXPECT_EQ(run.stderr_text.rfind("inkview: error: ", 0), 0u) << run.stderr_text;
+    }
+    EXPECT_FALSE(file_exists(out));
+}
+
+}  // namespace
+}  // namespace inkfin_test

@@ -1,0 +1,196 @@
+// The runtime's GL-free parts, without a context: the view conventions of make_camera()
+// against the tests' own arithmetic, the window's controls, and command-line parsing.
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+#include <gtest/gtest.h>
+
+#include "camera.h"
+#include "options.h"
+#include "view_math.h"
+#include "window_controls.h"
+
+namespace inkfin_test {
+namespace {
+
+using inkfin::Camera;
+using inkfin::CameraInput;
+using inkfin::ControlKey;
+using inkfin::RenderSettings;
+using inkfin::ViewControls;
+
+Pixel project(const Camera& camera, glm::vec3 p, int width, int height) {
+    const glm::vec4 clip = camera.view_projection * glm::vec4(p, 1.0f);
+    return {width / 2.0 * (1.0 + clip.x / clip.w), height / 2.0 * (1.0 - clip.y / clip.w)};
+}
+
+TEST(InkviewCamera, MatchesTheContractsConventions) {
+    const std::vector<glm::vec3> points = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3f, -0.7f, 0.5f}, {-1, 1, -1}};
+    for (bool ortho : {true, false}) {
+        for (float az : {0.0f, 30.0f, -120.0f}) {
+            for (float el : {0.0f, 45.0f, -80.0f}) {
+                for (auto [w, h] : {std::pair{256, 256}, std::pair{320, 200}, std::pair{200, 320}}) {
+                    CameraInput in;
+                    in.target = {0.5f, -0.25f, 2.0f};
+                    in.radius = 2.0f;
+                    in.azimuth_deg = az;
+                    in.elevation_deg = el;
+                    in.ortho = ortho;
+                    in.fit = 0.8f;
+                    in.width = w;
+                    in.height = h;
+                    const Camera camera = inkfin::make_camera(in);
+                    const ViewProjector expected{{0.5, -0.25, 2.0}, 2.0, az, el, 0.8, ortho, w, h};
+                    for (glm::vec3 p : points) {
+                        const glm::vec3 q = p + in.target;
+                        const Pixel a = project(camera, q, w, h), b = expected({q.x, q.y, q.z});
+                        EXPECT_NEAR(a.x, b.x, 1e-3) << "ortho " << ortho << " view " << az << "," << el;
+                        EXPECT_NEAR(a.y, b.y, 1e-3) << "ortho " << ortho << " view " << az << "," << el;
+                    }
+                }
+            }
+        }
+    }
+}
+
+TEST(InkviewCamera, ViewZeroLooksFromPlusZ) {
+    CameraInput in;
+    const Camera camera = inkfin::make_camera(in);
+    EXPECT_NEAR(glm::distance(glm::normalize(camera.eye), glm::vec3(0, 0, 1)), 0.0f, 1e-6f);
+    in.azimuth_deg = 90;
+    EXPECT_GT(inkfin::make_camera(in).eye.x, 0.0f) << "azimuth turns the camera toward +X";
+    in.azimuth_deg = 0;
+    in.elevation_deg = 30;
+    EXPECT_GT(inkfin::make_camera(in).eye.y, 0.0f) << "elevation raises the camera toward +Y";
+}
+
+TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
+    RenderSettings start;
+    start.crease_angle_deg.reset();
+    ViewControls c;
+    c.settings = start;
+    EXPECT_TRUE(inkfin::apply_key(c, ControlKey::toggle_fill, start));
+    EXPECT_FALSE(c.settings.passes.fill);
+    inkfin::apply_key(c, ControlKey::toggle_outline, start);
+    EXPECT_FALSE(c.settings.passes.outline);
+    inkfin::apply_key(c, ControlKey::alpha_up, start);
+    EXPECT_FLOAT_EQ(c.settings.alpha, start.alpha + 0.05f);
+    for (int i = 0; i < 100; ++i) inkfin::apply_key(c, ControlKey::line_thinner, start);
+    EXPECT_FLOAT_EQ(c.settings.line_width_px, 0.5f) << "the line never vanishes";
+    inkfin::apply_key(c, ControlKey::next_fin_mode, start);
+    inkfin::apply_key(c, ControlKey::next_fin_mode, start);
+    inkfin::apply_key(c, ControlKey::next_fin_mode, start);
+    EXPECT_EQ(c.settings.fins, start.fins) << "three presses cycle through the three modes";
+    inkfin::apply_key(c, ControlKey::toggle_creases, start);
+    ASSERT_TRUE(c.settings.crease_angle_deg);
+    EXPECT_FLOAT_EQ(*c.settings.crease_angle_deg, inkfin::kDefaultCreaseDeg);
+    inkfin::apply_key(c, ControlKey::toggle_creases, start);
+    EXPECT_FALSE(c.settings.crease_angle_deg);
+
+    c.settings.light = {0, 0, 1};
+    inkfin::apply_key(c, ControlKey::light_right, start);
+    EXPECT_GT(c.settings.light.x, 0.1f);
+    c.settings.light = {0, 0, 1};
+    inkfin::apply_key(c, ControlKey::light_up, start);
+    EXPECT_GT(c.settings.light.y, 0.1f);
+    EXPECT_NEAR(glm::length(c.settings.light), 1.0f, 1e-5f);
+
+    EXPECT_FALSE(inkfin::apply_key(c, ControlKey::screenshot, start));
+    EXPECT_TRUE(c.screenshot);
+    inkfin::apply_key(c, ControlKey::reload, start);
+    EXPECT_TRUE(c.reload);
+    inkfin::apply_key(c, ControlKey::quit, start);
+    EXPECT_TRUE(c.quit);
+}
+
+TEST(InkviewWindowControls, OrbitStopsAtThePolesAndHomeReturns) {
+    RenderSettings start;
+    ViewControls c;
+    c.settings = start;
+    inkfin::orbit(c, 100, 10000);
+    EXPECT_FLOAT_EQ(c.settings.elevation_deg, 90.0f);
+    EXPECT_FLOAT_EQ(c.settings.azimuth_deg, -40.0f);
+    inkfin::zoom(c, 3);
+    inkfin::pan(c, 10, 10, 400, 300);
+    inkfin::apply_key(c, ControlKey::reset_view, start);
+    EXPECT_FLOAT_EQ(c.settings.elevation_deg, start.elevation_deg);
+    EXPECT_FLOAT_EQ(c.settings.fit, start.fit);
+    EXPECT_EQ(c.pan, glm::vec2(0.0f));
+}
+
+// Panning moves the model with the cursor, pixel for pixel (exact under ortho).
+TEST(InkviewWindowControls, PanFollowsTheCursor) {
+    ViewControls c;
+    c.settings.ortho = true;
+    inkfin::pan(c, 30, -20, 400, 300);
+    CameraInput in;
+    in.ortho = true;
+    in.width = 400;
+    in.height = 300;
+    in.radius = 2.0f;
+    const Pixel before = project(inkfin::make_camera(in), {0, 0, 0}, 400, 300);
+    in.pan = c.pan;
+    const Pixel after = project(inkfin::make_camera(in), {0, 0, 0}, 400, 300);
+    EXPECT_NEAR(after.x - before.x, 30.0, 1e-3);
+    EXPECT_NEAR(after.y - before.y, -20.0, 1e-3);
+}
+
+inkfin::ParseResult parse(std::vector<std::string> args) {
+    args.insert(args.begin(), "inkview");
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    return inkfin::parse_options(int(argv.size()), argv.data());
+}
+
+TEST(InkviewCommandLine, DefaultsAreTheContracts) {
+    const inkfin::ParseResult r = parse({"model.emesh", "--headless", "-o", "out.png"});
+    ASSERT_FALSE(r.exit_code);
+    const RenderSettings& s = r.options.render;
+    EXPECT_EQ(s.width, 1024);
+    EXPECT_EQ(s.height, 1024);
+    EXPECT_FLOAT_EQ(s.fit, 0.9f);
+    EXPECT_FALSE(s.ortho);
+    EXPECT_TRUE(s.passes.fill);
+    EXPECT_TRUE(s.passes.outline);
+    EXPECT_FALSE(s.crease_angle_deg);
+}
+
+TEST(InkviewCommandLine, EveryContractFlagParses) {
+    const inkfin::ParseResult r =
+        parse({"m.emesh", "--headless", "-o", "o.png", "--size", "640x480", "--view", "30,-15.5", "--ortho", "--fit",
+               "0.5", "--light", "1,0,0", "--alpha", "0.25", "--passes", "outline", "--line-width", "2.5",
+               "--background", "ff8000", "--fins", "geometry", "--crease-angle", "40"});
+    ASSERT_FALSE(r.exit_code);
+    const RenderSettings& s = r.options.render;
+    EXPECT_EQ(s.width, 640);
+    EXPECT_EQ(s.height, 480);
+    EXPECT_FLOAT_EQ(s.azimuth_deg, 30.0f);
+    EXPECT_FLOAT_EQ(s.elevation_deg, -15.5f);
+    EXPECT_TRUE(s.ortho);
+    EXPECT_FLOAT_EQ(s.fit, 0.5f);
+    EXPECT_EQ(s.light, glm::vec3(1, 0, 0));
+    EXPECT_FLOAT_EQ(s.alpha, 0.25f);
+    EXPECT_FALSE(s.passes.fill);
+    EXPECT_TRUE(s.passes.outline);
+    EXPECT_FLOAT_EQ(s.line_width_px, 2.5f);
+    EXPECT_NEAR(s.background.r, 1.0f, 1e-6f);
+    EXPECT_NEAR(s.background.g, 128.0f / 255.0f, 1e-6f);
+    EXPECT_EQ(s.fins, inkfin::FinMode::geometry);
+    ASSERT_TRUE(s.crease_angle_deg);
+    EXPECT_FLOAT_EQ(*s.crease_angle_deg, 40.0f);
+}
+
+TEST(InkviewCommandLine, HeadlessNeedsAnOutputAndWindowOptionsStayInTheWindow) {
+    EXPECT_EQ(parse({"m.emesh", "--headless"}).exit_code, 1);
+    EXPECT_EQ(parse({"m.emesh", "-o", "x.png"}).exit_code, 1);
+    EXPECT_EQ(parse({"m.emesh", "--headless", "-o", "x.png", "--frames", "3"}).exit_code, 1);
+    const inkfin::ParseResult shot = parse({"m.emesh", "--screenshot", "x.png"});
+    ASSERT_FALSE(shot.exit_code);
+    EXPECT_EQ(shot.options.frames, 1) << "a screenshot alone draws one frame and quits";
+    EXPECT_EQ(parse({"--help"}).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace inkfin_test

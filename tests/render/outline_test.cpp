@@ -1,0 +1,201 @@
+// The outline pass alone (with its depth-only pre-pass) draws exactly the visible outline.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "render_harness.h"
+#include "view_math.h"
+
+namespace inkfin_test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLineWidth = 3.0;
+
+Picture render(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name) {
+    const std::string out = scratch_dir() + name;
+    std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256", "--line-width", "3"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    if (std::find(extra.begin(), extra.end(), "--passes") == extra.end()) {
+        args.push_back("--passes");
+        args.push_back("outline");
+    }
+    RunResult run = run_inkview(args);
+    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+    return read_png(out);
+}
+
+// Ink on the circle of radius R all the way round (720 rays), and nowhere else.
+void expect_circle_outline(const Picture& p, double R) {
+    ASSERT_EQ(p.width, 256);
+    const double c = 128.0, hw = kLineWidth / 2;
+    int rays_without_ink = 0;
+    for (int ray = 0; ray < 720; ++ray) {
+        const double angle = 2.0 * kPi * ray / 720;
+        bool ink = false;
+        for (double r = R - hw; r <= R + hw && !ink; r += 0.25)
+            ink = p.is_ink(int(std::floor(c + r * std::cos(angle))), int(std::floor(c - r * std::sin(angle))));
+        rays_without_ink += !ink;
+    }
+    EXPECT_EQ(rays_without_ink, 0) << "directions where the outline has a gap";
+    long stray = 0, inside = 0;
+    for (int y = 0; y < p.height; ++y) {
+        for (int x = 0; x < p.width; ++x) {
+            if (!p.is_ink(x, y)) continue;
+            const double r = std::hypot(x + 0.5 - c, y + 0.5 - c);
+            stray += std::abs(r - R) > hw + 1.5;
+            inside += r < R - hw - 1.5;
+        }
+    }
+    EXPECT_EQ(inside, 0) << "ink inside the silhouette";
+    EXPECT_EQ(stray, 0) << "ink off the predicted circle";
+}
+
+TEST(OutlineAlone, SphereOrthoIsTheCircleOnly) {
+    expect_circle_outline(render(sphere_file(), {"--ortho"}, "sphere_outline_ortho.png"), 0.9 * 128);
+}
+
+// Under perspective the silhouette is the tangent cone's circle: angular radius asin(1 / d)
+// with d = (1 / fit) / sin(15 degrees), the camera distance the contract's fit gives.
+TEST(OutlineAlone, SpherePerspectiveIsTheTangentCircle) {
+    const double half_fov = 15.0 * kPi / 180;
+    const double angular = std::asin(0.9 * std::sin(half_fov));
+    const double R = std::tan(angular) / std::tan(half_fov) * 128;
+    expect_circle_outline(render(sphere_file(), {}, "sphere_outline_persp.png"), R);
+}
+
+// Lines are as wide in pixels near and far: the rim of the sphere at two distances (perspective)
+// and at two image sizes has the same run of ink across it. The brush texture keeps the middle
+// 40% of the width solid, and its edges wander, so the run is between 0.4 and 1 times the width.
+TEST(OutlineAlone, WidthInPixelsWhateverTheDistanceOrSize) {
+    for (const char* fit : {"0.3", "0.9"}) {
+        for (const char* size : {"256x256", "512x512"}) {
+            SCOPED_TRACE(std::string("fit ") + fit + ", size " + size);
+            const std::string out = scratch_dir() + "width.png";
+            RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", size, "--fit", fit,
+                                         "--passes", "outline", "--line-width", "10"});
+            ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+            const Picture p = read_png(out);
+            ASSERT_GT(p.width, 0);
+            long widest = 0;
+            for (int y = p.height / 2 - 20; y < p.height / 2 + 20; ++y) {  // the right rim, about level
+                long run_length = 0;
+                for (int x = p.width / 2; x < p.width; ++x) run_length += p.is_ink(x, y);
+                widest = std::max(widest, run_length);
+            }
+            EXPECT_GE(widest, 4);
+            EXPECT_LE(widest, 10);
+        }
+    }
+}
+
+const Vec3 kHexagon[6] = {{1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, 1, 1}, {-1, -1, 1}, {1, -1, 1}};
+
+// Seen along (1, 1, 1), the cube's silhouette is the hexagon of the six edges that join the
+// corners other than (1, 1, 1) and (-1, -1, -1).
+void expect_cube_silhouette(const Picture& p, const ViewProjector& project) {
+    ASSERT_EQ(p.width, 256);
+    Pixel corners[6];
+    for (int i = 0; i < 6; ++i) corners[i] = project(kHexagon[i]);
+    const double hw = kLineWidth / 2;
+    long stray = 0, ink = 0;
+    for (int y = 0; y < p.height; ++y) {
+        for (int x = 0; x < p.width; ++x) {
+            if (!p.is_ink(x, y)) continue;
+            ++ink;
+            double nearest = 1e9;
+            for (int i = 0; i < 6; ++i)
+                nearest = std::min(nearest, distance_to_segment({x + 0.5, y + 0.5}, corners[i], corners[(i + 1) % 6]));
+            stray += nearest > hw + 1.5;
+        }
+    }
+    EXPECT_GT(ink, 0);
+    EXPECT_EQ(stray, 0) << "ink that is not on one of the six silhouette edges";
+    for (int i = 0; i < 6; ++i) {
+        int missing = 0;
+        for (int s = 1; s < 40; ++s) {
+            const double t = s / 40.0;
+            const Pixel q{corners[i].x + t * (corners[(i + 1) % 6].x - corners[i].x),
+                          corners[i].y + t * (corners[(i + 1) % 6].y - corners[i].y)};
+            bool found = false;
+            for (int dy = -1; dy <= 1 && !found; ++dy)
+                for (int dx = -1; dx <= 1 && !found; ++dx) found = p.is_ink(int(q.x) + dx, int(q.y) + dy);
+            missing += !found;
+        }
+        EXPECT_EQ(missing, 0) << "gaps along silhouette edge " << i;
+    }
+}
+
+const double kCornerOnElevation = std::atan(1.0 / std::sqrt(2.0)) * 180 / kPi;  // 35.26 degrees
+
+TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesOrtho) {
+    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
+    expect_cube_silhouette(render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation)},
+                                  "cube_ortho.png"),
+                           project);
+}
+
+TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesPerspective) {
+    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, false, 256, 256};
+    expect_cube_silhouette(render(cube_file(), {"--view", "45," + std::to_string(kCornerOnElevation)},
+                                  "cube_persp.png"),
+                           project);
+}
+
+// With creases on, the three edges at the near corner appear; the three at the far corner are
+// creases too, but facing away, so their spokes stay empty.
+TEST(OutlineAlone, CreasesShowOnlyWhereVisible) {
+    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
+    const Picture p = render(cube_file(),
+                             {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--crease-angle", "45"},
+                             "cube_creases.png");
+    ASSERT_EQ(p.width, 256);
+    const Pixel center = project({0, 0, 0});
+    auto spoke_ink = [&](Vec3 end) {
+        const Pixel e = project(end);
+        int found = 0;
+        for (int s = 8; s < 32; ++s) {  // the middle of the spoke, away from the hexagon and the center
+            const double t = s / 40.0;
+            found += p.is_ink(int(center.x + t * (e.x - center.x)), int(center.y + t * (e.y - center.y)));
+        }
+        return found;
+    };
+    for (Vec3 near_end : {Vec3{-1, 1, 1}, Vec3{1, -1, 1}, Vec3{1, 1, -1}}) EXPECT_GE(spoke_ink(near_end), 22);
+    for (Vec3 far_end : {Vec3{1, -1, -1}, Vec3{-1, 1, -1}, Vec3{-1, -1, 1}}) EXPECT_EQ(spoke_ink(far_end), 0);
+}
+
+// A small cube wholly behind a big one: its front face's edges are silhouettes, and only the
+// depth pre-pass (outline alone) or the fill can hide them.
+void expect_hidden_cube_hidden(const std::vector<std::string>& passes, const std::string& name) {
+    std::vector<std::string> args = {"--ortho", "--view", "0,0"};
+    args.insert(args.end(), passes.begin(), passes.end());
+    const Picture p = render(two_cubes_file(), args, name);
+    ASSERT_EQ(p.width, 256);
+    // Bounds z from -3.5 to 1: center (0, 0, -1.25), radius |(1, 1, 2.25)|.
+    const double radius = std::sqrt(1 + 1 + 2.25 * 2.25);
+    const ViewProjector project{{0, 0, -1.25}, radius, 0, 0, 0.9, true, 256, 256};
+    const Pixel big_min = project({-1, 1, 1}), big_max = project({1, -1, 1});
+    long hidden_ink = 0, visible_ink = 0;
+    for (int y = 0; y < p.height; ++y) {
+        for (int x = 0; x < p.width; ++x) {
+            if (!p.is_ink(x, y)) continue;
+            const bool well_inside = x > big_min.x + 4 && x < big_max.x - 4 && y > big_min.y + 4 && y < big_max.y - 4;
+            (well_inside ? hidden_ink : visible_ink) += 1;
+        }
+    }
+    EXPECT_EQ(hidden_ink, 0) << "edges of the hidden cube show through";
+    EXPECT_GT(visible_ink, 4 * (big_max.x - big_min.x)) << "the big cube's outline is missing";
+}
+
+TEST(OutlineAlone, DepthPrePassHidesWhatTheModelHides) {
+    expect_hidden_cube_hidden({"--passes", "outline"}, "two_cubes_outline.png");
+}
+
+TEST(OutlineWithFill, FillHidesWhatTheModelHides) {
+    expect_hidden_cube_hidden({"--passes", "fill,outline", "--light", "0,0,1"}, "two_cubes_fill.png");
+}
+
+}  // namespace
+}  // namespace inkfin_test

@@ -1,0 +1,151 @@
+#include "render_harness.h"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include "test_meshes.h"
+
+namespace inkfin_test {
+
+namespace {
+
+std::string quote(const std::string& text) {
+    std::string quoted = "'";
+    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+}  // namespace
+
+RunResult run_program(const std::string& program, const std::vector<std::string>& args,
+                      const std::string& wrapper) {
+    static int counter = 0;
+    const std::string err_path = scratch_dir() + "stderr_" + std::to_string(counter++) + ".txt";
+    std::string command = wrapper.empty() ? "" : wrapper + " ";
+    command += quote(program);
+    for (const std::string& arg : args) command += " " + quote(arg);
+    command += " >/dev/null 2>" + quote(err_path);
+    RunResult result;
+    const int status = std::system(command.c_str());
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    result.stderr_text = read_text(err_path);
+    return result;
+}
+
+std::string inkview_path() { return std::string(INKFIN_BIN_DIR) + "/inkview"; }
+std::string inkbake_path() { return std::string(INKFIN_BIN_DIR) + "/inkbake"; }
+
+RunResult run_inkview(const std::vector<std::string>& args) { return run_program(inkview_path(), args); }
+
+bool file_exists(const std::string& path) {
+    struct stat info;
+    return ::stat(path.c_str(), &info) == 0;
+}
+
+bool program_on_path(const std::string& name) {
+    return std::system(("command -v " + quote(name) + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+namespace {
+
+bool scratch_made = false;
+
+std::string scratch_path() {
+    return ::testing::TempDir() + "inkfin_render_" + std::to_string(::getpid()) + "/";
+}
+
+// Removes the scratch folder after a run that passed; after a failure it stays, so the
+// pictures named in the failure messages can be looked at.
+class ScratchCleanup : public ::testing::Environment {
+public:
+    void TearDown() override {
+        if (!scratch_made) return;
+        if (::testing::UnitTest::GetInstance()->Passed())
+            std::filesystem::remove_all(scratch_path());
+        else
+            std::fprintf(stderr, "render test files kept in %s\n", scratch_path().c_str());
+    }
+};
+const ::testing::Environment* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+}  // namespace
+
+const std::string& scratch_dir() {
+    static const std::string dir = [] {
+        std::string path = scratch_path();
+        ::mkdir(path.c_str(), 0755);
+        scratch_made = true;
+        return path;
+    }();
+    return dir;
+}
+
+const std::string& sphere_file() {
+    static const std::string path = [] {
+        std::string file = scratch_dir() + "sphere.emesh";
+        write_emesh(file, make_uv_sphere(128, 64));
+        return file;
+    }();
+    return path;
+}
+
+const std::string& cube_file() {
+    static const std::string path = [] {
+        std::string file = scratch_dir() + "cube.emesh";
+        write_emesh(file, make_cube());
+        return file;
+    }();
+    return path;
+}
+
+const std::string& two_cubes_file() {
+    static const std::string path = [] {
+        std::string file = scratch_dir() + "two_cubes.emesh";
+        write_emesh(file, make_cube_hiding_a_cube());
+        return file;
+    }();
+    return path;
+}
+
+Picture read_png(const std::string& path) {
+    Picture picture;
+    int channels = 0;
+    stbi_uc* pixels = stbi_load(path.c_str(), &picture.width, &picture.height, &channels, 4);
+    if (!pixels) {
+        picture.width = picture.height = 0;
+        return picture;
+    }
+    picture.rgba.assign(pixels, pixels + size_t(picture.width) * picture.height * 4);
+    stbi_image_free(pixels);
+    return picture;
+}
+
+long count_differing(const Picture& a, const Picture& b, int level) {
+    if (a.width != b.width || a.height != b.height) return -1;
+    long count = 0;
+    for (size_t i = 0; i < a.rgba.size(); i += 4) {
+        bool differs = false;
+        for (int c = 0; c < 3; ++c) differs = differs || std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c])) > level;
+        count += differs;
+    }
+    return count;
+}
+
+}  // namespace inkfin_test

@@ -1,0 +1,47 @@
+// What the render tests share: running the programs, reading their PNGs, the test meshes as
+// files, and the view arithmetic of DESIGN.md written out independently of the runtime.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace inkfin_test {
+
+struct RunResult {
+    int exit_code = -1;
+    std::string stderr_text;
+};
+
+// Runs `program args...` (each argument quoted), optionally behind `wrapper` (e.g. xvfb-run).
+RunResult run_program(const std::string& program, const std::vector<std::string>& args,
+                      const std::string& wrapper = "");
+RunResult run_inkview(const std::vector<std::string>& args);
+std::string inkview_path();
+std::string inkbake_path();
+bool file_exists(const std::string& path);
+bool program_on_path(const std::string& name);
+
+// A folder for this test process's files (removed by nobody: the system's temp dir).
+const std::string& scratch_dir();
+// The test meshes as .emesh files, made once per process.
+const std::string& sphere_file();  // unit sphere, 128 segments x 64 rings (16128 triangles)
+const std::string& cube_file();    // [-1, 1]^3
+const std::string& two_cubes_file();  // make_cube_hiding_a_cube()
+
+struct Picture {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+    const uint8_t* at(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
+    bool is_ink(int x, int y, int level = 64) const {
+        if (x < 0 || y < 0 || x >= width || y >= height) return false;
+        const uint8_t* p = at(x, y);
+        return p[0] < level && p[1] < level && p[2] < level;
+    }
+};
+// Reads a PNG (4 channels); width 0 when it cannot.
+Picture read_png(const std::string& path);
+// Pixels differing by more than `level` in any channel; -1 when the sizes differ.
+long count_differing(const Picture& a, const Picture& b, int level);
+
+}  // namespace inkfin_test

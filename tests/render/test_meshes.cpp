@@ -1,0 +1,172 @@
+#include "test_meshes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+namespace inkfin_test {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+emesh::Vertex make_vertex(double x, double y, double z, double nx, double ny, double nz) {
+    emesh::Vertex v{};
+    v.position[0] = float(x);
+    v.position[1] = float(y);
+    v.position[2] = float(z);
+    double length = std::sqrt(nx * nx + ny * ny + nz * nz);
+    v.normal[0] = float(nx / length);
+    v.normal[1] = float(ny / length);
+    v.normal[2] = float(nz / length);
+    return v;
+}
+
+void copy3(float* out, const float* in) {
+    out[0] = in[0];
+    out[1] = in[1];
+    out[2] = in[2];
+}
+
+}  // namespace
+
+TestMesh make_uv_sphere(int segments, int rings) {
+    TestMesh mesh;
+    // One vertex at each pole, rings - 1 circles between them.
+    mesh.vertices.push_back(make_vertex(0, 1, 0, 0, 1, 0));
+    for (int ring = 1; ring < rings; ++ring) {
+        const double polar = kPi * ring / rings;
+        for (int s = 0; s < segments; ++s) {
+            const double azimuth = 2.0 * kPi * s / segments;
+            const double x = std::sin(polar) * std::sin(azimuth);
+            const double y = std::cos(polar);
+            const double z = std::sin(polar) * std::cos(azimuth);
+            mesh.vertices.push_back(make_vertex(x, y, z, x, y, z));
+        }
+    }
+    mesh.vertices.push_back(make_vertex(0, -1, 0, 0, -1, 0));
+    const uint32_t south = uint32_t(mesh.vertices.size() - 1);
+    auto ring_vertex = [&](int ring, int s) { return uint32_t(1 + (ring - 1) * segments + (s % segments)); };
+    for (int s = 0; s < segments; ++s) {
+        // Counter-clockwise seen from outside: the azimuth grows from +Z toward +X.
+        mesh.triangles.push_back({{0, ring_vertex(1, s), ring_vertex(1, s + 1)}});
+        for (int ring = 1; ring + 1 < rings; ++ring) {
+            const uint32_t a = ring_vertex(ring, s), b = ring_vertex(ring, s + 1);
+            const uint32_t c = ring_vertex(ring + 1, s), d = ring_vertex(ring + 1, s + 1);
+            mesh.triangles.push_back({{a, c, d}});
+            mesh.triangles.push_back({{a, d, b}});
+        }
+        mesh.triangles.push_back({{ring_vertex(rings - 1, s), south, ring_vertex(rings - 1, s + 1)}});
+    }
+    return mesh;
+}
+
+TestMesh make_cube() {
+    TestMesh mesh;
+    for (int i = 0; i < 8; ++i) {
+        const double x = i & 1 ? 1 : -1, y = i & 2 ? 1 : -1, z = i & 4 ? 1 : -1;
+        mesh.vertices.push_back(make_vertex(x, y, z, x, y, z));
+    }
+    // Each face as a quad, counter-clockwise seen from outside, split along its first diagonal.
+    const uint32_t faces[6][4] = {
+        {1, 3, 7, 5},  // +X
+        {0, 4, 6, 2},  // -X
+        {2, 6, 7, 3},  // +Y
+        {0, 1, 5, 4},  // -Y
+        {4, 5, 7, 6},  // +Z
+        {0, 2, 3, 1},  // -Z
+    };
+    for (const auto& f : faces) {
+        mesh.triangles.push_back({{f[0], f[1], f[2]}});
+        mesh.triangles.push_back({{f[0], f[2], f[3]}});
+    }
+    return mesh;
+}
+
+TestMesh make_cube_hiding_a_cube() {
+    TestMesh mesh = make_cube();
+    const TestMesh small = make_cube();
+    const uint32_t first = uint32_t(mesh.vertices.size());
+    for (emesh::Vertex v : small.vertices) {
+        for (float& c : v.position) c *= 0.5f;
+        v.position[2] -= 3.0f;
+        mesh.vertices.push_back(v);
+    }
+    for (emesh::Triangle t : small.triangles) {
+        for (uint32_t& i : t.v) i += first;
+        mesh.triangles.push_back(t);
+    }
+    return mesh;
+}
+
+std::vector<uint8_t> to_emesh_bytes(const TestMesh& mesh) {
+    // Unique undirected edges in first-use order, with the faces that use them.
+    struct EdgeUse {
+        uint32_t from, to, third, face;
+    };
+    std::map<std::pair<uint32_t, uint32_t>, size_t> index_of;
+    std::vector<std::vector<EdgeUse>> uses;
+    for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+        const uint32_t* v = mesh.triangles[t].v;
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
+            auto key = std::minmax(a, b);
+            auto [it, inserted] = index_of.emplace(std::make_pair(key.first, key.second), uses.size());
+            if (inserted) uses.emplace_back();
+            uses[it->second].push_back({a, b, c, t});
+        }
+    }
+    std::vector<emesh::Edge> edges;
+    std::vector<emesh::Evo> evos;
+    for (const auto& list : uses) {
+        const EdgeUse& first = list[0];
+        emesh::Edge edge{};
+        edge.v0 = first.from;
+        edge.v1 = first.to;
+        edge.v2 = first.third;
+        edge.f0 = first.face;
+        edge.face_count = uint32_t(list.size());
+        if (list.size() == 1) {
+            edge.v3 = emesh::kNoIndex;
+            edge.f1 = emesh::kNoIndex;
+            edge.flags = emesh::kEdgeBoundary | emesh::kEdgeAlwaysDraw;
+        } else {
+            edge.v3 = list[1].third;
+            edge.f1 = list[1].face;
+            edge.flags = list.size() > 2 ? emesh::kEdgeNonManifold | emesh::kEdgeAlwaysDraw : 0;
+        }
+        emesh::Evo evo{};
+        copy3(evo.v0, mesh.vertices[edge.v0].position);
+        copy3(evo.v1, mesh.vertices[edge.v1].position);
+        copy3(evo.v2, mesh.vertices[edge.v2].position);
+        const bool always = edge.flags & emesh::kEdgeAlwaysDraw;
+        copy3(evo.v3, mesh.vertices[always ? edge.v2 : edge.v3].position);
+        copy3(evo.n0, mesh.vertices[edge.v0].normal);
+        copy3(evo.n1, mesh.vertices[edge.v1].normal);
+        edges.push_back(edge);
+        evos.push_back(evo);
+    }
+
+    emesh::WriteInput input{};
+    input.sections = {
+        {emesh::kTagVertices, sizeof(emesh::Vertex), mesh.vertices.size(), mesh.vertices.data()},
+        {emesh::kTagTriangles, sizeof(emesh::Triangle), mesh.triangles.size(), mesh.triangles.data()},
+        {emesh::kTagEdges, sizeof(emesh::Edge), edges.size(), edges.data()},
+        {emesh::kTagEvos, sizeof(emesh::Evo), evos.size(), evos.data()},
+    };
+    emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max,
+                          input.radius);
+    return emesh::serialize(input);
+}
+
+void write_emesh(const std::string& path, const TestMesh& mesh) {
+    const std::vector<uint8_t> bytes = to_emesh_bytes(mesh);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace inkfin_test
