@@ -11,7 +11,7 @@ mkdir -p "$out"
 
 "$build/bin/inkbake" "$root/samples/spot.obj" -o "$out/spot.emesh" -v
 "$build/bin/emesh" info "$out/spot.emesh"
-"$build/bin/inkview" "$out/spot.emesh" --headless -o "$out/spot.png" --view 30,15
+"$build/bin/inkview" "$out/spot.emesh" --headless -o "$out/spot.png" --view 140,20 --size 800x800 --alpha 0.3 --line-width 5 --msaa 4
 echo "rendered $out/spot.png"
 if [[ -n "${DISPLAY:-}" || -n "${WAYLAND_DISPLAY:-}" ]]; then
   "$build/bin/inkview" "$out/spot.emesh"
