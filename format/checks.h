@@ -14,6 +14,7 @@ struct KnownSection {
     uint32_t tag;
     uint32_t stride;
     bool required;
+    uint16_t since_minor;  // the minor version that introduced the tag
 };
 const KnownSection* known_section(uint32_t tag);  // nullptr for a tag v1 does not know
 

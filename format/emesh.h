@@ -20,7 +20,7 @@ namespace emesh {
 // Fixed layout. All integers and floats are little-endian; the structs below are the bytes.
 
 constexpr uint16_t kMajorVersion = 1;
-constexpr uint16_t kMinorVersion = 0;
+constexpr uint16_t kMinorVersion = 1;  // the newest minor this library reads in full (see SPEC.md)
 constexpr uint64_t kSectionAlignment = 4096;  // every section payload starts on this boundary
 constexpr uint32_t kNoIndex = 0xFFFFFFFFu;    // "no face" / "no vertex" in index fields
 
@@ -81,6 +81,13 @@ constexpr uint32_t kTagEdges = make_tag('E', 'D', 'G', 'E');      // Edge
 constexpr uint32_t kTagEvos = make_tag('E', 'V', 'O', 'S');       // Evo
 // Optional sections.
 constexpr uint32_t kTagMetadata = make_tag('M', 'E', 'T', 'A');   // UTF-8 JSON, stride 1
+constexpr uint32_t kTagField = make_tag('F', 'E', 'L', 'D');      // FieldSample, since 1.1
+constexpr uint32_t kTagSeeds = make_tag('S', 'E', 'E', 'D');      // Seed, since 1.1
+
+// The minor version that introduced a tag: 0 for the 1.0 sections, 1 for FELD and SEED. The
+// writer stamps a file with the highest minor its sections need, so a file without the 1.1
+// sections stays a 1.0 file, byte for byte.
+uint16_t minor_version_of_tag(uint32_t tag);
 
 struct Vertex {
     float position[3];
@@ -124,6 +131,30 @@ struct Evo {
     float n0[3], n1[3];
 };
 static_assert(sizeof(Evo) == 72, "Evo is 72 bytes");
+
+// Per-vertex surface analysis (FELD, one per VERT entry, same order). Two vec4s for std430.
+// `direction` is the baked direction field: unit, tangent to the vertex normal; for a field of
+// symmetry n (META "field"."symmetry", 2 or 4) it is one of n directions 360/n degrees apart.
+// `principal` is the unit tangent direction of k1. k1 >= k2 are the principal curvatures,
+// positive where the surface bends away from its normal (a sphere with outward normals: +1/r).
+struct FieldSample {
+    float direction[3];
+    float k1;
+    float principal[3];
+    float k2;
+};
+static_assert(sizeof(FieldSample) == 32, "FieldSample is 32 bytes");
+
+// A seed point for marks (SEED). The point is the barycentric combination of the triangle's
+// corners: b[0] * TRIS[face].v[0] + b[1] * v[1] + b[2] * v[2], with b >= 0 summing to 1. `id` is
+// stable: 0..count-1, each once; a mark's look is derived from it and from `phase` in [0, 1).
+struct Seed {
+    uint32_t face;
+    uint32_t id;
+    float barycentric[3];
+    float phase;
+};
+static_assert(sizeof(Seed) == 24, "Seed is 24 bytes");
 
 // ---------------------------------------------------------------------------------------------
 // Errors
@@ -179,6 +210,8 @@ struct View {
     Span<Edge> edges;
     Span<Evo> evos;
     Span<char> metadata;           // empty when the file has no META section
+    Span<FieldSample> field;       // empty without FELD; else one per vertex
+    Span<Seed> seeds;              // empty without SEED; every face index < triangle count
 
     // Locates a section by tag; nullptr when absent.
     const SectionEntry* find(uint32_t tag) const;
@@ -189,12 +222,13 @@ struct View {
 };
 
 // Checks the header, the table, every known section's stride and size, and every index (triangle
-// and edge vertex and face indices in range), then fills `out`. Hashes, float finiteness and
+// and edge vertex and face indices, seed faces in range; FELD as long as VERT), then fills `out`. Hashes, float finiteness and
 // padding are left to validate(): this is the fast load path. `data` must be 8-byte aligned.
 Error open(const void* data, size_t size, View& out);
 
 // Everything open() checks, plus per-section and table hashes, overlap, zero padding, finite
-// floats, unit normals, flags, consistency of EVOs with VERT/EDGE and of the header's bounds.
+// floats, unit normals, flags, consistency of EVOs with VERT/EDGE and of the header's bounds,
+// unit tangent field directions, seed barycentrics and ids.
 // Returns every problem found (empty when the file is valid).
 std::vector<Error> validate(const void* data, size_t size);
 

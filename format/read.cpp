@@ -12,11 +12,13 @@ namespace detail {
 namespace {
 
 constexpr KnownSection kKnown[] = {
-    {kTagVertices, sizeof(Vertex), true},
-    {kTagTriangles, sizeof(Triangle), true},
-    {kTagEdges, sizeof(Edge), true},
-    {kTagEvos, sizeof(Evo), true},
-    {kTagMetadata, 1, false},
+    {kTagVertices, sizeof(Vertex), true, 0},
+    {kTagTriangles, sizeof(Triangle), true, 0},
+    {kTagEdges, sizeof(Edge), true, 0},
+    {kTagEvos, sizeof(Evo), true, 0},
+    {kTagMetadata, 1, false, 0},
+    {kTagField, sizeof(FieldSample), false, 1},
+    {kTagSeeds, sizeof(Seed), false, 1},
 };
 
 std::string num(uint64_t v) { return std::to_string(v); }
@@ -163,6 +165,8 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
     span_of(kTagEdges, view.edges);
     span_of(kTagEvos, view.evos);
     span_of(kTagMetadata, view.metadata);
+    span_of(kTagField, view.field);
+    span_of(kTagSeeds, view.seeds);
     out = view;
 }
 
@@ -211,8 +215,20 @@ void check_indices(const View& view, Problems& problems) {
             if (problems.stop()) return;
         }
     }
+    // Seeds name a triangle; a runtime fetches its corners on the GPU, so the face must exist.
+    for (size_t i = 0; i < view.seeds.size; ++i) {
+        if (view.seeds[i].face < nt) continue;
+        ++bad;
+        if (reported++ < kMaxReported)
+            problems.add(ErrorCode::index_out_of_range, "SEED[" + num(i) + "].face = " + num(view.seeds[i].face) +
+                                                            ", only " + num(nt) + " triangles");
+        if (problems.stop()) return;
+    }
     if (reported > kMaxReported)
         problems.add(ErrorCode::index_out_of_range, num(bad) + " out-of-range indices in all");
+    if (view.field.data && view.field.size != view.vertices.size)
+        problems.add(ErrorCode::size_mismatch, "FELD has " + num(view.field.size) + " entries, VERT has " +
+                                                   num(view.vertices.size) + " (one sample per vertex)");
     if (view.evos.size != view.edges.size)
         problems.add(ErrorCode::size_mismatch, "EVOS has " + num(view.evos.size) + " entries, EDGE has " +
                                                    num(view.edges.size) + " (one EVO per edge)");
@@ -221,6 +237,11 @@ void check_indices(const View& view, Problems& problems) {
 }  // namespace detail
 
 bool is_known_tag(uint32_t tag) { return detail::known_section(tag) != nullptr; }
+
+uint16_t minor_version_of_tag(uint32_t tag) {
+    const detail::KnownSection* k = detail::known_section(tag);
+    return k ? k->since_minor : 0;
+}
 
 const SectionEntry* View::find(uint32_t tag) const {
     if (!header) return nullptr;

@@ -25,8 +25,9 @@ void check_table_and_layout(const View& view, Problems& problems) {
     if (table_hash != h.table_hash)
         problems.add(ErrorCode::hash_mismatch, "header and section table hash " + num(table_hash) +
                                                    ", header.table_hash says " + num(h.table_hash));
-    // A 1.0 file has nothing in its flags or reserved fields; later minors may use them.
-    if (h.minor == 0) {
+    // Minors this library knows (1.0, 1.1) have nothing in their flags or reserved fields; later
+    // minors may use them.
+    if (h.minor <= kMinorVersion) {
         bool reserved_zero = h.flags == 0 && h.reserved0 == 0 && h.reserved1 == 0;
         for (uint8_t b : h.reserved2) reserved_zero = reserved_zero && b == 0;
         if (!reserved_zero) problems.add(ErrorCode::bad_value, "header flags or reserved fields are not zero in a 1.0 file");
@@ -173,6 +174,74 @@ void check_evos_finite(const View& view, Problems& problems) {
     if (bad) problems.add(ErrorCode::non_finite, num(bad) + " EVOs hold NaN or infinity");
 }
 
+double length3(const float v[3]) {
+    return std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+}
+double dot3(const float a[3], const float b[3]) {
+    return double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2];
+}
+
+// FELD: finite, unit (±1e-3) and tangent (|d · n| <= 1e-3 against the stored vertex normal)
+// directions, finite curvatures with k1 >= k2. Counted per kind, the first offender named.
+void check_field(const View& view, Problems& problems) {
+    constexpr double kTolerance = 1e-3;
+    struct Count {
+        uint64_t n = 0;
+        size_t first = 0;
+        void add(size_t i) {
+            if (n++ == 0) first = i;
+        }
+    } non_finite, not_unit, not_tangent, unordered;
+    for (size_t i = 0; i < view.field.size && i < view.vertices.size; ++i) {
+        const FieldSample& f = view.field[i];
+        if (!finite3(f.direction) || !finite3(f.principal) || !std::isfinite(f.k1) || !std::isfinite(f.k2)) {
+            non_finite.add(i);
+            continue;
+        }
+        const float* normal = view.vertices[i].normal;
+        if (!(std::fabs(length3(f.direction) - 1) <= kTolerance) || !(std::fabs(length3(f.principal) - 1) <= kTolerance))
+            not_unit.add(i);
+        if (!(std::fabs(dot3(f.direction, normal)) <= kTolerance) || !(std::fabs(dot3(f.principal, normal)) <= kTolerance))
+            not_tangent.add(i);
+        if (!(f.k1 >= f.k2)) unordered.add(i);
+    }
+    auto report = [&](const Count& c, ErrorCode code, const char* what) {
+        if (c.n) problems.add(code, num(c.n) + " field samples " + what + " (first FELD[" + num(c.first) + "])");
+    };
+    report(non_finite, ErrorCode::non_finite, "hold NaN or infinity");
+    report(not_unit, ErrorCode::bad_value, "have a direction that is not unit length");
+    report(not_tangent, ErrorCode::bad_value, "have a direction not tangent to the vertex normal");
+    report(unordered, ErrorCode::bad_value, "have k1 < k2");
+}
+
+// SEED: barycentrics finite, >= 0 and summing to 1 (±1e-5); phases in [0, 1); ids a permutation
+// of 0..count-1, so every mark has its own look.
+void check_seeds(const View& view, Problems& problems) {
+    uint64_t bad_bary = 0, bad_phase = 0, bad_id = 0;
+    size_t first_bary = 0, first_phase = 0, first_id = 0;
+    std::vector<uint8_t> seen(view.seeds.size, 0);
+    for (size_t i = 0; i < view.seeds.size; ++i) {
+        const Seed& s = view.seeds[i];
+        const float* b = s.barycentric;
+        const bool bary_ok = finite3(b) && b[0] >= 0 && b[1] >= 0 && b[2] >= 0 &&
+                             std::fabs(double(b[0]) + b[1] + b[2] - 1.0) <= 1e-5;
+        if (!bary_ok && bad_bary++ == 0) first_bary = i;
+        if (!(s.phase >= 0.0f && s.phase < 1.0f) && bad_phase++ == 0) first_phase = i;
+        const bool id_ok = s.id < view.seeds.size && !seen[s.id];
+        if (id_ok) seen[s.id] = 1;
+        if (!id_ok && bad_id++ == 0) first_id = i;
+    }
+    if (bad_bary)
+        problems.add(ErrorCode::bad_value, num(bad_bary) + " seeds have barycentric coordinates that are not finite, "
+                                           "non-negative and summing to 1 (first SEED[" + num(first_bary) + "])");
+    if (bad_phase)
+        problems.add(ErrorCode::bad_value, num(bad_phase) + " seeds have a phase outside [0, 1) (first SEED[" +
+                                               num(first_phase) + "])");
+    if (bad_id)
+        problems.add(ErrorCode::bad_value, num(bad_id) + " seeds have an id that repeats or is not below the seed count " +
+                                               num(view.seeds.size) + " (first SEED[" + num(first_id) + "])");
+}
+
 }  // namespace
 
 std::vector<Error> validate(const void* data, size_t size) {
@@ -187,6 +256,8 @@ std::vector<Error> validate(const void* data, size_t size) {
     check_edges(view, problems);
     check_evos_finite(view, problems);
     check_metadata(view, problems);
+    check_field(view, problems);
+    check_seeds(view, problems);
     return std::move(problems.list());
 }
 

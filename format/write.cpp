@@ -26,7 +26,11 @@ Layout plan(const WriteInput& input) {
     std::memset(&h, 0, sizeof h);
     std::memcpy(h.magic, kMagic, 8);
     h.major = kMajorVersion;
-    h.minor = kMinorVersion;
+    // The lowest minor that describes every section written: files without the 1.1 sections
+    // stay 1.0 files, so old readers' validators and the golden file's bytes are unaffected.
+    h.minor = 0;
+    for (const SectionSource& s : input.sections)
+        if (minor_version_of_tag(s.tag) > h.minor) h.minor = minor_version_of_tag(s.tag);
     h.header_size = sizeof(Header);
     h.table_offset = sizeof(Header);
     h.section_count = uint32_t(input.sections.size());

@@ -35,11 +35,26 @@ add_library(inkbake_core STATIC
   bake/topology.cpp
   bake/orientation.cpp
   bake/evo.cpp
+  bake/subdivide.cpp
+  bake/mesh_measures.cpp
+  bake/curvature.cpp
+  bake/direction_field.cpp
+  bake/poisson_seeds.cpp
   bake/bake.cpp
   bake/metadata.cpp
 )
 target_include_directories(inkbake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bake)
 target_link_libraries(inkbake_core PUBLIC inkbake_import inkfin_format)
+
+# OpenSubdiv 3.5's Debian package ships a CMake config naming static libraries it does not
+# install, so find_package(OpenSubdiv) fails: find the shared library and the headers directly.
+find_library(INKFIN_OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
+find_path(INKFIN_OSD_INCLUDE_DIR opensubdiv/version.h REQUIRED)
+# After find_package(CGAL) a plain find_package(Eigen3) gets CGAL's module without a target:
+# ask for the package's own config.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_include_directories(inkbake_core SYSTEM PRIVATE ${INKFIN_OSD_INCLUDE_DIR})
+target_link_libraries(inkbake_core PRIVATE ${INKFIN_OSD_CPU_LIBRARY} Eigen3::Eigen)
 
 find_package(CLI11 CONFIG REQUIRED)
 

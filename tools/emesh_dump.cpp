@@ -35,6 +35,36 @@ int run_dump(const std::string& path, const emesh::View& view, const std::string
                              {"flags", e.flags},
                              {"face_count", e.face_count}});
         out = {{"edges", edges}};
+    } else if (kind == "field") {
+        if (!view.find(emesh::kTagField)) return fail(kInvalid, path, "the file has no FELD section (bake with --field)");
+        json positions = json::array(), directions = json::array(), principal = json::array();
+        json k1 = json::array(), k2 = json::array();
+        for (size_t i = 0; i < view.field.size; ++i) {
+            const emesh::FieldSample& f = view.field[i];
+            positions.push_back(vec3(view.vertices[i].position));  // open() checked FELD.count == VERT.count
+            directions.push_back(vec3(f.direction));
+            principal.push_back(vec3(f.principal));
+            k1.push_back(f.k1);
+            k2.push_back(f.k2);
+        }
+        out = {{"positions", positions}, {"directions", directions}, {"principal_directions", principal},
+               {"k1", k1}, {"k2", k2}};
+    } else if (kind == "marks") {
+        if (!view.find(emesh::kTagSeeds)) return fail(kInvalid, path, "the file has no SEED section (bake with --marks)");
+        json positions = json::array(), ids = json::array(), faces = json::array(), bary = json::array();
+        json phases = json::array();
+        for (const emesh::Seed& s : view.seeds) {
+            const emesh::Triangle& t = view.triangles[s.face];  // open() checked face < TRIS.count
+            double p[3] = {0, 0, 0};
+            for (int c = 0; c < 3; ++c)
+                for (int a = 0; a < 3; ++a) p[a] += double(s.barycentric[c]) * view.vertices[t.v[c]].position[a];
+            positions.push_back({p[0], p[1], p[2]});
+            ids.push_back(s.id);
+            faces.push_back(s.face);
+            bary.push_back(vec3(s.barycentric));
+            phases.push_back(s.phase);
+        }
+        out = {{"positions", positions}, {"ids", ids}, {"faces", faces}, {"barycentric", bary}, {"phases", phases}};
     } else if (kind == "metadata") {
         if (view.metadata.empty()) return fail(kInvalid, path, "the file has no META section");
         out = json::parse(view.metadata.begin(), view.metadata.end(), nullptr, false);

@@ -2,7 +2,8 @@
 //
 //   emesh info FILE [--json]        counts, bounds and sections
 //   emesh validate FILE [--json]    exit 0 when valid, 3 otherwise, naming every problem
-//   emesh dump FILE KIND --json     a section's contents (vertices, triangles, edges, metadata)
+//   emesh dump FILE KIND --json     a section's contents (vertices, triangles, edges, metadata,
+//                                   field, marks)
 //
 // Exit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file.
 #include <CLI/CLI.hpp>
@@ -34,9 +35,9 @@ int main(int argc, char** argv) {
     validate->add_flag("--json", json, "One JSON object on stdout");
     CLI::App* dump = app.add_subcommand("dump", "Print a section's contents");
     dump->add_option("file", path, "The .emesh file")->required();
-    dump->add_option("kind", kind, "vertices, triangles, edges or metadata")
+    dump->add_option("kind", kind, "vertices, triangles, edges, metadata, field (FELD) or marks (SEED)")
         ->required()
-        ->check(CLI::IsMember({"vertices", "triangles", "edges", "metadata"}));
+        ->check(CLI::IsMember({"vertices", "triangles", "edges", "metadata", "field", "marks"}));
     dump->add_flag("--json", json, "JSON output (the only format)");
     try {
         app.parse(argc, argv);

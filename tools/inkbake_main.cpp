@@ -51,7 +51,20 @@ void print_stats(const std::string& output, const inkbake::BakedMesh& m, double 
            (unsigned long long)s.flipped_triangles, (unsigned long long)s.inconsistent_edges);
     printf("  normals     %llu given, %llu computed, %llu fallback\n", (unsigned long long)s.given_normals_used,
            (unsigned long long)s.computed_normals, (unsigned long long)s.fallback_normals);
+    if (s.subdivision_input_faces)
+        printf("  subdivision %llu faces -> %llu faces, %llu edges kept sharp (creases, non-manifold) besides the "
+               "boundary; %llu given normals dropped (recomputed on the refined surface)\n",
+               (unsigned long long)s.subdivision_input_faces, (unsigned long long)s.subdivision_output_faces,
+               (unsigned long long)s.sharp_edges, (unsigned long long)s.dropped_given_normals);
+    if (!m.field.empty())
+        printf("  field       %zu samples, %llu vertices without a solved direction (given their k1 direction)\n",
+               m.field.size(), (unsigned long long)s.field_undirected_vertices);
+    if (!m.seeds.empty())
+        printf("  seeds       %zu, closest two %.6g apart\n", m.seeds.size(), s.seed_spacing);
     printf("  time        import %.1f ms, bake %.1f ms, write %.1f ms\n", import_ms, bake_ms, write_ms);
+    printf("  stages     ");
+    for (const inkbake::StageTime& t : m.stage_times) printf(" %s %.1f ms", t.stage, t.ms);
+    printf("\n");
 }
 
 int run(int argc, char** argv) {
@@ -82,6 +95,35 @@ int run(int argc, char** argv) {
     app.add_flag("--keep-orientation", keep_orientation,
                  "Keep the input's triangle winding (default: make it consistent, outward when closed)")
         ->group("Geometry");
+    std::string scheme = "catmark";
+    app.add_option("--subdivide", options.subdivide_levels,
+                   "Subdivide the mesh N times with OpenSubdiv before building edges (default: 0, range 0 to 8; "
+                   "creases above --crease-angle and boundaries stay sharp)")
+        ->check(CLI::Range(0, 8))
+        ->type_name("N")
+        ->group("Subdivision");
+    app.add_option("--scheme", scheme, "Subdivision scheme: catmark (Catmull-Clark), loop (triangles) or bilinear "
+                                       "(default: catmark)")
+        ->check(CLI::IsMember({"catmark", "loop", "bilinear"}))
+        ->group("Subdivision");
+    app.add_flag("--field", options.field,
+                 "Bake principal curvatures and a smooth direction field aligned to them (FELD section)")
+        ->group("Surface analysis");
+    app.add_option("--field-symmetry", options.field_symmetry,
+                   "2: a line field (for strokes), 4: a cross field (for hatching) (default: 2)")
+        ->check(CLI::IsMember({2, 4}))
+        ->type_name("N")
+        ->group("Surface analysis");
+    app.add_option("--field-smoothing", options.field_smoothing,
+                   "Smoothing length of the field as a fraction of sqrt(surface area) (default: 0.1, range 0.001 to 10)")
+        ->check(CLI::Range(0.001f, 10.0f))
+        ->type_name("F")
+        ->group("Surface analysis");
+    app.add_option("--marks", options.marks,
+                   "Bake COUNT blue-noise seed points for marks (SEED section) (default: 0, range 0 to 1000000)")
+        ->check(CLI::Range(0u, 1000000u))
+        ->type_name("COUNT")
+        ->group("Surface analysis");
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -92,6 +134,9 @@ int run(int argc, char** argv) {
     }
     options.up = up == "z" ? inkbake::UpAxis::z : inkbake::UpAxis::y;
     options.fix_orientation = !keep_orientation;
+    options.scheme = scheme == "loop"       ? inkbake::SubdivisionScheme::loop
+                     : scheme == "bilinear" ? inkbake::SubdivisionScheme::bilinear
+                                            : inkbake::SubdivisionScheme::catmark;
 
     struct stat st;
     if (stat(output.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) return fail(kIo, output, "is a directory");

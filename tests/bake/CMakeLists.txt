@@ -7,4 +7,7 @@ inkfin_add_gtest(test_bake
     topology_test.cpp
     repair_test.cpp
     roundtrip_test.cpp
+    subdivide_test.cpp
+    field_test.cpp
+    seeds_test.cpp
   LIBS inkbake_core)

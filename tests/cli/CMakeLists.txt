@@ -10,6 +10,7 @@ inkfin_add_gtest(test_cli
     testdata_real_test.cpp
     testdata_bad_test.cpp
     testdata_gltf_test.cpp
+    surface_cli_test.cpp
     kill_during_write_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli inkbake emesh)

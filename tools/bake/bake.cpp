@@ -1,12 +1,18 @@
 // bake.cpp — the pipeline's order of work; each step lives in its own file.
 #include "bake.h"
 
+#include <chrono>
 #include <cmath>
+#include <cstring>
 
+#include "curvature.h"
 #include "diagonals.h"
+#include "direction_field.h"
 #include "evo.h"
 #include "normals.h"
 #include "orientation.h"
+#include "poisson_seeds.h"
+#include "subdivide.h"
 #include "topology.h"
 #include "triangulate.h"
 #include "weld.h"
@@ -25,13 +31,52 @@ std::string plural(uint64_t n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+void to_floats(const Vec3d& v, float out[3]) {
+    out[0] = float(v.x), out[1] = float(v.y), out[2] = float(v.z);
+}
+
+// Curvature and the direction field, as the FELD section stores them.
+std::vector<emesh::FieldSample> field_samples(const BakedMesh& mesh, const BakeOptions& options, BakeStats& stats,
+                                              const std::function<void(const char*)>& stage) {
+    stage("curvature");
+    const std::vector<PrincipalCurvature> curvature = principal_curvatures(mesh.vertices, mesh.triangles);
+    stage("field");
+    DirectionFieldOptions field_options;
+    field_options.symmetry = options.field_symmetry;
+    field_options.smoothing = options.field_smoothing;
+    const DirectionField field = smooth_direction_field(mesh.vertices, mesh.triangles, curvature, field_options);
+    stats.field_undirected_vertices = field.undirected;
+    std::vector<emesh::FieldSample> samples(mesh.vertices.size());
+    for (size_t i = 0; i < samples.size(); ++i) {
+        to_floats(field.directions[i], samples[i].direction);
+        to_floats(curvature[i].d1, samples[i].principal);
+        samples[i].k1 = float(curvature[i].k1);
+        samples[i].k2 = float(curvature[i].k2);
+    }
+    return samples;
+}
+
 }  // namespace
 
 BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, const ProgressFn& progress) {
+    out = BakedMesh();
+    // Each call ends the running stage's timer and starts the named one; repeated names add up.
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point stage_start = Clock::now();
+    const char* running = nullptr;
     auto stage = [&](const char* name, double f) {
         if (progress) progress(name, f);
+        const Clock::time_point now = Clock::now();
+        if (running) {
+            const double ms = std::chrono::duration<double, std::milli>(now - stage_start).count();
+            bool merged = false;
+            for (StageTime& s : out.stage_times)
+                if (std::strcmp(s.stage, running) == 0) s.ms += ms, merged = true;
+            if (!merged) out.stage_times.push_back({running, ms});
+        }
+        running = name;
+        stage_start = now;
     };
-    out = BakedMesh();
     BakeStats& st = out.stats;
     out.warnings = std::move(soup.warnings);
     st.input_positions = soup.positions.size();
@@ -47,6 +92,14 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     st.welded_positions = weld.positions.size();
     for (const Vec3f& p : soup.positions)
         if (!finite(p)) ++st.nonfinite_positions;
+
+    if (options.subdivide_levels > 0) {
+        // The refined mesh replaces the input; its positions are distinct by construction, so
+        // the weld below only renumbers them (and keeps every later step unchanged).
+        stage("subdivide", 0.15);
+        if (std::string e = subdivide_soup(soup, weld, options, st); !e.empty()) return {e};
+        weld = weld_positions(soup.positions, 0.0f);
+    }
 
     stage("triangulate", 0.25);
     std::vector<SoupTriangle> tris;
@@ -155,6 +208,15 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     if (st.fallback_normals)
         out.warnings.push_back(plural(st.fallback_normals, "vertex has", "vertices have") +
                                " no usable normal (only zero-area triangles): set to +Y");
+    if (options.field)
+        out.field = field_samples(out, options, st, [&](const char* name) { stage(name, 0.85); });
+    if (options.marks) {
+        stage("seeds", 0.9);
+        SeedPlacement placed = place_seeds(out.vertices, out.triangles, options.marks);
+        st.seed_spacing = placed.min_distance;
+        out.seeds = std::move(placed.seeds);
+        if (out.seeds.empty()) out.warnings.push_back("no mark seeds: the surface has no area");
+    }
     stage("done", 1.0);
     return {};
 }
@@ -168,6 +230,11 @@ emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const s
         {emesh::kTagEvos, sizeof(emesh::Evo), mesh.evos.size(), mesh.evos.data()},
         {emesh::kTagMetadata, 1, metadata.size(), metadata.data()},
     };
+    // Optional sections only when baked: a plain bake stays a 1.0 file.
+    if (!mesh.field.empty())
+        input.sections.push_back({emesh::kTagField, sizeof(emesh::FieldSample), mesh.field.size(), mesh.field.data()});
+    if (!mesh.seeds.empty())
+        input.sections.push_back({emesh::kTagSeeds, sizeof(emesh::Seed), mesh.seeds.size(), mesh.seeds.data()});
     emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max, input.radius);
     return emesh::write_file_atomic(path, input);
 }

@@ -16,7 +16,8 @@ struct BakeError {
 // Called at each stage so a terminal can show progress: a name and the fraction done.
 using ProgressFn = std::function<void(const char* stage, double fraction)>;
 
-// Weld, triangulate, drop degenerate triangles, orient, compute normals, build edges and EVOs.
+// Weld, (subdivide,) triangulate, drop degenerate triangles, orient, compute normals, build edges
+// and EVOs, (then curvature and the direction field, and mark seeds, when the options ask).
 // Non-finite positions are repaired by dropping them and every polygon that uses them, with a
 // warning; a soup with no triangle left is an error. `soup` is consumed (moved from).
 BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, const ProgressFn& progress = {});

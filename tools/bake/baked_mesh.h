@@ -11,12 +11,22 @@
 namespace inkbake {
 
 enum class UpAxis { y, z };
+enum class SubdivisionScheme { catmark, loop, bilinear };
 
 struct BakeOptions {
     float weld_epsilon = 0.0f;       // 0: weld bit-identical positions only (-0 equals +0)
     UpAxis up = UpAxis::y;           // z: the input is Z-up and is turned to inkfin's Y-up
     float crease_angle_deg = 40.0f;  // edges whose dihedral angle exceeds this get kEdgeCrease
     bool fix_orientation = true;     // make triangle winding consistent (and outward when closed)
+    // Uniform subdivision (OpenSubdiv) of the welded polygons before anything else is built.
+    int subdivide_levels = 0;
+    SubdivisionScheme scheme = SubdivisionScheme::catmark;
+    // Curvature and a smooth direction field (FELD section).
+    bool field = false;
+    int field_symmetry = 2;          // 2: a line field (strokes), 4: a cross field (hatching)
+    float field_smoothing = 0.1f;    // smoothing length as a fraction of sqrt(surface area)
+    // Blue-noise mark seeds (SEED section); 0: none.
+    uint32_t marks = 0;
 };
 
 // What the bake found and did, for -v, the metadata block and tests.
@@ -34,6 +44,19 @@ struct BakeStats {
     uint64_t flipped_triangles = 0;
     uint64_t resplit_quads = 0;             // quads re-split so their diagonals do not collide
     uint64_t components = 0;
+    uint64_t subdivision_input_faces = 0;   // welded polygons handed to OpenSubdiv
+    uint64_t subdivision_output_faces = 0;  // faces of the finest level
+    uint64_t sharp_edges = 0;               // input edges tagged infinitely sharp (creases, non-manifold)
+    uint64_t dropped_given_normals = 0;     // given normals ignored because the surface was subdivided
+    uint64_t field_undirected_vertices = 0; // vertices where the field solve gave no direction
+    double seed_spacing = 0;                // every two seeds are at least this far apart (3D)
+};
+
+// Wall-clock milliseconds per bake stage, for -v; never written into the file (bakes must be
+// reproducible byte for byte).
+struct StageTime {
+    const char* stage;
+    double ms;
 };
 
 struct BakedMesh {
@@ -41,7 +64,10 @@ struct BakedMesh {
     std::vector<emesh::Triangle> triangles;
     std::vector<emesh::Edge> edges;
     std::vector<emesh::Evo> evos;
+    std::vector<emesh::FieldSample> field;  // empty unless BakeOptions::field
+    std::vector<emesh::Seed> seeds;         // empty unless BakeOptions::marks
     BakeStats stats;
+    std::vector<StageTime> stage_times;
     std::vector<std::string> warnings;
 };
 

@@ -72,7 +72,17 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
     j += std::string(",\"up\":\"") + (o.up == UpAxis::z ? "z" : "y") + "\"";
     snprintf(buf, sizeof buf, "%.9g", double(o.crease_angle_deg));
     j += std::string(",\"crease_angle\":") + buf;
-    j += std::string(",\"fix_orientation\":") + (o.fix_orientation ? "true" : "false") + "},";
+    j += std::string(",\"fix_orientation\":") + (o.fix_orientation ? "true" : "false");
+    if (o.subdivide_levels > 0) {
+        const char* scheme = o.scheme == SubdivisionScheme::loop ? "loop" : o.scheme == SubdivisionScheme::bilinear ? "bilinear" : "catmark";
+        j += ",\"subdivide\":" + std::to_string(o.subdivide_levels) + ",\"scheme\":\"" + scheme + "\"";
+    }
+    if (o.field) {
+        snprintf(buf, sizeof buf, "%.9g", double(o.field_smoothing));
+        j += ",\"field\":{\"symmetry\":" + std::to_string(o.field_symmetry) + ",\"smoothing\":" + buf + "}";
+    }
+    if (o.marks) j += ",\"marks\":" + std::to_string(o.marks);
+    j += "},";
     j += "\"stats\":{" + field("input_positions", s.input_positions) + "," + field("input_polygons", s.input_polygons) +
          "," + field("vertices", m.vertices.size()) + "," + field("triangles", m.triangles.size()) + "," +
          field("edges", m.edges.size()) + "," + field("boundary_edges", s.boundary_edges) + "," +
@@ -82,7 +92,17 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
          field("inconsistent_edges_found", s.inconsistent_edges_found) + "," +
          field("inconsistent_edges", s.inconsistent_edges) + "," + field("flipped_triangles", s.flipped_triangles) + "," + field("resplit_quads", s.resplit_quads) +
          "," + field("components", s.components) + "," + field("given_normals", s.given_normals_used) + "," +
-         field("computed_normals", s.computed_normals) + "}";
+         field("computed_normals", s.computed_normals);
+    if (o.subdivide_levels > 0)
+        j += "," + field("subdivision_input_faces", s.subdivision_input_faces) + "," +
+             field("subdivision_output_faces", s.subdivision_output_faces) + "," + field("sharp_edges", s.sharp_edges) +
+             "," + field("dropped_given_normals", s.dropped_given_normals);
+    if (!m.field.empty()) j += "," + field("field_undirected_vertices", s.field_undirected_vertices);
+    if (!m.seeds.empty()) {
+        snprintf(buf, sizeof buf, "%.9g", s.seed_spacing);
+        j += "," + field("seeds", m.seeds.size()) + ",\"seed_spacing\":" + buf;
+    }
+    j += "}";
     j += "}";
     return j;
 }
