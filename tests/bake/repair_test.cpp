@@ -82,3 +82,11 @@ TEST(Repair, UnusableGivenNormalsAreRecomputedWithAWarning) {
     ASSERT_FALSE(m.warnings.empty());
     EXPECT_EQ(m.warnings.back(), "ignored 2 given normals that are zero, NaN or infinite (computed from the faces instead)");
 }
+
+TEST(Repair, CoordinatesWhoseRadiusOverflowsFloatAreRefused) {
+    // Every coordinate is finite, but the distance between the corners is not representable.
+    inkbake::BakedMesh m;
+    inkbake::BakeError e =
+        inkbake::bake(bake_test::soup({{-3e38f, -3e38f, 0}, {3e38f, -3e38f, 0}, {0, 3e38f, 3e38f}}, {{0, 1, 2}}), {}, m);
+    EXPECT_EQ(e.message, "coordinates too large: the model's radius overflows 32-bit floats");
+}

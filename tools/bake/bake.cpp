@@ -166,6 +166,13 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
         v.position[2] = weld.positions[i].z;
         out.vertices.push_back(v);
     }
+    {
+        // The header stores bounds and radius as floats: a model whose radius overflows them
+        // (coordinates near 3.4e38) could only be written with an infinity, which never is.
+        float lo[3], hi[3], radius;
+        emesh::compute_bounds({out.vertices.data(), out.vertices.size()}, lo, hi, radius);
+        if (!std::isfinite(radius)) return {"coordinates too large: the model's radius overflows 32-bit floats"};
+    }
     out.triangles.resize(tris.size());
     std::vector<uint8_t> input_edges(tris.size());
     std::vector<uint32_t> polygon_of(tris.size());
