@@ -18,8 +18,12 @@ set(INKFIN_SHADERS
   fin_geometry.geom
   fin.frag
   paper_expand.comp
+  contour_vertex_values.comp
+  contour_extract.comp
+  contour_stroke.vert
+  contour_stroke.frag
 )
-set(INKFIN_SHADER_INCLUDES fin_common.glsl)
+set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl)
 
 set(INKFIN_EMBED_INPUTS)
 foreach(shader IN LISTS INKFIN_SHADERS)
@@ -76,6 +80,8 @@ add_executable(inkview
   stroke_texture.cpp
   pass_fill.cpp
   pass_outline.cpp
+  pass_contour.cpp
+  segment_dump.cpp
   renderer.cpp
   png_writer.cpp
   headless_app.cpp

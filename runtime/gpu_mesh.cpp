@@ -2,6 +2,7 @@
 
 #include <climits>
 #include <string>
+#include <vector>
 
 #include "errors.h"
 #include "gl_check.h"
@@ -26,6 +27,23 @@ GlBuffer buffer_from_section(const emesh::Span<T>& section) {
     return buffer;
 }
 
+// The boundary bits of each triangle (see GpuMesh::triangle_boundary_edges), from the EDGE
+// section: a pass over the edges, reading each boundary edge's one face. Empty when there are none.
+std::vector<uint32_t> boundary_bits(const emesh::View& view) {
+    std::vector<uint32_t> bits;
+    for (size_t e = 0; e < view.edges.size; ++e) {
+        const emesh::Edge& edge = view.edges.data[e];
+        if (!(edge.flags & emesh::kEdgeBoundary)) continue;
+        if (bits.empty()) bits.assign(view.triangles.size, 0);
+        const uint32_t* v = view.triangles.data[edge.f0].v;  // f0 < triangle count: emesh::open() checked
+        for (uint32_t k = 0; k < 3; ++k) {
+            const uint32_t a = v[k], b = v[(k + 1) % 3];
+            if ((a == edge.v0 && b == edge.v1) || (a == edge.v1 && b == edge.v0)) bits[edge.f0] |= 1u << k;
+        }
+    }
+    return bits;
+}
+
 }  // namespace
 
 GpuMesh upload_mesh(const LoadedMesh& mesh) {
@@ -46,6 +64,12 @@ GpuMesh upload_mesh(const LoadedMesh& mesh) {
     gpu.vertices = buffer_from_section(view.vertices);
     gpu.triangles = buffer_from_section(view.triangles);
     gpu.evos = buffer_from_section(view.evos);
+    const std::vector<uint32_t> boundary = boundary_bits(view);
+    if (!boundary.empty()) {
+        gpu.triangle_boundary_edges = create_buffer();
+        glNamedBufferStorage(gpu.triangle_boundary_edges.get(), GLsizeiptr(boundary.size() * sizeof(uint32_t)),
+                             boundary.data(), 0);
+    }
     try {
         check_gl("uploading the mesh");
     } catch (Failure& failure) {

@@ -24,6 +24,10 @@ struct GpuMesh {
     GlBuffer vertices;   // 0 when the mesh has none
     GlBuffer triangles;  // uint32 indices, 3 per triangle
     GlBuffer evos;       // one Edge Vertex Object per unique edge
+    // Per triangle, a uint whose bit k says its edge (v[k], v[k+1]) is a boundary (one triangle
+    // uses it): where the surface strokes end freely. Derived from the EDGE section at load, and
+    // only made when the mesh has boundary edges (0 otherwise).
+    GlBuffer triangle_boundary_edges;
     uint32_t vertex_count = 0;
     uint32_t triangle_count = 0;
     uint32_t edge_count = 0;

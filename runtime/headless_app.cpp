@@ -13,6 +13,7 @@
 #include "loaded_mesh.h"
 #include "png_writer.h"
 #include "renderer.h"
+#include "segment_dump.h"
 
 namespace inkfin {
 
@@ -29,22 +30,30 @@ double milliseconds_since(Clock::time_point since) {
 void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
     struct Case {
         const char* name;
-        bool fill, outline;
+        bool fill, outline, shadow, silhouette;
         FinMode fins;
         std::vector<double> times;
     };
     Case cases[] = {
-        {"fill", true, false, base.fins, {}},
-        {"outline (paper, with depth pre-pass)", false, true, FinMode::paper, {}},
-        {"outline (pulled, with depth pre-pass)", false, true, FinMode::pulled, {}},
-        {"outline (geometry, with depth pre-pass)", false, true, FinMode::geometry, {}},
-        {"fill+outline (paper)", true, true, FinMode::paper, {}},
-        {"fill+outline (pulled)", true, true, FinMode::pulled, {}},
-        {"fill+outline (geometry)", true, true, FinMode::geometry, {}},
+        {"fill", true, false, false, false, base.fins, {}},
+        {"outline (paper, with depth pre-pass)", false, true, false, false, FinMode::paper, {}},
+        {"outline (pulled, with depth pre-pass)", false, true, false, false, FinMode::pulled, {}},
+        {"outline (geometry, with depth pre-pass)", false, true, false, false, FinMode::geometry, {}},
+        {"fill+outline (paper)", true, true, false, false, FinMode::paper, {}},
+        {"fill+outline (pulled)", true, true, false, false, FinMode::pulled, {}},
+        {"fill+outline (geometry)", true, true, false, false, FinMode::geometry, {}},
+        {"shadow (with depth pre-pass)", false, false, true, false, base.fins, {}},
+        {"smooth-silhouette (with depth pre-pass)", false, false, false, true, base.fins, {}},
+        {"fill+shadow", true, false, true, false, base.fins, {}},
+        {"fill+outline+shadow (pulled)", true, true, true, false, FinMode::pulled, {}},
+        {"fill+smooth-silhouette+shadow", true, false, true, true, base.fins, {}},
     };
     auto settings_of = [&](const Case& c) {
         RenderSettings settings = base;
-        settings.passes = {c.fill, c.outline};
+        settings.passes.fill = c.fill;
+        settings.passes.outline = c.outline;
+        settings.passes.shadow = c.shadow;
+        settings.passes.smooth_silhouette = c.silhouette;
         settings.fins = c.fins;
         return settings;
     };
@@ -67,7 +76,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
     for (Case& c : cases) {
         std::sort(c.times.begin(), c.times.end());
         const double median = c.times[c.times.size() / 2];
-        if (c.fill && !c.outline) fill_ms = c.times.front();
+        if (c.fill && !c.outline && !c.shadow && !c.silhouette) fill_ms = c.times.front();
         std::fprintf(stderr, "bench: %-40s median %8.2f ms  fastest %8.2f ms  (fastest %.2fx fill)\n", c.name,
                      median, c.times.front(), fill_ms > 0 ? c.times.front() / fill_ms : 0.0);
     }
@@ -117,6 +126,12 @@ int run_headless(const Options& options, Clock::time_point start) {
     check_gl("drawing the frame");
     const double draw_ms = milliseconds_since(step);
     const double first_frame_ms = milliseconds_since(start);
+
+    if (!options.dump_segments.empty())
+        write_segment_dump(options.dump_segments,
+                           settings.passes.shadow ? renderer.shadow_segments() : std::vector<ContourSegment>{},
+                           settings.passes.smooth_silhouette ? renderer.silhouette_segments()
+                                                             : std::vector<ContourSegment>{});
 
     step = Clock::now();
     framebuffer.resolve();

@@ -26,6 +26,8 @@ const char* const kWindowKeysHelp =
     "  right drag       pan\n"
     "  wheel            zoom (changes --fit)\n"
     "  1 / 2            toggle the fill / outline pass\n"
+    "  3 / 4            toggle the shadow / smooth-silhouette pass\n"
+    "  G                ragged terminator on / off\n"
     "  [ / ]            alpha (shadow cutoff) down / up by 0.05\n"
     "  - / =            line width down / up by 0.5 px\n"
     "  arrow keys       move the light (turn it about the view's axes)\n"
@@ -40,10 +42,10 @@ const char* const kWindowKeysHelp =
 
 namespace {
 
-// The pass names of DESIGN.md. Only the first two are drawn by this program; the others are
-// named so that asking for one gets "not implemented" rather than "unknown".
-constexpr const char* kImplementedPasses[] = {"fill", "outline"};
-constexpr const char* kPlannedPasses[] = {"smooth-silhouette", "shadow", "marks", "hatch"};
+// The pass names of DESIGN.md. The planned ones are named so that asking for one gets "not
+// implemented" rather than "unknown".
+constexpr const char* kImplementedPasses[] = {"fill", "outline", "shadow", "smooth-silhouette"};
+constexpr const char* kPlannedPasses[] = {"marks", "hatch"};
 
 struct UsageError {
     std::string message;
@@ -108,12 +110,17 @@ glm::vec3 parse_color(const std::string& text) {
 }
 
 PassSelection parse_passes(const std::string& text) {
-    PassSelection passes{false, false};
+    PassSelection passes;
+    passes.fill = passes.outline = false;
     for (const std::string& name : split(text, ',')) {
         if (name == "fill") {
             passes.fill = true;
         } else if (name == "outline") {
             passes.outline = true;
+        } else if (name == "shadow") {
+            passes.shadow = true;
+        } else if (name == "smooth-silhouette") {
+            passes.smooth_silhouette = true;
         } else {
             bool planned = false;
             for (const char* p : kPlannedPasses) planned = planned || name == p;
@@ -125,7 +132,7 @@ PassSelection parse_passes(const std::string& text) {
             throw UsageError{"--passes: unknown pass '" + name + "' (" + available + ")"};
         }
     }
-    if (!passes.fill && !passes.outline) throw UsageError{"--passes: name at least one pass"};
+    if (!passes.fill && !passes.any_line()) throw UsageError{"--passes: name at least one pass"};
     return passes;
 }
 
@@ -143,7 +150,7 @@ ParseResult parse_options(int argc, char** argv) {
                "\nExit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file, 4 GL or internal error.");
     app.get_formatter()->column_width(30);
 
-    std::string size_text, view_text, light_text, passes_text, background_text, fins_text;
+    std::string size_text, view_text, light_text, passes_text, background_text, fins_text, ragged_text;
     std::optional<float> crease;
 
     app.add_option("file", options.input, "A .emesh file (made by inkbake)")->required();
@@ -178,7 +185,8 @@ ParseResult parse_options(int argc, char** argv) {
                    "Shadow cutoff: black where n.l < A (default: 0.35)")
         ->group(look_group);
     app.add_option("--passes", passes_text,
-                   "Comma-separated passes: fill, outline (default: fill,outline)")
+                   "Comma-separated passes: fill, outline, shadow (the stroke on the shadow's edge), "
+                   "smooth-silhouette (the smooth n.v contour) (default: fill,outline)")
         ->group(look_group);
     app.add_option("--line-width", render.line_width_px,
                    "Outline width in pixels, any distance or size (default: 4; 0 < PX <= 256)")
@@ -191,6 +199,16 @@ ParseResult parse_options(int argc, char** argv) {
     app.add_option("--crease-angle", crease,
                    "Also draw edges whose two face normals differ by more than DEG degrees (default: off; "
                    "0..180)")
+        ->group(look_group);
+
+    app.add_option("--ragged", ragged_text,
+                   "AMOUNT[,SCALE]: a ragged terminator; noise of the surface position, AMOUNT in units "
+                   "of n.l, features SCALE model radii wide, added alike to the fill and the shadow "
+                   "stroke (default: off; SCALE default 0.15)")
+        ->group(look_group);
+    app.add_option("--line-taper", render.line_taper,
+                   "How much the shadow and silhouette strokes' width varies along them, 0..1 "
+                   "(default: 0)")
         ->group(look_group);
 
     app.add_option("--msaa", render.msaa,
@@ -211,6 +229,10 @@ ParseResult parse_options(int argc, char** argv) {
         ->group(measure_group);
     app.add_option("--bench", options.bench_frames,
                    "Headless: also time N frames of each pass and fin mode; prints median and fastest")
+        ->group(measure_group);
+    app.add_option("--dump-segments", options.dump_segments,
+                   "Headless: write the shadow / smooth-silhouette segments the GPU extracted to this "
+                   "text file (one per line: pass, crossed edges, endpoints as float bits)")
         ->group(measure_group);
 
     try {
@@ -242,6 +264,21 @@ ParseResult parse_options(int argc, char** argv) {
         if (!std::isfinite(render.alpha)) throw UsageError{"--alpha: must be a finite number"};
         if (!(render.line_width_px > 0.0f && render.line_width_px <= 256.0f))
             throw UsageError{"--line-width: must be above 0 and at most 256 pixels"};
+        if (!ragged_text.empty()) {
+            std::vector<std::string> parts = split(ragged_text, ',');
+            if (parts.size() < 1 || parts.size() > 2)
+                throw UsageError{"--ragged: expected AMOUNT or AMOUNT,SCALE, got '" + ragged_text + "'"};
+            render.ragged_amount = parse_float(parts[0], "--ragged");
+            if (parts.size() == 2) render.ragged_scale = parse_float(parts[1], "--ragged");
+            if (!(render.ragged_amount >= 0.0f && render.ragged_amount <= 4.0f))
+                throw UsageError{"--ragged: AMOUNT must be from 0 to 4"};
+            if (!(render.ragged_scale > 0.0f))
+                throw UsageError{"--ragged: SCALE must be above 0"};
+        }
+        if (!(render.line_taper >= 0.0f && render.line_taper <= 1.0f))
+            throw UsageError{"--line-taper: must be from 0 to 1"};
+        if (!options.dump_segments.empty() && !options.headless)
+            throw UsageError{"--dump-segments is for --headless"};
         if (crease) {
             if (!(*crease >= 0.0f && *crease <= 180.0f))
                 throw UsageError{"--crease-angle: must be from 0 to 180 degrees"};

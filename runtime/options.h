@@ -16,6 +16,9 @@ const char* fin_mode_name(FinMode mode);
 struct PassSelection {
     bool fill = true;
     bool outline = true;
+    bool shadow = false;             // the stroke on the boundary of the black region
+    bool smooth_silhouette = false;  // the zero set of interpolated n.v
+    bool any_line() const { return outline || shadow || smooth_silhouette; }
 };
 
 // What the picture depends on; the window changes these live.
@@ -33,6 +36,11 @@ struct RenderSettings {
     glm::vec3 background{1.0f, 1.0f, 1.0f};
     FinMode fins = FinMode::pulled;
     std::optional<float> crease_angle_deg;  // unset: creases are not drawn
+    // --ragged AMOUNT[,SCALE]: noise of the object-space position added to n.l - alpha (fill and
+    // shadow stroke alike); SCALE is the noise's feature size in model radii. 0: the clean curve.
+    float ragged_amount = 0.0f;
+    float ragged_scale = 0.15f;
+    float line_taper = 0.0f;  // 0..1: how much the surface strokes' width varies along them
     // Samples per pixel; 0: one sample, hard-edged ink, the same pixels on every run (tests).
     // With 2 or more, strokes and the shadow line get soft edges (alpha to coverage).
     int msaa = 0;
@@ -46,6 +54,7 @@ struct Options {
     int frames = 0;                // window: quit after this many frames (0: run until closed)
     bool profile = false;          // print load and draw timings to stderr
     int bench_frames = 0;          // headless: also time this many frames of each pass
+    std::string dump_segments;     // headless: write the surface strokes' segments here (tests)
     RenderSettings render;
 };
 

@@ -9,10 +9,12 @@ namespace inkfin {
 namespace {
 // Uniform locations of fill.vert / fill.frag.
 constexpr GLint kViewProjection = 0;
-constexpr GLint kWorldToCamera = 4;
-constexpr GLint kLightCamera = 8;
+constexpr GLint kLightWorld = 8;
 constexpr GLint kAlpha = 9;
 constexpr GLint kSoftEdges = 10;
+constexpr GLint kTwoSided = 11;
+constexpr GLint kRaggedAmount = 20;     // surface_functions.glsl
+constexpr GLint kRaggedFrequency = 21;
 }  // namespace
 
 FillPass::FillPass()
@@ -37,11 +39,12 @@ void FillPass::draw(const GpuMesh& mesh, const Camera& camera, const FillSetting
     if (mesh.triangle_count == 0 || !mesh.vertices) return;
     const GLuint program = program_.get();
     glProgramUniformMatrix4fv(program, kViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
-    glProgramUniformMatrix3fv(program, kWorldToCamera, 1, GL_FALSE,
-                              glm::value_ptr(camera.world_to_camera_rotation));
-    glProgramUniform3fv(program, kLightCamera, 1, glm::value_ptr(settings.light_camera));
+    glProgramUniform3fv(program, kLightWorld, 1, glm::value_ptr(settings.light_world));
     glProgramUniform1f(program, kAlpha, settings.alpha);
+    glProgramUniform1f(program, kRaggedAmount, settings.ragged_amount);
+    glProgramUniform1f(program, kRaggedFrequency, settings.ragged_frequency);
     glProgramUniform1i(program, kSoftEdges, settings.soft_edges ? 1 : 0);
+    glProgramUniform1i(program, kTwoSided, settings.two_sided ? 1 : 0);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);

@@ -1,6 +1,9 @@
 #include "renderer.h"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 namespace inkfin {
 
@@ -10,10 +13,14 @@ void Renderer::set_mesh(GpuMesh mesh) {
     mesh_ = std::move(mesh);
     fill_.attach(mesh_);
     outline_.attach(mesh_);
+    shadow_.attach(mesh_);
+    silhouette_.attach(mesh_);
 }
 
 void Renderer::prepare(const RenderSettings& settings) {
     if (settings.passes.outline) outline_.prepare(mesh_, settings.fins);
+    if (settings.passes.shadow) shadow_.prepare(mesh_);
+    if (settings.passes.smooth_silhouette) silhouette_.prepare(mesh_);
 }
 
 Camera Renderer::camera_for(const RenderSettings& settings, int width, int height, glm::vec2 pan) const {
@@ -41,13 +48,21 @@ void Renderer::draw(const RenderSettings& settings, int width, int height, glm::
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const PassSelection& passes = settings.passes;
-    if (passes.fill || passes.outline) {
+    // The light is given in camera space; the shading functions are evaluated on the model's
+    // own (world) normals, so that the ragged noise and the strokes stay fixed to the surface.
+    const glm::vec3 light_world =
+        glm::normalize(glm::transpose(camera.world_to_camera_rotation) * glm::normalize(settings.light));
+    const float ragged_frequency = 1.0f / (settings.ragged_scale * std::max(mesh_.radius, 1e-30f));
+    if (passes.fill || passes.any_line()) {
         FillSettings fill;
-        fill.light_camera = glm::normalize(settings.light);
+        fill.light_world = light_world;
         fill.alpha = settings.alpha;
-        // A fin reaches half its width inside the silhouette; one more pixel for rounding.
-        fill.depth_offset_px = passes.outline ? 0.5f * settings.line_width_px + 1.0f : 0.0f;
+        fill.ragged_amount = settings.ragged_amount;
+        fill.ragged_frequency = ragged_frequency;
+        // A line reaches half its width inside the silhouette; one more pixel for rounding.
+        fill.depth_offset_px = passes.any_line() ? 0.5f * settings.line_width_px + 1.0f : 0.0f;
         fill.soft_edges = settings.msaa > 1;
+        fill.two_sided = bool(mesh_.triangle_boundary_edges);
         // Without the fill, lines still need the surface's depth to hide what it hides.
         fill_.draw(mesh_, camera, fill, /*depth_only=*/!passes.fill);
     }
@@ -62,6 +77,19 @@ void Renderer::draw(const RenderSettings& settings, int width, int height, glm::
         outline.soft_edges = settings.msaa > 1;
         outline_.draw(mesh_, camera, outline);
     }
+    ContourSettings contour;
+    contour.light_world = light_world;
+    contour.alpha = settings.alpha;
+    contour.ragged_amount = settings.ragged_amount;
+    contour.ragged_frequency = ragged_frequency;
+    contour.line_width_px = settings.line_width_px;
+    contour.taper = settings.line_taper;
+    contour.ink = glm::vec3(0.0f);
+    contour.viewport_width = width;
+    contour.viewport_height = height;
+    contour.soft_edges = settings.msaa > 1;
+    if (passes.shadow) shadow_.draw(mesh_, camera, contour);
+    if (passes.smooth_silhouette) silhouette_.draw(mesh_, camera, contour);
 }
 
 }  // namespace inkfin

@@ -5,6 +5,7 @@
 #include "camera.h"
 #include "gpu_mesh.h"
 #include "options.h"
+#include "pass_contour.h"
 #include "pass_fill.h"
 #include "pass_outline.h"
 
@@ -22,11 +23,16 @@ public:
     Camera camera_for(const RenderSettings& settings, int width, int height, glm::vec2 pan = {}) const;
     // Clears and draws the selected passes into the bound framebuffer (viewport set here).
     void draw(const RenderSettings& settings, int width, int height, glm::vec2 pan = {});
+    // The surface strokes' segments as the last draw extracted them (empty when not drawn).
+    std::vector<ContourSegment> shadow_segments() const { return shadow_.read_segments(); }
+    std::vector<ContourSegment> silhouette_segments() const { return silhouette_.read_segments(); }
 
 private:
     GpuMesh mesh_;
     FillPass fill_;
     OutlinePass outline_;
+    ContourPass shadow_{ContourKind::shadow};
+    ContourPass silhouette_{ContourKind::silhouette};
 };
 
 }  // namespace inkfin

@@ -34,6 +34,12 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::help: c.help = true; return false;
     case ControlKey::toggle_fill: s.passes.fill = !s.passes.fill; break;
     case ControlKey::toggle_outline: s.passes.outline = !s.passes.outline; break;
+    case ControlKey::toggle_shadow: s.passes.shadow = !s.passes.shadow; break;
+    case ControlKey::toggle_smooth_silhouette: s.passes.smooth_silhouette = !s.passes.smooth_silhouette; break;
+    case ControlKey::toggle_ragged:
+        s.ragged_amount = s.ragged_amount > 0.0f ? 0.0f
+                                                 : (start.ragged_amount > 0.0f ? start.ragged_amount : kDefaultRaggedAmount);
+        break;
     case ControlKey::alpha_down: s.alpha -= kAlphaStep; break;
     case ControlKey::alpha_up: s.alpha += kAlphaStep; break;
     case ControlKey::line_thinner: s.line_width_px = std::max(kLineWidthStep, s.line_width_px - kLineWidthStep); break;

@@ -11,7 +11,7 @@ namespace inkfin {
 
 // Keys the window understands, named by what they do (GLFW key codes are mapped in window_app).
 enum class ControlKey {
-    quit, toggle_fill, toggle_outline, alpha_down, alpha_up, line_thinner, line_wider,
+    quit, toggle_fill, toggle_outline, toggle_shadow, toggle_smooth_silhouette, toggle_ragged, alpha_down, alpha_up, line_thinner, line_wider,
     light_left, light_right, light_up, light_down, next_fin_mode, toggle_creases,
     toggle_ortho, reset_view, screenshot, reload, help,
 };
@@ -28,6 +28,7 @@ constexpr float kLightStepDeg = 10.0f;
 constexpr float kAlphaStep = 0.05f;
 constexpr float kLineWidthStep = 0.5f;
 constexpr float kDefaultCreaseDeg = 60.0f;
+constexpr float kDefaultRaggedAmount = 0.25f;  // G when the command line left --ragged off
 
 // `start` is the command line's settings: Home returns to its view, C uses its crease angle.
 // Returns whether the picture's settings changed.

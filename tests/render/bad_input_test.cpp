@@ -123,7 +123,7 @@ TEST(InkviewBadCommandLine, UnknownAndUnimplementedPassesAreUsageErrors) {
     RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--passes", "fill,sparkle"});
     EXPECT_EQ(run.exit_code, 1);
     EXPECT_NE(run.stderr_text.find("unknown pass 'sparkle'"), std::string::npos) << run.stderr_text;
-    run = run_inkview({sphere_file(), "--headless", "-o", out, "--passes", "shadow"});
+    run = run_inkview({sphere_file(), "--headless", "-o", out, "--passes", "marks"});
     EXPECT_EQ(run.exit_code, 1);
     EXPECT_NE(run.stderr_text.find("not implemented"), std::string::npos) << run.stderr_text;
     EXPECT_FALSE(file_exists(out));

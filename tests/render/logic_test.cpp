@@ -75,6 +75,14 @@ TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
     EXPECT_FALSE(c.settings.passes.fill);
     inkfin::apply_key(c, ControlKey::toggle_outline, start);
     EXPECT_FALSE(c.settings.passes.outline);
+    inkfin::apply_key(c, ControlKey::toggle_shadow, start);
+    EXPECT_TRUE(c.settings.passes.shadow);
+    inkfin::apply_key(c, ControlKey::toggle_smooth_silhouette, start);
+    EXPECT_TRUE(c.settings.passes.smooth_silhouette);
+    inkfin::apply_key(c, ControlKey::toggle_ragged, start);
+    EXPECT_GT(c.settings.ragged_amount, 0.0f);
+    inkfin::apply_key(c, ControlKey::toggle_ragged, start);
+    EXPECT_EQ(c.settings.ragged_amount, 0.0f);
     inkfin::apply_key(c, ControlKey::alpha_up, start);
     EXPECT_FLOAT_EQ(c.settings.alpha, start.alpha + 0.05f);
     for (int i = 0; i < 100; ++i) inkfin::apply_key(c, ControlKey::line_thinner, start);

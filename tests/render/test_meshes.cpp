@@ -1,6 +1,7 @@
 #include "test_meshes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -61,6 +62,49 @@ TestMesh make_uv_sphere(int segments, int rings) {
         }
         mesh.triangles.push_back({{ring_vertex(rings - 1, s), south, ring_vertex(rings - 1, s + 1)}});
     }
+    return mesh;
+}
+
+TestMesh make_icosphere(int levels) {
+    const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+    std::vector<std::array<double, 3>> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                                                 {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                                                 {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    std::vector<std::array<uint32_t, 3>> faces = {
+        {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+        {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+        {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    auto on_sphere = [](std::array<double, 3> p) {
+        const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        return std::array<double, 3>{p[0] / length, p[1] / length, p[2] / length};
+    };
+    for (auto& p : points) p = on_sphere(p);
+    for (int level = 0; level < levels; ++level) {
+        std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoint_of;
+        auto midpoint = [&](uint32_t a, uint32_t b) {
+            auto key = std::minmax(a, b);
+            auto it = midpoint_of.find({key.first, key.second});
+            if (it != midpoint_of.end()) return it->second;
+            const auto& pa = points[a];
+            const auto& pb = points[b];
+            points.push_back(on_sphere({pa[0] + pb[0], pa[1] + pb[1], pa[2] + pb[2]}));
+            const uint32_t index = uint32_t(points.size() - 1);
+            midpoint_of[{key.first, key.second}] = index;
+            return index;
+        };
+        std::vector<std::array<uint32_t, 3>> finer;
+        for (const auto& f : faces) {
+            const uint32_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+            finer.push_back({f[0], ab, ca});
+            finer.push_back({f[1], bc, ab});
+            finer.push_back({f[2], ca, bc});
+            finer.push_back({ab, bc, ca});
+        }
+        faces = std::move(finer);
+    }
+    TestMesh mesh;
+    for (const auto& p : points) mesh.vertices.push_back(make_vertex(p[0], p[1], p[2], p[0], p[1], p[2]));
+    for (const auto& f : faces) mesh.triangles.push_back({{f[0], f[1], f[2]}});
     return mesh;
 }
 

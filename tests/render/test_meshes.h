@@ -18,6 +18,10 @@ struct TestMesh {
 // The unit sphere about the origin: `segments` around the Y axis, `rings` from pole to pole;
 // normals are the positions.
 TestMesh make_uv_sphere(int segments, int rings);
+// The unit icosphere: the icosahedron with every triangle split into four `levels` times and
+// the new vertices pushed out to the sphere (levels 2: 162 vertices, 320 triangles); normals are
+// the positions.
+TestMesh make_icosphere(int levels);
 // The cube [-1, 1]^3, 8 shared corners, 12 triangles; normals point out of the corners.
 TestMesh make_cube();
 // make_cube() plus a cube half its size centered at (0, 0, -3): seen from +Z it lies wholly

@@ -1,0 +1,204 @@
+#include "pass_contour.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+#include "errors.h"
+#include "gl_check.h"
+#include "shader_program.h"
+
+namespace inkfin {
+
+namespace {
+
+// Uniform locations of contour_vertex_values.comp (and surface_functions.glsl).
+constexpr GLint kValuesKind = 0;
+constexpr GLint kValuesLight = 1;
+constexpr GLint kValuesAlpha = 2;
+constexpr GLint kValuesEye = 3;
+constexpr GLint kValuesTowardViewer = 4;
+constexpr GLint kValuesOrtho = 5;
+constexpr GLint kValuesVertexCount = 6;
+constexpr GLint kRaggedAmount = 20;
+constexpr GLint kRaggedFrequency = 21;
+// Uniform locations of contour_extract.comp.
+constexpr GLint kExtractTriangleCount = 6;
+constexpr GLint kExtractParamCenter = 7;
+constexpr GLint kExtractParamAxisX = 8;
+constexpr GLint kExtractParamAxisY = 9;
+constexpr GLint kExtractPieces = 10;
+constexpr GLint kExtractHasBoundary = 11;
+// Uniform locations of contour_stroke.vert / .frag.
+constexpr GLint kStrokeViewProjection = 0;
+constexpr GLint kStrokeViewport = 4;
+constexpr GLint kStrokeHalfWidth = 5;
+constexpr GLint kStrokeDepthBiasLocation = 6;
+constexpr GLint kStrokeParamScale = 7;
+constexpr GLint kStrokePeriod = 8;
+constexpr GLint kStrokeInk = 9;
+constexpr GLint kStrokeSoftEdges = 10;
+constexpr GLint kStrokeTaper = 11;
+constexpr GLint kStrokeTaperPeriod = 12;
+
+constexpr GLuint kExtractGroupSize = 64;  // local_size_x of both compute shaders
+// The shader loops over triangles with a grid stride, so this many groups cover any mesh.
+constexpr GLuint kMaxExtractGroups = 4096;
+// As the fins' (pass_outline.cpp): the fill's polygon offset does the real work.
+constexpr float kStrokeDepthBias = 1e-4f;
+// Width variation (--line-taper) changes over this many line widths of stroke.
+constexpr float kTaperPeriodWidths = 6.0f;
+// The smooth silhouette is drawn on the curved (PN) surface as this many pieces per triangle:
+// a piece then spans a few degrees of a coarse mesh's curvature, so its chord is within a
+// fraction of a pixel of the curve (at most kMaxPieces in contour_extract.comp).
+constexpr uint32_t kSilhouettePieces = 4;
+
+// glDrawArraysIndirect's command, reset before each extraction: no segments, one instance.
+constexpr GLuint kEmptyDrawCommand[4] = {0, 1, 0, 0};
+
+// Two unit axes perpendicular to `axis`: the plane in which the stroke parameter is an angle.
+void perpendicular_axes(glm::vec3 axis, glm::vec3& x, glm::vec3& y) {
+    const glm::vec3 helper = std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    x = glm::normalize(glm::cross(helper, axis));
+    y = glm::cross(axis, x);
+}
+
+}  // namespace
+
+uint32_t ContourPass::pieces_per_triangle() const {
+    return kind_ == ContourKind::silhouette ? kSilhouettePieces : 1;
+}
+
+ContourPass::ContourPass(ContourKind kind) : kind_(kind), stroke_(load_stroke_texture()) {
+    glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_storage_block_bytes_);
+}
+
+void ContourPass::attach(const GpuMesh& mesh) {
+    empty_vertex_array_ = create_vertex_array();
+    // A linear function crosses zero at most once in a triangle: one segment per triangle at most.
+    capacity_ = mesh.triangle_count * pieces_per_triangle();
+    segments_ = create_buffer();
+    glNamedBufferStorage(segments_.get(), GLsizeiptr(std::max<size_t>(capacity_, 1) * sizeof(ContourSegment)),
+                         nullptr, 0);
+    vertex_values_ = create_buffer();
+    glNamedBufferStorage(vertex_values_.get(), GLsizeiptr(std::max<size_t>(mesh.vertex_count, 1) * sizeof(float)),
+                         nullptr, 0);
+    draw_command_ = create_buffer();
+    glNamedBufferStorage(draw_command_.get(), sizeof(kEmptyDrawCommand), kEmptyDrawCommand, GL_DYNAMIC_STORAGE_BIT);
+}
+
+void ContourPass::prepare(const GpuMesh& mesh) {
+    const size_t limit = size_t(std::max(max_storage_block_bytes_, 0));
+    const size_t needs[] = {size_t(mesh.vertex_count) * GpuMesh::kVertexStride, size_t(mesh.triangle_count) * 12,
+                            size_t(capacity_) * sizeof(ContourSegment)};
+    for (size_t bytes : needs)
+        if (bytes > limit)
+            throw InternalError("the surface strokes need a storage buffer of " + std::to_string(bytes) +
+                                " bytes, above this GL's limit of " + std::to_string(limit));
+    if (!values_program_) values_program_ = build_program({{GL_COMPUTE_SHADER, "contour_vertex_values.comp"}});
+    if (!extract_program_) extract_program_ = build_program({{GL_COMPUTE_SHADER, "contour_extract.comp"}});
+    if (!stroke_program_)
+        stroke_program_ = build_program({{GL_VERTEX_SHADER, "contour_stroke.vert"},
+                                         {GL_FRAGMENT_SHADER, "contour_stroke.frag"}});
+}
+
+void ContourPass::extract(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings) {
+    const bool shadow = kind_ == ContourKind::shadow;
+    auto groups_for = [](uint32_t count) {
+        return std::min<GLuint>((count + kExtractGroupSize - 1) / kExtractGroupSize, kMaxExtractGroups);
+    };
+
+    const GLuint values = values_program_.get();
+    glProgramUniform1i(values, kValuesKind, shadow ? 0 : 1);
+    glProgramUniform3fv(values, kValuesLight, 1, glm::value_ptr(settings.light_world));
+    glProgramUniform1f(values, kValuesAlpha, settings.alpha);
+    glProgramUniform3fv(values, kValuesEye, 1, glm::value_ptr(camera.eye));
+    glProgramUniform3fv(values, kValuesTowardViewer, 1, glm::value_ptr(camera.toward_viewer));
+    glProgramUniform1i(values, kValuesOrtho, camera.ortho ? 1 : 0);
+    glProgramUniform1ui(values, kValuesVertexCount, mesh.vertex_count);
+    glProgramUniform1f(values, kRaggedAmount, shadow ? settings.ragged_amount : 0.0f);
+    glProgramUniform1f(values, kRaggedFrequency, settings.ragged_frequency);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mesh.vertices.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, vertex_values_.get());
+    glUseProgram(values);
+    glDispatchCompute(groups_for(mesh.vertex_count), 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+
+    const GLuint program = extract_program_.get();
+    glm::vec3 axis = shadow ? settings.light_world
+                            : (camera.ortho ? camera.toward_viewer : glm::normalize(camera.eye - mesh.center));
+    glm::vec3 axis_x, axis_y;
+    perpendicular_axes(axis, axis_x, axis_y);
+    glProgramUniform1ui(program, kExtractTriangleCount, mesh.triangle_count);
+    glProgramUniform3fv(program, kExtractParamCenter, 1, glm::value_ptr(mesh.center));
+    glProgramUniform3fv(program, kExtractParamAxisX, 1, glm::value_ptr(axis_x));
+    glProgramUniform3fv(program, kExtractParamAxisY, 1, glm::value_ptr(axis_y));
+    glProgramUniform1i(program, kExtractPieces, GLint(pieces_per_triangle()));
+    glProgramUniform1i(program, kExtractHasBoundary, mesh.triangle_boundary_edges ? 1 : 0);
+
+    glNamedBufferSubData(draw_command_.get(), 0, sizeof(kEmptyDrawCommand), kEmptyDrawCommand);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh.triangles.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, segments_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, draw_command_.get());
+    // Without boundaries nothing reads binding 5; the values stand in so it is never unbound.
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5,
+                     mesh.triangle_boundary_edges ? mesh.triangle_boundary_edges.get() : vertex_values_.get());
+    glUseProgram(program);
+    glDispatchCompute(groups_for(mesh.triangle_count), 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+}
+
+void ContourPass::draw(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings) {
+    if (mesh.triangle_count == 0 || !mesh.vertices || !mesh.triangles) return;
+    prepare(mesh);
+    extract(mesh, camera, settings);
+
+    const GLuint program = stroke_program_.get();
+    const float half_width = 0.5f * settings.line_width_px;
+    // Pixels per radian of the stroke parameter: the model's radius on screen at its center.
+    const glm::vec3 right_world = glm::transpose(camera.world_to_camera_rotation)[0];
+    const glm::vec4 c0 = camera.view_projection * glm::vec4(mesh.center, 1.0f);
+    const glm::vec4 c1 = camera.view_projection * glm::vec4(mesh.center + mesh.radius * right_world, 1.0f);
+    const float radius_px = std::abs(c1.x / c1.w - c0.x / c0.w) * 0.5f * float(settings.viewport_width);
+    glProgramUniformMatrix4fv(program, kStrokeViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
+    glProgramUniform2f(program, kStrokeViewport, float(settings.viewport_width), float(settings.viewport_height));
+    glProgramUniform1f(program, kStrokeHalfWidth, half_width);
+    glProgramUniform1f(program, kStrokeDepthBiasLocation, kStrokeDepthBias);
+    glProgramUniform1f(program, kStrokeParamScale, std::max(radius_px, 1.0f));
+    glProgramUniform1f(program, kStrokePeriod, stroke_.aspect * settings.line_width_px);
+    glProgramUniform3fv(program, kStrokeInk, 1, glm::value_ptr(settings.ink));
+    glProgramUniform1i(program, kStrokeSoftEdges, settings.soft_edges ? 1 : 0);
+    glProgramUniform1f(program, kStrokeTaper, settings.taper);
+    glProgramUniform1f(program, kStrokeTaperPeriod, kTaperPeriodWidths * settings.line_width_px);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);  // strokes do not hide each other or what later passes draw
+    if (settings.soft_edges) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glBindTextureUnit(0, stroke_.texture.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, segments_.get());
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, draw_command_.get());
+    glUseProgram(program);
+    glBindVertexArray(empty_vertex_array_.get());
+    glDrawArraysIndirect(GL_TRIANGLES, nullptr);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glDepthMask(GL_TRUE);
+}
+
+std::vector<ContourSegment> ContourPass::read_segments() const {
+    GLuint command[4] = {};
+    glGetNamedBufferSubData(draw_command_.get(), 0, sizeof(command), command);
+    const uint32_t count = std::min(command[0] / 6, capacity_);
+    std::vector<ContourSegment> segments(count);
+    if (count > 0)
+        glGetNamedBufferSubData(segments_.get(), 0, GLsizeiptr(count * sizeof(ContourSegment)), segments.data());
+    check_gl("reading the stroke segments back");
+    return segments;
+}
+
+}  // namespace inkfin

@@ -1,0 +1,69 @@
+// The `shadow` and `smooth-silhouette` passes: lines that follow the surface, not its edges.
+// Every frame two compute shaders (contour_vertex_values.comp, contour_extract.comp) find, per triangle, the segment where a
+// per-vertex function crosses zero (n.l - alpha + ragged noise, or n.v) and appends it to a
+// storage buffer with the count of an indirect draw; the segments are then drawn as pixel-wide
+// stroke quads (contour_stroke.vert/.frag) without the CPU seeing them. A moving light or camera
+// costs the CPU one 16-byte reset and two GL calls.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "camera.h"
+#include "gl_objects.h"
+#include "gpu_mesh.h"
+#include "stroke_texture.h"
+
+namespace inkfin {
+
+enum class ContourKind { shadow, silhouette };
+
+struct ContourSettings {
+    glm::vec3 light_world{0.0f, 0.0f, 1.0f};  // unit, toward the light (shadow)
+    float alpha = 0.35f;                       // shadow cutoff
+    float ragged_amount = 0.0f;                // shadow: noise added to n.l - alpha
+    float ragged_frequency = 1.0f;             // 1 / (noise scale in world units)
+    float line_width_px = 3.0f;
+    float taper = 0.0f;                        // 0..1: how much the width varies along a stroke
+    glm::vec3 ink{0.0f};
+    int viewport_width = 1;
+    int viewport_height = 1;
+    bool soft_edges = false;
+};
+
+// One extracted segment as contour_extract.comp writes it (std430).
+struct ContourSegment {
+    float a[4];         // xyz world position, w stroke parameter (radians)
+    float b[4];
+    uint32_t edges[4];  // a's edge (lo, hi vertex index), then b's; inside a triangle (lo, 0xffffffff)
+    uint32_t free_ends; // bit 0: a, bit 1: b lies on a boundary edge (the line ends there)
+    uint32_t unused[3];
+};
+static_assert(sizeof(ContourSegment) == 64, "matches the shader's Segment");
+
+class ContourPass {
+public:
+    explicit ContourPass(ContourKind kind);
+    void attach(const GpuMesh& mesh);  // sizes the segment buffer for the mesh (see pieces_per_triangle)
+    // Compiles the programs; throws InternalError when the mesh is beyond this GL's limits.
+    void prepare(const GpuMesh& mesh);
+    // Extracts this frame's segments and draws them, depth-tested against what is in the depth buffer.
+    void draw(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings);
+    // The segments of the last draw, read back (for tests: --dump-segments).
+    std::vector<ContourSegment> read_segments() const;
+    ContourKind kind() const { return kind_; }
+
+private:
+    uint32_t pieces_per_triangle() const;  // segments one triangle can give
+    void extract(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings);
+
+    ContourKind kind_;
+    StrokeTexture stroke_;
+    GlProgram values_program_, extract_program_, stroke_program_;  // made when first used
+    GlVertexArray empty_vertex_array_;
+    GlBuffer vertex_values_, segments_, draw_command_;
+    uint32_t capacity_ = 0;
+    GLint max_storage_block_bytes_ = 0;
+};
+
+}  // namespace inkfin
