@@ -19,8 +19,9 @@ std::vector<Triangle> triangle_set(const std::string& emesh_path, double grid) {
     EXPECT_EQ(v.exit_code, 0);
     EXPECT_EQ(t.exit_code, 0);
     const nlohmann::json pos = nlohmann::json::parse(v.out)["positions"];
+    const nlohmann::json tris = nlohmann::json::parse(t.out);  // named: a temporary would die before the loop
     std::vector<Triangle> out;
-    for (const auto& tri : nlohmann::json::parse(t.out)["triangles"]) {
+    for (const auto& tri : tris["triangles"]) {
         Triangle q;
         for (int k = 0; k < 3; ++k)
             for (int a = 0; a < 3; ++a) q[k][a] = std::lround(pos[tri[k].get<size_t>()][a].get<double>() / grid);
