@@ -10,7 +10,7 @@ set(INKFIN_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 # inkfin_add_gtest(NAME SOURCES... [LIBS ...]): a GoogleTest executable that knows where the
 # test data, the project's own test files and the built programs are.
 # Helpers for tests that run the built programs (tests/common/run_command.h).
-add_library(inkfin_test_support STATIC common/run_command.cpp)
+add_library(inkfin_test_support STATIC common/run_command.cpp common/test_meshes_obj.cpp)
 target_compile_definitions(inkfin_test_support PRIVATE INKFIN_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 target_include_directories(inkfin_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 

@@ -5,35 +5,21 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "bake.h"
 #include "importers.h"
+#include "test_meshes_obj.h"
 
 namespace {
 
 std::string g_input;
 
-// A torus of nu x nv quads written as 2 * nu * nv triangles: 100,000 for 250 x 200.
 std::string make_torus_obj() {
     const std::string path = "/tmp/inkfin_bench_torus_" + std::to_string(getpid()) + ".obj";
-    FILE* f = fopen(path.c_str(), "w");
-    const int nu = 250, nv = 200;
-    for (int i = 0; i < nu; ++i)
-        for (int j = 0; j < nv; ++j) {
-            const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-            fprintf(f, "v %.6f %.6f %.6f\n", (1 + 0.35 * cos(v)) * cos(u), 0.35 * sin(v), (1 + 0.35 * cos(v)) * sin(u));
-        }
-    for (int i = 0; i < nu; ++i)
-        for (int j = 0; j < nv; ++j) {
-            const int a = i * nv + j + 1, b = (i + 1) % nu * nv + j + 1, c = (i + 1) % nu * nv + (j + 1) % nv + 1,
-                      d = i * nv + (j + 1) % nv + 1;
-            fprintf(f, "f %d %d %d\nf %d %d %d\n", a, b, c, a, c, d);
-        }
-    fclose(f);
+    inkfin_test::write_torus_obj(path);  // 100,000 triangles
     return path;
 }
 

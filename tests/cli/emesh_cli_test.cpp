@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.h"
+#include "test_meshes_obj.h"
 
 using cli_test::emesh;
 using inkfin_test::fresh_dir;
@@ -11,9 +12,7 @@ using inkfin_test::write_file;
 namespace {
 
 std::string baked_cube(const std::string& dir) {
-    write_file(dir + "/cube.obj",
-               "v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\n"
-               "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n");
+    write_file(dir + "/cube.obj", inkfin_test::kCubeObj);
     EXPECT_EQ(cli_test::inkbake({dir + "/cube.obj", "-o", dir + "/cube.emesh"}).exit_code, 0);
     return dir + "/cube.emesh";
 }

@@ -7,40 +7,18 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <thread>
 
 #include "cli_support.h"
+#include "test_meshes_obj.h"
 
 extern char** environ;
-
-namespace {
-
-// A torus of 2 * 250 * 200 = 100,000 triangles: large enough that a bake takes a while.
-void write_torus_obj(const std::string& path) {
-    FILE* f = fopen(path.c_str(), "w");
-    const int nu = 250, nv = 200;
-    for (int i = 0; i < nu; ++i)
-        for (int j = 0; j < nv; ++j) {
-            const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-            fprintf(f, "v %.6f %.6f %.6f\n", (1 + 0.35 * cos(v)) * cos(u), 0.35 * sin(v), (1 + 0.35 * cos(v)) * sin(u));
-        }
-    for (int i = 0; i < nu; ++i)
-        for (int j = 0; j < nv; ++j) {
-            const int a = i * nv + j + 1, b = (i + 1) % nu * nv + j + 1, c = (i + 1) % nu * nv + (j + 1) % nv + 1,
-                      d = i * nv + (j + 1) % nv + 1;
-            fprintf(f, "f %d %d %d\nf %d %d %d\n", a, b, c, a, c, d);
-        }
-    fclose(f);
-}
-
-}  // namespace
 
 TEST(KillDuringWrite, OutputIsAlwaysTheOldFileOrTheCompleteNewOne) {
     const std::string dir = inkfin_test::fresh_dir("kill");
     const std::string input = dir + "/torus.obj", out = dir + "/torus.emesh";
-    write_torus_obj(input);
+    inkfin_test::write_torus_obj(input);  // 100,000 triangles: a bake takes a while
     // How long a whole bake takes here, to spread the kill points over it.
     auto t0 = std::chrono::steady_clock::now();
     ASSERT_EQ(cli_test::inkbake({input, "-o", dir + "/reference.emesh", "--quiet"}).exit_code, 0);

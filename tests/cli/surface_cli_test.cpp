@@ -6,18 +6,16 @@
 #include <map>
 
 #include "cli_support.h"
+#include "test_meshes_obj.h"
 
 using cli_test::emesh;
 using cli_test::inkbake;
 using inkfin_test::fresh_dir;
+using inkfin_test::kCubeObj;
 using inkfin_test::read_file;
 using inkfin_test::write_file;
 
 namespace {
-
-const char* kCubeObj =
-    "v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\n"
-    "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
 
 nlohmann::json dump(const std::string& file, const std::string& kind) {
     auto r = emesh({"dump", file, kind, "--json"});
