@@ -22,6 +22,10 @@ set(INKFIN_SHADERS
   contour_extract.comp
   contour_stroke.vert
   contour_stroke.frag
+  marks.vert
+  marks.frag
+  hatch.vert
+  hatch.frag
 )
 set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl)
 
@@ -81,6 +85,8 @@ add_executable(inkview
   pass_fill.cpp
   pass_outline.cpp
   pass_contour.cpp
+  pass_marks.cpp
+  pass_hatch.cpp
   segment_dump.cpp
   renderer.cpp
   png_writer.cpp

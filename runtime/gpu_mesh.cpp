@@ -1,6 +1,7 @@
 #include "gpu_mesh.h"
 
 #include <climits>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ static_assert(offsetof(emesh::Vertex, normal) == GpuMesh::kVertexNormalOffset, "
 static_assert(sizeof(emesh::Evo) == GpuMesh::kEvoStride, "EVO layout");
 static_assert(sizeof(emesh::Evo) == GpuMesh::kEvoFloats * sizeof(float), "EVO layout");
 static_assert(sizeof(emesh::Triangle) == 3 * sizeof(uint32_t), "triangle layout");
+static_assert(sizeof(emesh::FieldSample) == GpuMesh::kFieldStride, "field layout");
+static_assert(sizeof(emesh::Seed) == GpuMesh::kSeedStride, "seed layout");
 
 namespace {
 
@@ -44,6 +47,23 @@ std::vector<uint32_t> boundary_bits(const emesh::View& view) {
     return bits;
 }
 
+// The mesh's surface area, read from the mapped sections (no copy), for the seeds' density.
+double surface_area(const emesh::View& view) {
+    double area = 0.0;
+    for (size_t t = 0; t < view.triangles.size; ++t) {
+        const uint32_t* v = view.triangles.data[t].v;
+        const float* a = view.vertices.data[v[0]].position;
+        const float* b = view.vertices.data[v[1]].position;
+        const float* c = view.vertices.data[v[2]].position;
+        const double e1[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
+        const double e2[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
+        const double x = e1[1] * e2[2] - e1[2] * e2[1], y = e1[2] * e2[0] - e1[0] * e2[2],
+                     z = e1[0] * e2[1] - e1[1] * e2[0];
+        area += 0.5 * std::sqrt(x * x + y * y + z * z);
+    }
+    return area;
+}
+
 }  // namespace
 
 GpuMesh upload_mesh(const LoadedMesh& mesh) {
@@ -64,6 +84,13 @@ GpuMesh upload_mesh(const LoadedMesh& mesh) {
     gpu.vertices = buffer_from_section(view.vertices);
     gpu.triangles = buffer_from_section(view.triangles);
     gpu.evos = buffer_from_section(view.evos);
+    gpu.field = buffer_from_section(view.field);
+    gpu.seeds = buffer_from_section(view.seeds);
+    if (view.seeds.size > size_t(INT_MAX / 6))
+        throw Failure(kExitInternal, mesh.path,
+                      "too_large: " + std::to_string(view.seeds.size) + " seeds are more than one draw call takes");
+    gpu.seed_count = uint32_t(view.seeds.size);
+    if (gpu.seed_count > 0) gpu.area_per_seed = float(surface_area(view) / double(gpu.seed_count));
     const std::vector<uint32_t> boundary = boundary_bits(view);
     if (!boundary.empty()) {
         gpu.triangle_boundary_edges = create_buffer();

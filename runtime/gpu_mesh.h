@@ -20,6 +20,8 @@ struct GpuMesh {
     static constexpr GLuint kVertexNormalOffset = 12;
     static constexpr GLsizei kEvoStride = 72;          // v0, v1, v2, v3, n0, n1 (vec3 each)
     static constexpr int kEvoFloats = 18;
+    static constexpr GLsizei kFieldStride = 32;        // direction xyz, k1, principal xyz, k2
+    static constexpr GLsizei kSeedStride = 24;         // face, id, barycentric xyz, phase
 
     GlBuffer vertices;   // 0 when the mesh has none
     GlBuffer triangles;  // uint32 indices, 3 per triangle
@@ -28,6 +30,14 @@ struct GpuMesh {
     // uses it): where the surface strokes end freely. Derived from the EDGE section at load, and
     // only made when the mesh has boundary edges (0 otherwise).
     GlBuffer triangle_boundary_edges;
+    // The bake's surface analysis (FELD, one per vertex) and mark seeds (SEED): 0 when the file
+    // has none; the marks pass needs both.
+    GlBuffer field;
+    GlBuffer seeds;
+    uint32_t seed_count = 0;
+    // The surface area each seed stands for (total area / seed count, world units squared): what
+    // the marks pass turns into a seed density on screen. 0 without seeds.
+    float area_per_seed = 0.0f;
     uint32_t vertex_count = 0;
     uint32_t triangle_count = 0;
     uint32_t edge_count = 0;
@@ -36,7 +46,8 @@ struct GpuMesh {
 
     size_t bytes() const {
         return size_t(vertex_count) * kVertexStride + size_t(triangle_count) * 12 +
-               size_t(edge_count) * kEvoStride;
+               size_t(edge_count) * kEvoStride + (field ? size_t(vertex_count) * kFieldStride : 0) +
+               size_t(seed_count) * kSeedStride;
     }
 };
 

@@ -33,6 +33,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         bool fill, outline, shadow, silhouette;
         FinMode fins;
         std::vector<double> times;
+        bool marks = false, hatch = false;  // drawing nothing (and saying so once) without FELD / SEED
     };
     Case cases[] = {
         {"fill", true, false, false, false, base.fins, {}},
@@ -47,6 +48,8 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         {"fill+shadow", true, false, true, false, base.fins, {}},
         {"fill+outline+shadow (pulled)", true, true, true, false, FinMode::pulled, {}},
         {"fill+smooth-silhouette+shadow", true, false, true, true, base.fins, {}},
+        {"fill+marks", true, false, false, false, base.fins, {}, true, false},
+        {"fill+hatch", true, false, false, false, base.fins, {}, false, true},
     };
     auto settings_of = [&](const Case& c) {
         RenderSettings settings = base;
@@ -54,6 +57,8 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         settings.passes.outline = c.outline;
         settings.passes.shadow = c.shadow;
         settings.passes.smooth_silhouette = c.silhouette;
+        settings.passes.marks = c.marks;
+        settings.passes.hatch = c.hatch;
         settings.fins = c.fins;
         return settings;
     };

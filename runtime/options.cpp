@@ -27,6 +27,7 @@ const char* const kWindowKeysHelp =
     "  wheel            zoom (changes --fit)\n"
     "  1 / 2            toggle the fill / outline pass\n"
     "  3 / 4            toggle the shadow / smooth-silhouette pass\n"
+    "  5 / 6            toggle the marks / hatch pass (files baked with --field --marks)\n"
     "  G                ragged terminator on / off\n"
     "  [ / ]            alpha (shadow cutoff) down / up by 0.05\n"
     "  - / =            line width down / up by 0.5 px\n"
@@ -44,8 +45,7 @@ namespace {
 
 // The pass names of DESIGN.md. The planned ones are named so that asking for one gets "not
 // implemented" rather than "unknown".
-constexpr const char* kImplementedPasses[] = {"fill", "outline", "shadow", "smooth-silhouette"};
-constexpr const char* kPlannedPasses[] = {"marks", "hatch"};
+constexpr const char* kImplementedPasses[] = {"fill", "outline", "shadow", "smooth-silhouette", "marks", "hatch"};
 
 struct UsageError {
     std::string message;
@@ -121,14 +121,13 @@ PassSelection parse_passes(const std::string& text) {
             passes.shadow = true;
         } else if (name == "smooth-silhouette") {
             passes.smooth_silhouette = true;
+        } else if (name == "marks") {
+            passes.marks = true;
+        } else if (name == "hatch") {
+            passes.hatch = true;
         } else {
-            bool planned = false;
-            for (const char* p : kPlannedPasses) planned = planned || name == p;
             std::string available = "available:";
             for (const char* p : kImplementedPasses) available += std::string(available.back() == ':' ? " " : ", ") + p;
-            if (planned)
-                throw UsageError{"--passes: the pass '" + name +
-                                 "' is not implemented in this build (" + available + ")"};
             throw UsageError{"--passes: unknown pass '" + name + "' (" + available + ")"};
         }
     }
@@ -186,7 +185,9 @@ ParseResult parse_options(int argc, char** argv) {
         ->group(look_group);
     app.add_option("--passes", passes_text,
                    "Comma-separated passes: fill, outline, shadow (the stroke on the shadow's edge), "
-                   "smooth-silhouette (the smooth n.v contour) (default: fill,outline)")
+                   "smooth-silhouette (the smooth n.v contour), marks (ink marks at the baked seeds; needs "
+                   "inkbake --field --marks), hatch (strokes along the baked field in the shadow; needs "
+                   "inkbake --field) (default: fill,outline)")
         ->group(look_group);
     app.add_option("--line-width", render.line_width_px,
                    "Outline width in pixels, any distance or size (default: 4; 0 < PX <= 256)")
@@ -205,6 +206,24 @@ ParseResult parse_options(int argc, char** argv) {
                    "AMOUNT[,SCALE]: a ragged terminator; noise of the surface position, AMOUNT in units "
                    "of n.l, features SCALE model radii wide, added alike to the fill and the shadow "
                    "stroke (default: off; SCALE default 0.15)")
+        ->group(look_group);
+    app.add_option("--mark-size", render.mark_size_px,
+                   "Marks: a mark's size in pixels, at any zoom (default: 10; 1 <= PX <= 256)")
+        ->group(look_group);
+    app.add_option("--mark-band", render.mark_band,
+                   "Marks: shown where 0 < n.l - alpha < BAND, the light next to the terminator "
+                   "(default: 0.3; 0..2)")
+        ->group(look_group);
+    app.add_option("--mark-curvature", render.mark_curvature,
+                   "Marks: also shown where |k1| x model radius > K, curved regions (default: 4; 0 "
+                   "marks every lit seed)")
+        ->group(look_group);
+    app.add_option("--hatch-band", render.hatch_band,
+                   "Hatch: also hatched where 0 <= n.l - alpha < BAND, thinning out toward its top "
+                   "(default: 0.15; 0..2)")
+        ->group(look_group);
+    app.add_option("--hatch-spacing", render.hatch_spacing,
+                   "Hatch: stripes this many model radii apart on the surface (default: 0.025; above 0)")
         ->group(look_group);
     app.add_option("--line-taper", render.line_taper,
                    "How much the shadow and silhouette strokes' width varies along them, 0..1 "
@@ -277,6 +296,16 @@ ParseResult parse_options(int argc, char** argv) {
         }
         if (!(render.line_taper >= 0.0f && render.line_taper <= 1.0f))
             throw UsageError{"--line-taper: must be from 0 to 1"};
+        if (!(render.mark_size_px >= 1.0f && render.mark_size_px <= 256.0f))
+            throw UsageError{"--mark-size: must be from 1 to 256 pixels"};
+        if (!(render.mark_band >= 0.0f && render.mark_band <= 2.0f))
+            throw UsageError{"--mark-band: must be from 0 to 2"};
+        if (!(render.mark_curvature >= 0.0f) || !std::isfinite(render.mark_curvature))
+            throw UsageError{"--mark-curvature: must be a finite number, 0 or above"};
+        if (!(render.hatch_band >= 0.0f && render.hatch_band <= 2.0f))
+            throw UsageError{"--hatch-band: must be from 0 to 2"};
+        if (!(render.hatch_spacing > 1e-4f && render.hatch_spacing <= 10.0f))
+            throw UsageError{"--hatch-spacing: must be above 0.0001 and at most 10 model radii"};
         if (!options.dump_segments.empty() && !options.headless)
             throw UsageError{"--dump-segments is for --headless"};
         if (crease) {

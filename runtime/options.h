@@ -18,7 +18,10 @@ struct PassSelection {
     bool outline = true;
     bool shadow = false;             // the stroke on the boundary of the black region
     bool smooth_silhouette = false;  // the zero set of interpolated n.v
-    bool any_line() const { return outline || shadow || smooth_silhouette; }
+    bool marks = false;              // small ink marks at the baked seeds (needs SEED and FELD)
+    bool hatch = false;              // strokes along the baked field in the shadow (needs FELD)
+    // Passes drawn over the surface that need its depth (the fill, or a depth-only pre-pass).
+    bool any_line() const { return outline || shadow || smooth_silhouette || marks || hatch; }
 };
 
 // What the picture depends on; the window changes these live.
@@ -44,6 +47,16 @@ struct RenderSettings {
     // Samples per pixel; 0: one sample, hard-edged ink, the same pixels on every run (tests).
     // With 2 or more, strokes and the shadow line get soft edges (alpha to coverage).
     int msaa = 0;
+    // The marks pass: a mark's size on screen, and where marks appear. A mark is kept in the lit
+    // band 0 < n.l - alpha < mark_band (near the terminator), or where |k1| times the model's
+    // radius is above mark_curvature (curved regions; a sphere is 1).
+    float mark_size_px = 10.0f;
+    float mark_band = 0.3f;
+    float mark_curvature = 4.0f;
+    // The hatch pass: stripes in the shadow and in the gray band 0 <= n.l - alpha < hatch_band,
+    // hatch_spacing model radii apart on the surface.
+    float hatch_band = 0.15f;
+    float hatch_spacing = 0.025f;
 };
 
 struct Options {

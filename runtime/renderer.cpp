@@ -15,12 +15,14 @@ void Renderer::set_mesh(GpuMesh mesh) {
     outline_.attach(mesh_);
     shadow_.attach(mesh_);
     silhouette_.attach(mesh_);
+    hatch_.attach(mesh_);
 }
 
 void Renderer::prepare(const RenderSettings& settings) {
     if (settings.passes.outline) outline_.prepare(mesh_, settings.fins);
     if (settings.passes.shadow) shadow_.prepare(mesh_);
     if (settings.passes.smooth_silhouette) silhouette_.prepare(mesh_);
+    if (settings.passes.marks) marks_.prepare(mesh_);
 }
 
 Camera Renderer::camera_for(const RenderSettings& settings, int width, int height, glm::vec2 pan) const {
@@ -60,11 +62,31 @@ void Renderer::draw(const RenderSettings& settings, int width, int height, glm::
         fill.ragged_amount = settings.ragged_amount;
         fill.ragged_frequency = ragged_frequency;
         // A line reaches half its width inside the silhouette; one more pixel for rounding.
-        fill.depth_offset_px = passes.any_line() ? 0.5f * settings.line_width_px + 1.0f : 0.0f;
+        // A mark is flat at its center's depth, so the surface under its far half must be
+        // pushed back by half a mark (only when there are marks: a file without them renders
+        // as if the pass were not asked for).
+        const float reach_px = std::max(passes.outline || passes.shadow || passes.smooth_silhouette
+                                            ? 0.5f * settings.line_width_px : 0.0f,
+                                        passes.marks && mesh_.seed_count > 0 && mesh_.field
+                                            ? 0.5f * settings.mark_size_px
+                                            : 0.0f);
+        fill.depth_offset_px = passes.any_line() ? reach_px + 1.0f : 0.0f;
         fill.soft_edges = settings.msaa > 1;
         fill.two_sided = bool(mesh_.triangle_boundary_edges);
         // Without the fill, lines still need the surface's depth to hide what it hides.
         fill_.draw(mesh_, camera, fill, /*depth_only=*/!passes.fill);
+        if (passes.hatch) {
+            HatchSettings hatch;
+            hatch.light_world = light_world;
+            hatch.alpha = settings.alpha;
+            hatch.ragged_amount = settings.ragged_amount;
+            hatch.ragged_frequency = ragged_frequency;
+            hatch.band = settings.hatch_band;
+            hatch.spacing = settings.hatch_spacing * std::max(mesh_.radius, 1e-30f);
+            hatch.depth_offset_px = fill.depth_offset_px;
+            hatch.two_sided = fill.two_sided;
+            hatch_.draw(mesh_, camera, hatch);
+        }
     }
     if (passes.outline) {
         OutlineSettings outline;
@@ -90,6 +112,17 @@ void Renderer::draw(const RenderSettings& settings, int width, int height, glm::
     contour.soft_edges = settings.msaa > 1;
     if (passes.shadow) shadow_.draw(mesh_, camera, contour);
     if (passes.smooth_silhouette) silhouette_.draw(mesh_, camera, contour);
+    if (passes.marks) {
+        MarkSettings marks;
+        marks.light_world = light_world;
+        marks.alpha = settings.alpha;
+        marks.band = settings.mark_band;
+        marks.curvature = settings.mark_curvature;
+        marks.size_px = settings.mark_size_px;
+        marks.viewport_width = width;
+        marks.viewport_height = height;
+        marks_.draw(mesh_, camera, marks);
+    }
 }
 
 }  // namespace inkfin

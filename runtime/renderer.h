@@ -7,6 +7,8 @@
 #include "options.h"
 #include "pass_contour.h"
 #include "pass_fill.h"
+#include "pass_hatch.h"
+#include "pass_marks.h"
 #include "pass_outline.h"
 
 namespace inkfin {
@@ -33,6 +35,8 @@ private:
     OutlinePass outline_;
     ContourPass shadow_{ContourKind::shadow};
     ContourPass silhouette_{ContourKind::silhouette};
+    MarksPass marks_;
+    HatchPass hatch_;
 };
 
 }  // namespace inkfin

@@ -41,11 +41,12 @@ WindowState& state_of(GLFWwindow* window) {
 void print_settings(const RenderSettings& s) {
     const glm::vec3 l = glm::normalize(s.light);
     std::printf("inkview: view %.0f,%.0f%s fit %.2f alpha %.2f line %.1f px fins %s creases %s "
-                "light %.2f,%.2f,%.2f passes %s%s%s%s\n",
+                "light %.2f,%.2f,%.2f passes %s%s%s%s%s%s\n",
                 s.azimuth_deg, s.elevation_deg, s.ortho ? " ortho" : "", s.fit, s.alpha, s.line_width_px,
                 fin_mode_name(s.fins), s.crease_angle_deg ? std::to_string(int(*s.crease_angle_deg)).c_str() : "off",
                 l.x, l.y, l.z, s.passes.fill ? "fill " : "", s.passes.outline ? "outline " : "",
-                s.passes.shadow ? "shadow " : "", s.passes.smooth_silhouette ? "smooth-silhouette" : "");
+                s.passes.shadow ? "shadow " : "", s.passes.smooth_silhouette ? "smooth-silhouette " : "", s.passes.marks ? "marks " : "",
+                s.passes.hatch ? "hatch" : "");
     std::fflush(stdout);
 }
 
@@ -57,6 +58,8 @@ bool control_key_for(int glfw_key, ControlKey& key) {
     case GLFW_KEY_2: key = ControlKey::toggle_outline; return true;
     case GLFW_KEY_3: key = ControlKey::toggle_shadow; return true;
     case GLFW_KEY_4: key = ControlKey::toggle_smooth_silhouette; return true;
+    case GLFW_KEY_5: key = ControlKey::toggle_marks; return true;
+    case GLFW_KEY_6: key = ControlKey::toggle_hatch; return true;
     case GLFW_KEY_G: key = ControlKey::toggle_ragged; return true;
     case GLFW_KEY_LEFT_BRACKET: key = ControlKey::alpha_down; return true;
     case GLFW_KEY_RIGHT_BRACKET: key = ControlKey::alpha_up; return true;

@@ -36,6 +36,8 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::toggle_outline: s.passes.outline = !s.passes.outline; break;
     case ControlKey::toggle_shadow: s.passes.shadow = !s.passes.shadow; break;
     case ControlKey::toggle_smooth_silhouette: s.passes.smooth_silhouette = !s.passes.smooth_silhouette; break;
+    case ControlKey::toggle_marks: s.passes.marks = !s.passes.marks; break;
+    case ControlKey::toggle_hatch: s.passes.hatch = !s.passes.hatch; break;
     case ControlKey::toggle_ragged:
         s.ragged_amount = s.ragged_amount > 0.0f ? 0.0f
                                                  : (start.ragged_amount > 0.0f ? start.ragged_amount : kDefaultRaggedAmount);

@@ -11,7 +11,7 @@ namespace inkfin {
 
 // Keys the window understands, named by what they do (GLFW key codes are mapped in window_app).
 enum class ControlKey {
-    quit, toggle_fill, toggle_outline, toggle_shadow, toggle_smooth_silhouette, toggle_ragged, alpha_down, alpha_up, line_thinner, line_wider,
+    quit, toggle_fill, toggle_outline, toggle_shadow, toggle_smooth_silhouette, toggle_marks, toggle_hatch, toggle_ragged, alpha_down, alpha_up, line_thinner, line_wider,
     light_left, light_right, light_up, light_down, next_fin_mode, toggle_creases,
     toggle_ortho, reset_view, screenshot, reload, help,
 };

@@ -118,14 +118,14 @@ TEST(InkviewBadInput, UnwritableOutputIsAnIoError) {
     EXPECT_EQ(run.stderr_text.rfind("inkview: error: " + out + ": ", 0), 0u) << run.stderr_text;
 }
 
-TEST(InkviewBadCommandLine, UnknownAndUnimplementedPassesAreUsageErrors) {
+// Every pass DESIGN.md names is implemented now (marks and hatch last), so a wrong name is
+// "unknown", and the message lists them.
+TEST(InkviewBadCommandLine, UnknownPassesAreUsageErrors) {
     const std::string out = scratch_dir() + "never.png";
     RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--passes", "fill,sparkle"});
     EXPECT_EQ(run.exit_code, 1);
     EXPECT_NE(run.stderr_text.find("unknown pass 'sparkle'"), std::string::npos) << run.stderr_text;
-    run = run_inkview({sphere_file(), "--headless", "-o", out, "--passes", "marks"});
-    EXPECT_EQ(run.exit_code, 1);
-    EXPECT_NE(run.stderr_text.find("not implemented"), std::string::npos) << run.stderr_text;
+    EXPECT_NE(run.stderr_text.find("marks, hatch"), std::string::npos) << run.stderr_text;
     EXPECT_FALSE(file_exists(out));
 }
 

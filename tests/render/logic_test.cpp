@@ -79,6 +79,10 @@ TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
     EXPECT_TRUE(c.settings.passes.shadow);
     inkfin::apply_key(c, ControlKey::toggle_smooth_silhouette, start);
     EXPECT_TRUE(c.settings.passes.smooth_silhouette);
+    inkfin::apply_key(c, ControlKey::toggle_marks, start);
+    EXPECT_TRUE(c.settings.passes.marks);
+    inkfin::apply_key(c, ControlKey::toggle_hatch, start);
+    EXPECT_TRUE(c.settings.passes.hatch);
     inkfin::apply_key(c, ControlKey::toggle_ragged, start);
     EXPECT_GT(c.settings.ragged_amount, 0.0f);
     inkfin::apply_key(c, ControlKey::toggle_ragged, start);
@@ -188,6 +192,29 @@ TEST(InkviewCommandLine, EveryContractFlagParses) {
     EXPECT_EQ(s.fins, inkfin::FinMode::geometry);
     ASSERT_TRUE(s.crease_angle_deg);
     EXPECT_FLOAT_EQ(*s.crease_angle_deg, 40.0f);
+}
+
+TEST(InkviewCommandLine, MarkAndHatchOptionsParseAndAreChecked) {
+    const inkfin::ParseResult r =
+        parse({"m.emesh", "--headless", "-o", "o.png", "--passes", "fill,marks,hatch", "--mark-size", "14",
+               "--mark-band", "0.5", "--mark-curvature", "2", "--hatch-band", "0.2", "--hatch-spacing", "0.05"});
+    ASSERT_FALSE(r.exit_code);
+    const RenderSettings& s = r.options.render;
+    EXPECT_TRUE(s.passes.marks);
+    EXPECT_TRUE(s.passes.hatch);
+    EXPECT_FALSE(s.passes.outline);
+    EXPECT_FLOAT_EQ(s.mark_size_px, 14.0f);
+    EXPECT_FLOAT_EQ(s.mark_band, 0.5f);
+    EXPECT_FLOAT_EQ(s.mark_curvature, 2.0f);
+    EXPECT_FLOAT_EQ(s.hatch_band, 0.2f);
+    EXPECT_FLOAT_EQ(s.hatch_spacing, 0.05f);
+    for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+             {"--mark-size", "0"}, {"--mark-size", "300"}, {"--mark-band", "-1"}, {"--mark-curvature", "-1"},
+             {"--hatch-band", "3"}, {"--hatch-spacing", "0"}}) {
+        std::vector<std::string> args = {"m.emesh", "--headless", "-o", "o.png"};
+        args.insert(args.end(), bad.begin(), bad.end());
+        EXPECT_EQ(parse(args).exit_code, 1) << bad[0] << " " << bad[1];
+    }
 }
 
 TEST(InkviewCommandLine, HeadlessNeedsAnOutputAndWindowOptionsStayInTheWindow) {

@@ -213,4 +213,17 @@ void write_emesh(const std::string& path, const TestMesh& mesh) {
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
+void write_obj(const std::string& path, const std::vector<TestMesh>& parts) {
+    std::ofstream out(path);
+    size_t base = 1;  // OBJ counts vertices from 1, across the whole file
+    for (const TestMesh& mesh : parts) {
+        for (const emesh::Vertex& v : mesh.vertices)
+            out << "v " << v.position[0] << ' ' << v.position[1] << ' ' << v.position[2] << '\n';
+        for (const emesh::Triangle& t : mesh.triangles)
+            out << "f " << base + t.v[0] << ' ' << base + t.v[1] << ' ' << base + t.v[2] << '\n';
+        base += mesh.vertices.size();
+    }
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
 }  // namespace inkfin_test

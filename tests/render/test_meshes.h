@@ -33,5 +33,8 @@ TestMesh make_cube_hiding_a_cube();
 std::vector<uint8_t> to_emesh_bytes(const TestMesh& mesh);
 // Writes to_emesh_bytes() to `path`; throws std::runtime_error on failure.
 void write_emesh(const std::string& path, const TestMesh& mesh);
+// The meshes as one OBJ model (positions and faces; inkbake makes the normals), for tests that
+// need inkbake's own sections (FELD, SEED); throws std::runtime_error on failure.
+void write_obj(const std::string& path, const std::vector<TestMesh>& parts);
 
 }  // namespace inkfin_test

@@ -1,0 +1,81 @@
+#include "pass_hatch.h"
+
+#include <cstdio>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shader_program.h"
+
+namespace inkfin {
+
+namespace {
+// Uniform locations of hatch.vert / hatch.frag (the shared ones as fill.vert's).
+constexpr GLint kViewProjection = 0;
+constexpr GLint kLightWorld = 8;
+constexpr GLint kAlpha = 9;
+constexpr GLint kTwoSided = 11;
+constexpr GLint kBand = 12;
+constexpr GLint kFrequency = 13;
+constexpr GLint kInk = 14;
+constexpr GLint kRaggedAmount = 20;  // surface_functions.glsl
+constexpr GLint kRaggedFrequency = 21;
+}  // namespace
+
+HatchPass::HatchPass() = default;
+
+void HatchPass::attach(const GpuMesh& mesh) {
+    vertex_array_ = create_vertex_array();
+    if (!mesh.vertices || !mesh.triangles || !mesh.field) return;
+    const GLuint vao = vertex_array_.get();
+    glVertexArrayVertexBuffer(vao, 0, mesh.vertices.get(), 0, GpuMesh::kVertexStride);
+    glVertexArrayVertexBuffer(vao, 1, mesh.field.get(), 0, GpuMesh::kFieldStride);
+    glVertexArrayElementBuffer(vao, mesh.triangles.get());
+    glEnableVertexArrayAttrib(vao, 0);
+    glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, 0, 0);
+    glEnableVertexArrayAttrib(vao, 1);
+    glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, GpuMesh::kVertexNormalOffset);
+    glVertexArrayAttribBinding(vao, 1, 0);
+    glEnableVertexArrayAttrib(vao, 2);
+    glVertexArrayAttribFormat(vao, 2, 3, GL_FLOAT, GL_FALSE, 0);  // FieldSample::direction
+    glVertexArrayAttribBinding(vao, 2, 1);
+}
+
+void HatchPass::draw(const GpuMesh& mesh, const Camera& camera, const HatchSettings& settings) {
+    if (mesh.triangle_count == 0 || !mesh.vertices) return;
+    if (!mesh.field) {
+        // Not an error: without a baked field there is no direction for the strokes.
+        if (!told_no_field_)
+            std::fprintf(stderr, "inkview: hatch: the file has no FELD section; the hatch pass draws nothing "
+                                 "(bake with inkbake --field)\n");
+        told_no_field_ = true;
+        return;
+    }
+    if (!program_) program_ = build_program({{GL_VERTEX_SHADER, "hatch.vert"}, {GL_FRAGMENT_SHADER, "hatch.frag"}});
+    const GLuint program = program_.get();
+    glProgramUniformMatrix4fv(program, kViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
+    glProgramUniform3fv(program, kLightWorld, 1, glm::value_ptr(settings.light_world));
+    glProgramUniform1f(program, kAlpha, settings.alpha);
+    glProgramUniform1i(program, kTwoSided, settings.two_sided ? 1 : 0);
+    glProgramUniform1f(program, kBand, settings.band);
+    glProgramUniform1f(program, kFrequency, 1.0f / settings.spacing);
+    glProgramUniform3fv(program, kInk, 1, glm::value_ptr(settings.ink));
+    glProgramUniform1f(program, kRaggedAmount, settings.ragged_amount);
+    glProgramUniform1f(program, kRaggedFrequency, settings.ragged_frequency);
+
+    // The fill's own triangles at the fill's offset less one unit: over the fill where it is
+    // the front surface, under anything in front of it. Depth is not written, so the lines
+    // drawn next test against the fill as before.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(settings.depth_offset_px, 1.0f);
+    glUseProgram(program);
+    glBindVertexArray(vertex_array_.get());
+    glDrawElements(GL_TRIANGLES, GLsizei(mesh.triangle_count * 3), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthMask(GL_TRUE);
+}
+
+}  // namespace inkfin
