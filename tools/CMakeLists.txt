@@ -26,7 +26,8 @@ add_library(inkbake_import STATIC
 target_include_directories(inkbake_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import)
 target_link_libraries(inkbake_import PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 
-# The bake pipeline: weld, triangulate, normals, edges, EVOs, file.
+# The bake pipeline: weld, subdivide, triangulate, orient, normals, edges, EVOs, curvature and
+# direction field, mark seeds, file.
 add_library(inkbake_core STATIC
   bake/weld.cpp
   bake/triangulate.cpp
