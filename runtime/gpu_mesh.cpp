@@ -106,4 +106,19 @@ GpuMesh upload_mesh(const LoadedMesh& mesh) {
     return gpu;
 }
 
+GlVertexArray surface_vertex_array(const GpuMesh& mesh) {
+    GlVertexArray vertex_array = create_vertex_array();
+    if (!mesh.vertices || !mesh.triangles) return vertex_array;
+    const GLuint vao = vertex_array.get();
+    glVertexArrayVertexBuffer(vao, 0, mesh.vertices.get(), 0, GpuMesh::kVertexStride);
+    glVertexArrayElementBuffer(vao, mesh.triangles.get());
+    glEnableVertexArrayAttrib(vao, 0);
+    glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, 0, 0);
+    glEnableVertexArrayAttrib(vao, 1);
+    glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, GpuMesh::kVertexNormalOffset);
+    glVertexArrayAttribBinding(vao, 1, 0);
+    return vertex_array;
+}
+
 }  // namespace inkfin

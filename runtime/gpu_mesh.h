@@ -55,4 +55,9 @@ struct GpuMesh {
 // checked by emesh::open(); this adds the limits of GL's signed draw counts. Throws Failure.
 GpuMesh upload_mesh(const LoadedMesh& mesh);
 
+// A vertex array over the mesh's triangles with VERT's position at attribute 0 and its normal at
+// attribute 1 (binding 0): what every pass that rasterizes the surface starts from. Empty (no
+// bindings) when the mesh has no vertices or triangles.
+GlVertexArray surface_vertex_array(const GpuMesh& mesh);
+
 }  // namespace inkfin

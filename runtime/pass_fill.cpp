@@ -20,19 +20,7 @@ constexpr GLint kRaggedFrequency = 21;
 FillPass::FillPass()
     : program_(build_program({{GL_VERTEX_SHADER, "fill.vert"}, {GL_FRAGMENT_SHADER, "fill.frag"}})) {}
 
-void FillPass::attach(const GpuMesh& mesh) {
-    vertex_array_ = create_vertex_array();
-    if (!mesh.vertices || !mesh.triangles) return;
-    const GLuint vao = vertex_array_.get();
-    glVertexArrayVertexBuffer(vao, 0, mesh.vertices.get(), 0, GpuMesh::kVertexStride);
-    glVertexArrayElementBuffer(vao, mesh.triangles.get());
-    glEnableVertexArrayAttrib(vao, 0);
-    glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao, 0, 0);
-    glEnableVertexArrayAttrib(vao, 1);
-    glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, GpuMesh::kVertexNormalOffset);
-    glVertexArrayAttribBinding(vao, 1, 0);
-}
+void FillPass::attach(const GpuMesh& mesh) { vertex_array_ = surface_vertex_array(mesh); }
 
 void FillPass::draw(const GpuMesh& mesh, const Camera& camera, const FillSettings& settings,
                     bool depth_only) const {

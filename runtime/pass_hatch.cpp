@@ -24,18 +24,11 @@ constexpr GLint kRaggedFrequency = 21;
 HatchPass::HatchPass() = default;
 
 void HatchPass::attach(const GpuMesh& mesh) {
-    vertex_array_ = create_vertex_array();
+    vertex_array_ = surface_vertex_array(mesh);
     if (!mesh.vertices || !mesh.triangles || !mesh.field) return;
+    // The fill's attributes, plus the field direction from FELD at attribute 2 (binding 1).
     const GLuint vao = vertex_array_.get();
-    glVertexArrayVertexBuffer(vao, 0, mesh.vertices.get(), 0, GpuMesh::kVertexStride);
     glVertexArrayVertexBuffer(vao, 1, mesh.field.get(), 0, GpuMesh::kFieldStride);
-    glVertexArrayElementBuffer(vao, mesh.triangles.get());
-    glEnableVertexArrayAttrib(vao, 0);
-    glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao, 0, 0);
-    glEnableVertexArrayAttrib(vao, 1);
-    glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, GpuMesh::kVertexNormalOffset);
-    glVertexArrayAttribBinding(vao, 1, 0);
     glEnableVertexArrayAttrib(vao, 2);
     glVertexArrayAttribFormat(vao, 2, 3, GL_FLOAT, GL_FALSE, 0);  // FieldSample::direction
     glVertexArrayAttribBinding(vao, 2, 1);
