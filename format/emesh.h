@@ -233,6 +233,14 @@ Error open(const void* data, size_t size, View& out);
 std::vector<Error> validate(const void* data, size_t size);
 
 // A read-only memory map of a whole file. Moves, does not copy.
+//
+// A mapped file that another process truncates makes every read past the new end raise SIGBUS.
+// After install_truncation_guard(), such a fault inside a live MappedFile no longer kills the
+// program: the handler maps zero-filled pages over the rest of that mapping and marks it damaged,
+// so the reader carries on over zeros, and check_unchanged() then reports the file as changed.
+// The caller must therefore call check_unchanged() after the last read it relies on (after the
+// GPU upload, for a viewer) and discard what it read if that fails. Faults at other addresses
+// go to the handler that was there before.
 class MappedFile {
 public:
     MappedFile() = default;
@@ -247,10 +255,23 @@ public:
     const uint8_t* data() const { return data_; }
     size_t size() const { return size_; }
 
+    // io error when the file was truncated under a read of this mapping, or when its size or
+    // modification time differ from the moment it was mapped (it was rewritten in place; a file
+    // replaced by rename, as inkbake writes, leaves this mapping on the old bytes and passes).
+    Error check_unchanged() const;
+
 private:
+    void release();
     const uint8_t* data_ = nullptr;
     size_t size_ = 0;
+    int fd_ = -1;            // kept open so that check_unchanged() asks about the mapped file
+    int guard_slot_ = -1;    // index in the truncation guard's table, -1 when not registered
+    int64_t mtime_ns_ = 0;
 };
+
+// Installs the SIGBUS handler described above (once; later calls do nothing). Programs call it
+// at start; a library never installs signal handlers on its own.
+void install_truncation_guard();
 
 // ---------------------------------------------------------------------------------------------
 // Writing

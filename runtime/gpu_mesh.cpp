@@ -103,6 +103,9 @@ GpuMesh upload_mesh(const LoadedMesh& mesh) {
         failure.set_subject_if_empty(mesh.path);
         throw;
     }
+    // Checked after the last read of the mapping: a file truncated or rewritten while it was
+    // checked and copied (the truncation guard turned any fault into zeros) is not drawn.
+    if (emesh::Error error = mesh.file.check_unchanged()) throw Failure(kExitIo, mesh.path, error.message);
     return gpu;
 }
 

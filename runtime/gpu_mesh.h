@@ -52,7 +52,8 @@ struct GpuMesh {
 };
 
 // Hands the mapped sections to glNamedBufferStorage (no copy on our side). The counts were
-// checked by emesh::open(); this adds the limits of GL's signed draw counts. Throws Failure.
+// checked by emesh::open(); this adds the limits of GL's signed draw counts. Throws Failure:
+// kExitIo when the file was truncated or rewritten while it was being read.
 GpuMesh upload_mesh(const LoadedMesh& mesh);
 
 // A vertex array over the mesh's triangles with VERT's position at attribute 0 and its normal at

@@ -116,6 +116,7 @@ int run_headless(const Options& options, Clock::time_point start) {
 
     step = Clock::now();
     renderer.set_mesh(upload_mesh(mesh));
+    mesh = LoadedMesh();  // the GPU has the bytes: unmap, so nothing done to the file can fault us
     glFinish();
     const double upload_ms = milliseconds_since(step);
 

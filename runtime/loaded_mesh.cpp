@@ -1,10 +1,26 @@
 #include "loaded_mesh.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
 
 #include "errors.h"
 
 namespace inkfin {
+namespace {
+
+// Test seam: INKFIN_TEST_TRUNCATE_AFTER_CHECK=BYTES cuts the file to BYTES right after it was
+// checked, before anything is uploaded: what a bake rewriting the file in place would do at the
+// worst moment. The render tests use it to show that this is reported, not a SIGBUS crash.
+void truncate_for_test(const LoadedMesh& mesh) {
+    const char* bytes = std::getenv("INKFIN_TEST_TRUNCATE_AFTER_CHECK");
+    if (!bytes || !*bytes) return;
+    if (::truncate(mesh.path.c_str(), off_t(std::strtoll(bytes, nullptr, 10))) != 0)
+        throw Failure(kExitIo, mesh.path, "test truncation failed");
+}
+
+}  // namespace
 
 LoadedMesh load_mesh(const std::string& path) {
     LoadedMesh mesh;
@@ -32,6 +48,7 @@ LoadedMesh load_mesh(const std::string& path) {
                                glm::vec3(header.bbox_max[0], header.bbox_max[1], header.bbox_max[2]));
     // A single point (or an empty mesh) still gets a camera.
     mesh.radius = header.radius > 0.0f ? header.radius : 1.0f;
+    truncate_for_test(mesh);
     return mesh;
 }
 

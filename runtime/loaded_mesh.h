@@ -18,7 +18,8 @@ struct LoadedMesh {
     float radius = 1.0f;     // largest distance of a vertex from bbox_center (never 0)
 };
 
-// Maps and checks the file. Throws Failure: kExitIo when it cannot be read, kExitInvalidFile
+// Maps and checks the file. The mapping is needed only until upload_mesh() has copied it to the
+// GPU; callers drop the LoadedMesh then, so that a file changed later cannot fault the viewer. Throws Failure: kExitIo when it cannot be read, kExitInvalidFile
 // when emesh::open() refuses it or its header's bounds are not usable numbers.
 LoadedMesh load_mesh(const std::string& path);
 

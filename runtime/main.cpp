@@ -6,6 +6,7 @@
 #include <new>
 
 #include "apps.h"
+#include "emesh.h"
 #include "errors.h"
 #include "options.h"
 
@@ -14,6 +15,9 @@ int main(int argc, char** argv) {
     inkfin::ParseResult parsed = inkfin::parse_options(argc, argv);
     if (parsed.exit_code) return *parsed.exit_code;
     const inkfin::Options& options = parsed.options;
+    // A file truncated while it is mapped reads as zeros and is then reported (see
+    // emesh::MappedFile::check_unchanged), instead of a SIGBUS.
+    emesh::install_truncation_guard();
     try {
         return options.headless ? inkfin::run_headless(options, start) : inkfin::run_window(options, start);
     } catch (const inkfin::Failure& failure) {

@@ -141,7 +141,7 @@ void save_frame(const std::string& path, int width, int height) {
 }  // namespace
 
 int run_window(const Options& options, Clock::time_point start) {
-    LoadedMesh mesh = load_mesh(options.input);
+    LoadedMesh mesh = load_mesh(options.input);  // checked before there is a window
     const std::string title_base = "inkview - " + std::filesystem::path(options.input).filename().string();
     GlfwWindow window(options.render.width, options.render.height, title_base, options.render.msaa);
     require_gl_45();
@@ -150,6 +150,7 @@ int run_window(const Options& options, Clock::time_point start) {
     // GL objects live in this scope, inside the window's lifetime.
     Renderer renderer;
     renderer.set_mesh(upload_mesh(mesh));
+    mesh = LoadedMesh();  // unmapped once on the GPU: the file may change while we show it
 
     WindowState state;
     state.options = &options;
@@ -180,9 +181,8 @@ int run_window(const Options& options, Clock::time_point start) {
         if (controls.reload) {
             controls.reload = false;
             try {
-                LoadedMesh reloaded = load_mesh(options.input);
-                renderer.set_mesh(upload_mesh(reloaded));
-                mesh = std::move(reloaded);
+                // Mapped only for the upload; the previous mesh is replaced only when it worked.
+                renderer.set_mesh(upload_mesh(load_mesh(options.input)));
                 std::printf("inkview: reloaded %s\n", options.input.c_str());
             } catch (const Failure& failure) {
                 // Keep showing the last good mesh; the file may be half written by a bake.

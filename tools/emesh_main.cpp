@@ -20,6 +20,23 @@ int fail(int code, const std::string& file, const std::string& what) {
 
 }  // namespace emesh_tool
 
+namespace {
+
+using namespace emesh_tool;
+
+// The subcommand on an already mapped file.
+int run_command(const std::string& path, const emesh::MappedFile& file, bool validate, bool info,
+                const std::string& kind, bool json) {
+    if (validate) return run_validate(path, file, json);
+    emesh::View view;
+    if (emesh::Error e = emesh::open(file.data(), file.size(), view))
+        return fail(kInvalid, path, std::string(emesh::error_code_name(e.code)) + ": " + e.message);
+    if (info) return run_info(path, view, json);
+    return run_dump(path, view, kind);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     using namespace emesh_tool;
     CLI::App app{"emesh: inspect and validate .emesh edge-mesh files", "emesh"};
@@ -48,12 +65,13 @@ int main(int argc, char** argv) {
         return kUsage;
     }
 
+    // A file truncated while it is read reads as zeros instead of killing the program; the
+    // check after the command turns that into an I/O error (what was printed is then not to be
+    // trusted, and the exit code says so).
+    emesh::install_truncation_guard();
     emesh::MappedFile file;
     if (emesh::Error e = file.map(path)) return fail(kIo, path, e.message);
-    if (*validate) return run_validate(path, file, json);
-    emesh::View view;
-    if (emesh::Error e = emesh::open(file.data(), file.size(), view))
-        return fail(kInvalid, path, std::string(emesh::error_code_name(e.code)) + ": " + e.message);
-    if (*info) return run_info(path, view, json);
-    return run_dump(path, view, kind);
+    const int status = run_command(path, file, bool(*validate), bool(*info), kind, json);
+    if (emesh::Error e = file.check_unchanged()) return fail(kIo, path, e.message);
+    return status;
 }

@@ -12,6 +12,7 @@ set(FORMAT_TEST_SOURCES
   version_test.cpp
   golden_test.cpp
   surface_sections_test.cpp
+  mapped_file_test.cpp
 )
 inkfin_add_gtest(test_format SOURCES ${FORMAT_TEST_SOURCES} LIBS inkfin_format PkgConfig::XXHASH)
 

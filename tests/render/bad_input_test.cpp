@@ -50,6 +50,26 @@ void expect_clean_failure(const std::string& input, int exit_code, const std::st
     EXPECT_EQ(read_all(out), "keep");
 }
 
+// A file cut short after it was mapped and checked, before the upload read it (what a bake
+// rewriting it in place would do at the worst moment): without the truncation guard the upload
+// dies of SIGBUS; with it, one error line, exit 2, no PNG.
+TEST(InkviewBadInput, FileTruncatedWhileMappedIsAnIoErrorNotACrash) {
+    const std::vector<uint8_t>& bytes = sphere_bytes();
+    ASSERT_GT(bytes.size(), 3u * 4096u);  // sections lie on later pages, which the cut removes
+    for (const size_t cut : {size_t(0), size_t(200), size_t(4096 + 17)}) {
+        const std::string input = write_bytes("shrinks.emesh", bytes);
+        const std::string out = scratch_dir() + "shrinks.png";
+        std::remove(out.c_str());
+        RunResult run = run_program(inkview_path(), {input, "--headless", "-o", out, "--size", "32x32"},
+                                    "env INKFIN_TEST_TRUNCATE_AFTER_CHECK=" + std::to_string(cut));
+        EXPECT_EQ(run.exit_code, 2) << "cut at " << cut << ": " << run.stderr_text;
+        EXPECT_EQ(run.stderr_text.rfind("inkview: error: " + input + ": ", 0), 0u) << run.stderr_text;
+        EXPECT_NE(run.stderr_text.find("changed while being read"), std::string::npos) << run.stderr_text;
+        EXPECT_EQ(std::count(run.stderr_text.begin(), run.stderr_text.end(), '\n'), 1) << run.stderr_text;
+        EXPECT_FALSE(file_exists(out));
+    }
+}
+
 TEST(InkviewBadInput, MissingFileIsAnIoError) {
     expect_clean_failure(scratch_dir() + "no_such.emesh", 2);
 }
