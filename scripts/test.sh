@@ -19,3 +19,5 @@ fi
 build=${INKFIN_BUILD_DIR:-$root/build}
 cd "$build"
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900
+# The malformed-input table (tests/malformed) that the run just produced.
+[[ -f malformed-inputs.md ]] && { echo; cat malformed-inputs.md; }

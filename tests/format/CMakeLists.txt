@@ -13,6 +13,7 @@ set(FORMAT_TEST_SOURCES
   golden_test.cpp
   surface_sections_test.cpp
   mapped_file_test.cpp
+  large_file_test.cpp
 )
 inkfin_add_gtest(test_format SOURCES ${FORMAT_TEST_SOURCES} LIBS inkfin_format PkgConfig::XXHASH)
 
