@@ -5,6 +5,7 @@ add_library(inkfin_format STATIC
   read.cpp
   validate.cpp
   write.cpp
+  atomic_file.cpp
   mapped_file.cpp
 )
 target_include_directories(inkfin_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

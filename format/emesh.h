@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -296,6 +297,13 @@ std::vector<uint8_t> serialize(const WriteInput& input);
 // Writes the file atomically: a temporary file in the destination's directory, fsync, rename.
 // On any failure the temporary is removed and an existing file at `path` is left as it was.
 Error write_file_atomic(const std::string& path, const WriteInput& input);
+
+// The replacement write_file_atomic() is built on, for any file: `write_contents` fills the
+// temporary (open for writing, empty); then fsync, rename over `path`, fsync of the directory.
+// When `write_contents` or any step fails, the temporary is removed and `path` is untouched.
+Error write_atomically(const std::string& path, const std::function<Error(int fd)>& write_contents);
+// pwrite() until done (EINTR retried); io error with the system's reason otherwise.
+Error write_all(int fd, const void* data, size_t size, uint64_t offset);
 
 // Helpers shared by the writer, the validator and the tools.
 uint64_t xxh64(const void* data, size_t size, uint64_t seed = 0);

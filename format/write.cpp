@@ -1,6 +1,4 @@
-// write.cpp — the writer: layout, serialization, and atomic replacement of a file on disk.
-#include <fcntl.h>
-#include <sys/stat.h>
+// write.cpp — the writer: layout and serialization, written to disk through write_atomically().
 #include <unistd.h>
 
 #include <cerrno>
@@ -60,21 +58,6 @@ Layout plan(const WriteInput& input) {
     return layout;
 }
 
-Error write_all(int fd, const void* data, size_t size, uint64_t offset) {
-    const char* p = static_cast<const char*>(data);
-    while (size) {
-        ssize_t n = pwrite(fd, p, size, off_t(offset));
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            return {ErrorCode::io, std::string("cannot write: ") + std::strerror(errno)};
-        }
-        p += n;
-        size -= size_t(n);
-        offset += uint64_t(n);
-    }
-    return {};
-}
-
 }  // namespace
 
 void compute_bounds(Span<Vertex> vertices, float bbox_min[3], float bbox_max[3], float& radius) {
@@ -110,53 +93,19 @@ std::vector<uint8_t> serialize(const WriteInput& input) {
 }
 
 Error write_file_atomic(const std::string& path, const WriteInput& input) {
-    Layout layout = plan(input);
-    // The temporary lives beside the destination, so rename() is atomic (same file system).
-    std::string dir = ".", base = path;
-    if (size_t slash = path.rfind('/'); slash != std::string::npos) {
-        dir = slash == 0 ? "/" : path.substr(0, slash);
-        base = path.substr(slash + 1);
-    }
-    std::string tmp = (dir == "/" ? "" : dir) + "/." + base + ".tmp.XXXXXX";
-    std::vector<char> tmp_name(tmp.begin(), tmp.end());
-    tmp_name.push_back('\0');
-    int fd = mkstemp(tmp_name.data());
-    if (fd < 0) return {ErrorCode::io, "cannot create a temporary file in '" + dir + "': " + std::strerror(errno)};
-    auto fail = [&](Error e) {
-        ::close(fd);
-        unlink(tmp_name.data());
-        return e;
-    };
-    // mkstemp makes the file 0600; give it the mode a plain create would have.
-    mode_t mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask) != 0) return fail({ErrorCode::io, std::string("cannot chmod: ") + std::strerror(errno)});
-    if (ftruncate(fd, off_t(layout.header.file_size)) != 0)  // zero padding for free
-        return fail({ErrorCode::io, std::string("cannot size the file: ") + std::strerror(errno)});
-    if (Error e = write_all(fd, &layout.header, sizeof(Header), 0)) return fail(e);
-    if (Error e = write_all(fd, layout.entries.data(), layout.entries.size() * sizeof(SectionEntry),
-                            layout.header.table_offset))
-        return fail(e);
-    for (size_t i = 0; i < input.sections.size(); ++i)
-        if (Error e = write_all(fd, input.sections[i].data, size_t(layout.entries[i].size), layout.entries[i].offset))
-            return fail(e);
-    if (fsync(fd) != 0) return fail({ErrorCode::io, std::string("cannot sync: ") + std::strerror(errno)});
-    if (::close(fd) != 0) {
-        unlink(tmp_name.data());
-        return {ErrorCode::io, std::string("cannot close: ") + std::strerror(errno)};
-    }
-    if (rename(tmp_name.data(), path.c_str()) != 0) {
-        Error e{ErrorCode::io, std::string("cannot rename into place: ") + std::strerror(errno)};
-        unlink(tmp_name.data());
-        return e;
-    }
-    // Make the rename itself durable.
-    int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dfd >= 0) {
-        fsync(dfd);
-        ::close(dfd);
-    }
-    return {};
+    const Layout layout = plan(input);
+    return write_atomically(path, [&](int fd) -> Error {
+        if (ftruncate(fd, off_t(layout.header.file_size)) != 0)  // zero padding for free
+            return {ErrorCode::io, std::string("cannot size the file: ") + std::strerror(errno)};
+        if (Error e = write_all(fd, &layout.header, sizeof(Header), 0)) return e;
+        if (Error e = write_all(fd, layout.entries.data(), layout.entries.size() * sizeof(SectionEntry),
+                                layout.header.table_offset))
+            return e;
+        for (size_t i = 0; i < input.sections.size(); ++i)
+            if (Error e = write_all(fd, input.sections[i].data, size_t(layout.entries[i].size), layout.entries[i].offset))
+                return e;
+        return {};
+    });
 }
 
 }  // namespace emesh

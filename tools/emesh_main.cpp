@@ -4,6 +4,7 @@
 //   emesh validate FILE [--json]    exit 0 when valid, 3 otherwise, naming every problem
 //   emesh dump FILE KIND --json     a section's contents (vertices, triangles, edges, metadata,
 //                                   field, marks)
+//   emesh export FILE OUT.obj       the mesh as a Wavefront OBJ (positions, normals, triangles)
 //
 // Exit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file.
 #include <CLI/CLI.hpp>
@@ -26,12 +27,13 @@ using namespace emesh_tool;
 
 // The subcommand on an already mapped file.
 int run_command(const std::string& path, const emesh::MappedFile& file, bool validate, bool info,
-                const std::string& kind, bool json) {
+                const std::string& kind, bool json, const std::string& export_path) {
     if (validate) return run_validate(path, file, json);
     emesh::View view;
     if (emesh::Error e = emesh::open(file.data(), file.size(), view))
         return fail(kInvalid, path, std::string(emesh::error_code_name(e.code)) + ": " + e.message);
     if (info) return run_info(path, view, json);
+    if (!export_path.empty()) return run_export(path, view, export_path);
     return run_dump(path, view, kind);
 }
 
@@ -56,6 +58,10 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::IsMember({"vertices", "triangles", "edges", "metadata", "field", "marks"}));
     dump->add_flag("--json", json, "JSON output (the only format)");
+    std::string export_path;
+    CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");
+    exporter->add_option("file", path, "The .emesh file")->required();
+    exporter->add_option("output", export_path, "The .obj to write (replaced atomically)")->required();
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -71,7 +77,7 @@ int main(int argc, char** argv) {
     emesh::install_truncation_guard();
     emesh::MappedFile file;
     if (emesh::Error e = file.map(path)) return fail(kIo, path, e.message);
-    const int status = run_command(path, file, bool(*validate), bool(*info), kind, json);
+    const int status = run_command(path, file, bool(*validate), bool(*info), kind, json, export_path);
     if (emesh::Error e = file.check_unchanged()) return fail(kIo, path, e.message);
     return status;
 }

@@ -1,6 +1,8 @@
 // emesh info / validate / dump as a user or a script runs them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "cli_support.h"
 #include "test_meshes_obj.h"
 
@@ -92,4 +94,42 @@ TEST(EmeshCli, DumpGivesSectionContents) {
     EXPECT_EQ(e["edges"].size(), 18u);
     EXPECT_EQ(e["edges"][0]["face_count"], 2);
     EXPECT_EQ(emesh({"dump", path, "nonsense", "--json"}).exit_code, 1);
+}
+
+// export writes the mesh back as an OBJ that bakes to the same mesh: same counts, same positions
+// bit for bit (shortest exact float text), same triangles.
+TEST(EmeshCli, ExportedObjBakesBackToTheSameMesh) {
+    const std::string dir = fresh_dir("export");
+    inkfin_test::write_torus_obj(dir + "/torus.obj", 24, 16);
+    ASSERT_EQ(cli_test::inkbake({dir + "/torus.obj", "-o", dir + "/torus.emesh"}).exit_code, 0);
+    auto r = emesh({"export", dir + "/torus.emesh", dir + "/again.obj"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    ASSERT_EQ(cli_test::inkbake({dir + "/again.obj", "-o", dir + "/again.emesh"}).exit_code, 0);
+    for (const char* kind : {"vertices", "triangles", "edges"}) {
+        auto first = emesh({"dump", dir + "/torus.emesh", kind, "--json"});
+        auto second = emesh({"dump", dir + "/again.emesh", kind, "--json"});
+        ASSERT_EQ(first.exit_code, 0);
+        EXPECT_EQ(first.out, second.out) << kind;
+    }
+}
+
+TEST(EmeshCli, ExportIntoAMissingFolderFailsAndWritesNothing) {
+    const std::string dir = fresh_dir("export_bad");
+    const std::string path = baked_cube(dir);
+    const std::string output = dir + "/no/such/folder/cube.obj";
+    auto r = emesh({"export", path, output});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(cli_test::count_lines_with(r.err, "emesh: error: " + output + ": cannot create a temporary file"), 1) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(EmeshCli, ExportKeepsAnExistingOutputWhenTheInputIsBad) {
+    const std::string dir = fresh_dir("export_keep");
+    const std::string path = baked_cube(dir);
+    write_file(path, read_file(path).substr(0, 5000));
+    write_file(dir + "/out.obj", "keep");
+    auto r = emesh({"export", path, dir + "/out.obj"});
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_EQ(read_file(dir + "/out.obj"), "keep");
 }

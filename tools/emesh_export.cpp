@@ -1,0 +1,86 @@
+// emesh_export.cpp — `emesh export FILE OUT.obj`: the baked mesh back out as a Wavefront OBJ
+// (positions, the baked normals, triangles), e.g. to hand a subdivided and cleaned mesh to
+// another tool. Written atomically, in 1 MiB chunks, floats in their shortest exact form.
+#include <charconv>
+#include <cstdio>
+#include <string>
+
+#include "emesh_commands.h"
+
+namespace emesh_tool {
+namespace {
+
+// Text accumulated in a fixed buffer and flushed to the file at a running offset.
+class ChunkedWriter {
+public:
+    explicit ChunkedWriter(int fd) : fd_(fd) { buffer_.reserve(kChunk + 256); }
+    void text(const char* s) { buffer_ += s; }
+    void number(float value) {
+        char digits[32];
+        const auto result = std::to_chars(digits, digits + sizeof digits, value);
+        buffer_.append(digits, result.ptr);
+    }
+    void number(uint32_t value) {
+        char digits[16];
+        const auto result = std::to_chars(digits, digits + sizeof digits, value);
+        buffer_.append(digits, result.ptr);
+    }
+    // Writes out the buffer once it holds a chunk (or always, when `force`).
+    emesh::Error flush(bool force = false) {
+        if (error_ || (!force && buffer_.size() < kChunk)) return error_;
+        error_ = emesh::write_all(fd_, buffer_.data(), buffer_.size(), offset_);
+        offset_ += buffer_.size();
+        buffer_.clear();
+        return error_;
+    }
+
+private:
+    static constexpr size_t kChunk = size_t(1) << 20;
+    int fd_;
+    uint64_t offset_ = 0;
+    std::string buffer_;
+    emesh::Error error_;
+};
+
+}  // namespace
+
+int run_export(const std::string& path, const emesh::View& view, const std::string& output) {
+    const emesh::Error error = emesh::write_atomically(output, [&](int fd) -> emesh::Error {
+        ChunkedWriter out(fd);
+        out.text("# exported by emesh from ");
+        out.text(path.c_str());
+        out.text("\n");
+        for (const emesh::Vertex& v : view.vertices) {
+            out.text("v ");
+            out.number(v.position[0]);
+            out.text(" ");
+            out.number(v.position[1]);
+            out.text(" ");
+            out.number(v.position[2]);
+            out.text("\nvn ");
+            out.number(v.normal[0]);
+            out.text(" ");
+            out.number(v.normal[1]);
+            out.text(" ");
+            out.number(v.normal[2]);
+            out.text("\n");
+            if (emesh::Error e = out.flush()) return e;
+        }
+        for (const emesh::Triangle& t : view.triangles) {
+            out.text("f");
+            for (uint32_t corner : t.v) {  // OBJ counts from 1; the normal has the vertex's index
+                out.text(" ");
+                out.number(corner + 1);
+                out.text("//");
+                out.number(corner + 1);
+            }
+            out.text("\n");
+            if (emesh::Error e = out.flush()) return e;
+        }
+        return out.flush(true);
+    });
+    if (error) return fail(kIo, output, error.message);
+    return kOk;
+}
+
+}  // namespace emesh_tool
