@@ -6,6 +6,9 @@ add_library(inkfin_format STATIC
   validate.cpp
   write.cpp
   atomic_file.cpp
+  huge_pages.cpp
   mapped_file.cpp
 )
 target_include_directories(inkfin_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(inkfin_format PUBLIC Threads::Threads)

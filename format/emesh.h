@@ -251,8 +251,13 @@ public:
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
 
+    // Whether map() asks the kernel to map every page at once. A reader that touches the whole
+    // file (an upload, a validation) wants `all`: one call instead of a page fault per 4 KiB,
+    // which costs tens of microseconds each on a virtual machine. `lazy` suits a glance at the
+    // header and table (emesh info).
+    enum class Prefault { lazy, all };
     // On failure returns code io with the system's reason.
-    Error map(const std::string& path);
+    Error map(const std::string& path, Prefault prefault = Prefault::lazy);
     const uint8_t* data() const { return data_; }
     size_t size() const { return size_; }
 

@@ -133,7 +133,7 @@ MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
     return *this;
 }
 
-Error MappedFile::map(const std::string& path) {
+Error MappedFile::map(const std::string& path, Prefault prefault) {
     release();
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return {ErrorCode::io, std::string("cannot open: ") + std::strerror(errno)};
@@ -151,7 +151,8 @@ Error MappedFile::map(const std::string& path) {
         ::close(fd);
         return {};
     }
-    void* p = mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    const int populate = prefault == Prefault::all ? MAP_POPULATE : 0;
+    void* p = mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | populate, fd, 0);
     if (p == MAP_FAILED) {
         int e = errno;
         ::close(fd);

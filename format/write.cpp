@@ -1,9 +1,13 @@
 // write.cpp — the writer: layout and serialization, written to disk through write_atomically().
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <thread>
 
 #include "emesh.h"
 
@@ -92,19 +96,53 @@ std::vector<uint8_t> serialize(const WriteInput& input) {
     return bytes;
 }
 
+namespace {
+
+struct Piece {
+    const void* data;
+    size_t size;
+    uint64_t offset;
+};
+
+// Writes the pieces in chunks of 16 MiB, on two threads when there is more than one chunk: the
+// copy into the page cache is most of a big bake's write time, and it runs on any core.
+Error write_pieces(int fd, const std::vector<Piece>& pieces) {
+    constexpr size_t kChunk = size_t(16) << 20;
+    std::vector<Piece> chunks;
+    for (const Piece& piece : pieces)
+        for (size_t done = 0; done < piece.size; done += kChunk)
+            chunks.push_back({static_cast<const uint8_t*>(piece.data) + done, std::min(kChunk, piece.size - done),
+                              piece.offset + done});
+    std::atomic<size_t> next{0};
+    std::atomic<bool> failed{false};
+    Error errors[2];
+    auto drain = [&](Error& error) {
+        for (size_t i = next++; i < chunks.size() && !failed; i = next++)
+            if ((error = write_all(fd, chunks[i].data, chunks[i].size, chunks[i].offset))) failed = true;
+    };
+    if (chunks.size() > 1 && std::thread::hardware_concurrency() > 1) {
+        std::thread helper(drain, std::ref(errors[1]));
+        drain(errors[0]);
+        helper.join();
+    } else {
+        drain(errors[0]);
+    }
+    return errors[0] ? errors[0] : errors[1];
+}
+
+}  // namespace
+
 Error write_file_atomic(const std::string& path, const WriteInput& input) {
     const Layout layout = plan(input);
     return write_atomically(path, [&](int fd) -> Error {
         if (ftruncate(fd, off_t(layout.header.file_size)) != 0)  // zero padding for free
             return {ErrorCode::io, std::string("cannot size the file: ") + std::strerror(errno)};
-        if (Error e = write_all(fd, &layout.header, sizeof(Header), 0)) return e;
-        if (Error e = write_all(fd, layout.entries.data(), layout.entries.size() * sizeof(SectionEntry),
-                                layout.header.table_offset))
-            return e;
+        std::vector<Piece> pieces = {
+            {&layout.header, sizeof(Header), 0},
+            {layout.entries.data(), layout.entries.size() * sizeof(SectionEntry), layout.header.table_offset}};
         for (size_t i = 0; i < input.sections.size(); ++i)
-            if (Error e = write_all(fd, input.sections[i].data, size_t(layout.entries[i].size), layout.entries[i].offset))
-                return e;
-        return {};
+            pieces.push_back({input.sections[i].data, size_t(layout.entries[i].size), layout.entries[i].offset});
+        return write_pieces(fd, pieces);
     });
 }
 

@@ -25,7 +25,7 @@ void truncate_for_test(const LoadedMesh& mesh) {
 LoadedMesh load_mesh(const std::string& path) {
     LoadedMesh mesh;
     mesh.path = path;
-    if (emesh::Error error = mesh.file.map(path)) throw Failure(kExitIo, path, error.message);
+    if (emesh::Error error = mesh.file.map(path, emesh::MappedFile::Prefault::all)) throw Failure(kExitIo, path, error.message);
     if (emesh::Error error = emesh::open(mesh.file.data(), mesh.file.size(), mesh.view))
         throw Failure(kExitInvalidFile, path,
                       std::string(emesh::error_code_name(error.code)) + ": " + error.message);

@@ -9,8 +9,10 @@
 #include "emesh.h"
 #include "errors.h"
 #include "options.h"
+#include "huge_pages.h"
 
 int main(int argc, char** argv) {
+    inkfin::reexec_with_huge_pages(argv);  // big meshes: far fewer page faults (huge_pages.h)
     const auto start = inkfin::Clock::now();
     inkfin::ParseResult parsed = inkfin::parse_options(argc, argv);
     if (parsed.exit_code) return *parsed.exit_code;

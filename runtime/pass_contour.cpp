@@ -81,6 +81,15 @@ void ContourPass::attach(const GpuMesh& mesh) {
     empty_vertex_array_ = create_vertex_array();
     // A linear function crosses zero at most once in a triangle: one segment per triangle at most.
     capacity_ = mesh.triangle_count * pieces_per_triangle();
+    // The buffers are made by prepare(), when the pass is first asked for: the silhouette's is
+    // 256 bytes per triangle, which a frame without the pass should not allocate (and the
+    // driver zero) at every load.
+    segments_ = {};
+    vertex_values_ = {};
+    draw_command_ = {};
+}
+
+void ContourPass::create_buffers(const GpuMesh& mesh) {
     segments_ = create_buffer();
     glNamedBufferStorage(segments_.get(), GLsizeiptr(std::max<size_t>(capacity_, 1) * sizeof(ContourSegment)),
                          nullptr, 0);
@@ -99,6 +108,7 @@ void ContourPass::prepare(const GpuMesh& mesh) {
         if (bytes > limit)
             throw InternalError("the surface strokes need a storage buffer of " + std::to_string(bytes) +
                                 " bytes, above this GL's limit of " + std::to_string(limit));
+    if (!segments_) create_buffers(mesh);
     if (!values_program_) values_program_ = build_program({{GL_COMPUTE_SHADER, "contour_vertex_values.comp"}});
     if (!extract_program_) extract_program_ = build_program({{GL_COMPUTE_SHADER, "contour_extract.comp"}});
     if (!stroke_program_)
@@ -191,6 +201,7 @@ void ContourPass::draw(const GpuMesh& mesh, const Camera& camera, const ContourS
 }
 
 std::vector<ContourSegment> ContourPass::read_segments() const {
+    if (!draw_command_) return {};  // never drawn
     GLuint command[4] = {};
     glGetNamedBufferSubData(draw_command_.get(), 0, sizeof(command), command);
     const uint32_t count = std::min(command[0] / 6, capacity_);

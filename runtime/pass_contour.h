@@ -45,7 +45,8 @@ class ContourPass {
 public:
     explicit ContourPass(ContourKind kind);
     void attach(const GpuMesh& mesh);  // sizes the segment buffer for the mesh (see pieces_per_triangle)
-    // Compiles the programs; throws InternalError when the mesh is beyond this GL's limits.
+    // Makes the buffers and compiles the programs (once); throws InternalError when the mesh is
+    // beyond this GL's limits.
     void prepare(const GpuMesh& mesh);
     // Extracts this frame's segments and draws them, depth-tested against what is in the depth buffer.
     void draw(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings);
@@ -54,6 +55,7 @@ public:
     ContourKind kind() const { return kind_; }
 
 private:
+    void create_buffers(const GpuMesh& mesh);  // the segment, value and draw-command buffers
     uint32_t pieces_per_triangle() const;  // segments one triangle can give
     void extract(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings);
 

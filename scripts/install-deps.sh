@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages inkfin needs, and only those that are missing.
-# Usage: scripts/install-deps.sh [--tests]   (--tests adds what the test suite needs)
+# Usage: scripts/install-deps.sh [--tests | --bench]
+#   --tests adds what the test suite needs (including the benchmark's smoke run),
+#   --bench adds that and what the benchmark compares against (Blender).
 set -euo pipefail
 
 packages=(
@@ -15,8 +17,13 @@ packages=(
   # Mesa's software rasterizer: renders headless (EGL surfaceless) on a machine without a GPU
   libgl1-mesa-dri libegl-mesa0
 )
-if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(libgtest-dev libgmock-dev libbenchmark-dev libxxhash-dev glslang-tools xvfb xauth)
+if [[ "${1:-}" == "--tests" || "${1:-}" == "--bench" ]]; then
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev libxxhash-dev glslang-tools xvfb xauth
+             # the benchmark (its smoke run is a test): parse floor, GLB converter, table and plot
+             libtinyobjloader-dev gltfpack python3 python3-matplotlib)
+fi
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(blender)  # the peer: Freestyle lines
 fi
 
 missing=()

@@ -22,9 +22,12 @@ add_library(inkbake_import STATIC
   import/gltf_scene.cpp
   import/gltf_transform.cpp
   import/file_bytes.cpp
+  import/parallel.cpp
 )
 target_include_directories(inkbake_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import)
-target_link_libraries(inkbake_import PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(inkbake_import PUBLIC Threads::Threads
+  PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 
 # The bake pipeline: weld, subdivide, triangulate, orient, normals, edges, EVOs, curvature and
 # direction field, mark seeds, file.

@@ -15,6 +15,7 @@
 #include "bake.h"
 #include "importers.h"
 #include "progress.h"
+#include "huge_pages.h"
 
 namespace {
 
@@ -171,6 +172,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    inkfin::reexec_with_huge_pages(argv);  // big meshes: far fewer page faults (huge_pages.h)
     try {
         return run(argc, argv);
     } catch (const std::bad_alloc&) {

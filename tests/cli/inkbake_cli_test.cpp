@@ -122,3 +122,25 @@ TEST(InkbakeCli, SameInputBakesToIdenticalBytes) {
     ASSERT_EQ(inkbake({dir + "/cube.obj", "-o", dir + "/b.emesh"}).exit_code, 0);
     EXPECT_EQ(read_file(dir + "/a.emesh"), read_file(dir + "/b.emesh"));
 }
+
+// The bake splits work across cores (normals beside edges, EVOs and the write in chunks), and
+// glibc's huge-page tunable is set by a re-exec: none of it may change a byte of the output.
+// 100,000 triangles make 150,000 edges and an 18 MB file: more than one chunk of each.
+TEST(InkbakeCli, ThreadsAndHugePagesDoNotChangeTheBytes) {
+    const std::string dir = fresh_dir("threads");
+    inkfin_test::write_torus_obj(dir + "/torus.obj");
+    const std::string bake = inkfin_test::program("inkbake");
+    auto one = inkfin_test::run_command({"/usr/bin/env", "INKFIN_THREADS=1", "INKFIN_NO_HUGE_PAGES=1", bake,
+                                         dir + "/torus.obj", "-o", dir + "/one.emesh"});
+    auto two = inkfin_test::run_command({"/usr/bin/env", "INKFIN_THREADS=2", bake, dir + "/torus.obj", "-o",
+                                         dir + "/two.emesh"});
+    auto many = inkfin_test::run_command({"/usr/bin/env", "INKFIN_THREADS=7", bake, dir + "/torus.obj", "-o",
+                                          dir + "/many.emesh"});
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    ASSERT_EQ(two.exit_code, 0) << two.err;
+    ASSERT_EQ(many.exit_code, 0) << many.err;
+    const std::string reference = read_file(dir + "/one.emesh");
+    EXPECT_GT(reference.size(), size_t(16) << 20);
+    EXPECT_TRUE(reference == read_file(dir + "/two.emesh"));
+    EXPECT_TRUE(reference == read_file(dir + "/many.emesh"));
+}

@@ -3,6 +3,7 @@
 inkfin_add_gtest(test_import
   SOURCES
     obj_test.cpp
+    obj_chunks_test.cpp
     ply_test.cpp
     off_test.cpp
     stl_test.cpp

@@ -11,6 +11,7 @@
 #include "evo.h"
 #include "normals.h"
 #include "orientation.h"
+#include "parallel.h"
 #include "poisson_seeds.h"
 #include "subdivide.h"
 #include "topology.h"
@@ -192,11 +193,14 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     st.components = orient.components;
     if (orient.flipped) groups = group_edges(out.triangles, out.vertices.size());  // sides moved
 
-    stage("normals", 0.65);
-    compute_vertex_normals(out.vertices, out.triangles, tris, soup.normals, st);
-
-    stage("edges", 0.8);
-    out.edges = build_edges(groups, out.triangles, input_edges, out.vertices, options.crease_angle_deg, st);
+    // Normals and edge records need only positions and the triangles, so they are built at the
+    // same time. (The two write disjoint things: vertex normals and their own BakeStats fields
+    // on one side, the edge list and the edge counts on the other.)
+    stage("normals+edges", 0.65);
+    run_concurrently(
+        [&] { compute_vertex_normals(out.vertices, out.triangles, tris, soup.normals, st); },
+        [&] { out.edges = build_edges(groups, out.triangles, input_edges, out.vertices, options.crease_angle_deg, st); });
+    stage("evos", 0.8);
     out.evos = build_evos(out.edges, out.vertices);
 
     if (st.inconsistent_edges_found) {

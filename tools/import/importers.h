@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "polygon_soup.h"
 
@@ -16,6 +17,11 @@ ImportError import_ply(const std::string& path, PolygonSoup& out);   // ascii, b
 ImportError import_off(const std::string& path, PolygonSoup& out);
 ImportError import_stl(const std::string& path, PolygonSoup& out);   // ascii and binary
 ImportError import_gltf(const std::string& path, PolygonSoup& out);  // .gltf and .glb, Draco
+
+// The OBJ parser on text already decoded (see decode_text), cut into `chunks` pieces that are
+// parsed at the same time; import_obj picks the count from the file's size and the cores. The
+// result never depends on the count (the tests hold it to that).
+ImportError parse_obj_text(std::string_view text, PolygonSoup& out, size_t chunks);
 
 // Picks the importer by the file's extension (case-insensitive), falling back to sniffing the
 // first bytes ("ply", "OFF", "solid", "glTF") when the extension is unknown.

@@ -1,0 +1,15 @@
+// huge_pages.h — large allocations on transparent huge pages, for the programs (not the library).
+#pragma once
+
+namespace inkfin {
+
+// On Linux with glibc, where transparent huge pages are enabled on request only ("madvise", the
+// Debian default), re-executes the program once with GLIBC_TUNABLES=glibc.malloc.hugetlb=1, so
+// that malloc asks for huge pages for its large blocks. Baking and uploading a big mesh touch
+// hundreds of megabytes of fresh memory, and a page fault per 4 KiB dominated both (halved
+// wall time on a 1.5M-triangle bake here). Does nothing when the tunable is already set (by us or
+// by the user), when INKFIN_NO_HUGE_PAGES is set, when huge pages are off or always on, or when
+// the exec fails. Call it first thing in main(), before any thread or output.
+void reexec_with_huge_pages(char** argv);
+
+}  // namespace inkfin

@@ -1,0 +1,387 @@
+#!/usr/bin/env python3
+"""inkfin's benchmark: bake, size, load and draw against the tools people would use instead.
+
+Meshes: samples/spot.obj subdivided (Loop) 0..5 times, 5,856 to 6.0M triangles, exported to OBJ
+by `emesh export`, so every tool reads the same file. For each size, in the same run:
+
+  bake   inkbake OBJ -> .emesh (wall clock, whole process) against tinyobjloader parsing the OBJ
+         in-process (the floor of any OBJ converter) and gltfpack converting it to GLB;
+  size   bytes per triangle of the .emesh, of gltfpack's GLB (default, quantized; and -noq), and
+         of the paper's layout (each EVO four times, plus the fill's vertices and triangles);
+  load   inkview headless start -> first frame against reading the file's bytes from the page
+         cache plus the fixed cost of a context (EGL context + programs, measured on the
+         smallest mesh), and against what a viewer without a bake does: import the OBJ and build
+         the edges (inkbake's import + bake stages);
+  draw   frame time per pass at 1024x1024 (inkview --bench), and the fin modes' GPU memory;
+  peer   Blender's Freestyle (silhouette, border, crease) rendering the same OBJ at the same size:
+         its line time (render with Freestyle - render without) against inkview's
+         (fill+outline - fill).
+
+Every figure is a median over several runs; every ratio is taken between figures of this run.
+Writes OUT/bench.md (the tables), OUT/bench.json and OUT/bench.png (cost against size).
+
+  scripts/bench.py [--small] [--out DIR] [--bin DIR] [--max-level N] [--runs N]
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def log(message):
+    print(message, file=sys.stderr, flush=True)
+
+
+def run(command, timeout=3600):
+    """Runs a command; returns (seconds, stdout + stderr). Raises with the output on failure."""
+    start = time.perf_counter()
+    done = subprocess.run([str(c) for c in command], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, timeout=timeout)
+    seconds = time.perf_counter() - start
+    if done.returncode != 0:
+        raise RuntimeError("%s failed (exit %d):\n%s" % (" ".join(map(str, command)), done.returncode,
+                                                        done.stdout[-2000:]))
+    return seconds, done.stdout
+
+
+def median(values):
+    return statistics.median(values) if values else None
+
+
+def number(pattern, text, default=None):
+    found = re.search(pattern, text)
+    return float(found.group(1)) if found else default
+
+
+class Tools:
+    def __init__(self, bin_dir):
+        self.inkbake = bin_dir / "inkbake"
+        self.inkview = bin_dir / "inkview"
+        self.emesh = bin_dir / "emesh"
+        self.floor = bin_dir / "bench_floor"
+        for tool in (self.inkbake, self.inkview, self.emesh, self.floor):
+            if not tool.exists():
+                sys.exit("bench: error: %s: not built (run scripts/build.sh -DINKFIN_BUILD_TESTS=ON)" % tool)
+        self.gltfpack = shutil.which("gltfpack")
+        self.blender = shutil.which("blender")
+        done = subprocess.run([str(self.floor), "tinyobj", os.devnull, "1"], capture_output=True, text=True)
+        self.has_tinyobj = "built without" not in done.stderr
+
+
+def prepare(tools, level, work):
+    """The OBJ for one size (spot subdivided `level` times, written by emesh export), and its
+    triangle count."""
+    obj = work / ("spot_L%d.obj" % level)
+    source = work / ("spot_L%d.source.emesh" % level)
+    if not obj.exists() or not source.exists():
+        run([tools.inkbake, ROOT / "samples" / "spot.obj", "-o", source, "--subdivide", level, "--scheme", "loop",
+             "--quiet"])
+        run([tools.emesh, "export", source, obj])
+    info = json.loads(run([tools.emesh, "info", source, "--json"])[1])
+    return obj, info["triangles"]
+
+
+def measure_bake(tools, obj, emesh_path, runs):
+    walls, imports, bakes, writes = [], [], [], []
+    for _ in range(runs):
+        seconds, out = run([tools.inkbake, obj, "-o", emesh_path, "-v"])
+        walls.append(seconds * 1000)
+        imports.append(number(r"import ([\d.]+) ms", out, 0))
+        bakes.append(number(r"bake ([\d.]+) ms", out, 0))
+        writes.append(number(r"write ([\d.]+) ms", out, 0))
+    info = json.loads(run([tools.emesh, "info", emesh_path, "--json"])[1])
+    return {"inkbake_ms": median(walls), "import_ms": median(imports), "pipeline_ms": median(bakes),
+            "write_ms": median(writes), "triangles": info["triangles"], "edges": info["edges"],
+            "emesh_bytes": emesh_path.stat().st_size, "info": info}
+
+
+def measure_tinyobj(tools, obj, runs):
+    if not tools.has_tinyobj:
+        return None
+    out = run([tools.floor, "tinyobj", obj, runs])[1]
+    return number(r"median_ms ([\d.]+)", out)
+
+
+def measure_gltfpack(tools, obj, work, runs):
+    if not tools.gltfpack:
+        return {}
+    glb = work / (obj.stem + ".glb")
+    times = [run([tools.gltfpack, "-i", obj, "-o", glb])[0] * 1000 for _ in range(runs)]
+    result = {"gltfpack_ms": median(times), "glb_bytes": glb.stat().st_size}
+    run([tools.gltfpack, "-noq", "-i", obj, "-o", glb])
+    result["glb_noq_bytes"] = glb.stat().st_size
+    glb.unlink()
+    return result
+
+
+def section_bytes(info, tag):
+    for section in info["sections"]:
+        if section["tag"] == tag:
+            return section["size"]
+    return 0
+
+
+def measure_load(tools, emesh_path, work, runs):
+    fields = {"map_ms": r"map\+check ([\d.]+) ms", "context_ms": r"EGL context ([\d.]+) ms",
+              "programs_ms": r"fill program\+stroke texture ([\d.]+) ms", "upload_ms": r"upload ([\d.]+) ms",
+              "fins_ms": r"fin program\+layout ([\d.]+) ms", "draw_ms": r"first draw ([\d.]+) ms",
+              "first_frame_ms": r"first frame ([\d.]+) ms after start"}
+    samples = {name: [] for name in fields}
+    for _ in range(runs):
+        out = run([tools.inkview, emesh_path, "--headless", "-o", work / "load.png", "--size", "1024x1024",
+                   "--passes", "fill,outline", "--profile"])[1]
+        for name, pattern in fields.items():
+            samples[name].append(number(pattern, out, 0))
+    result = {name: median(values) for name, values in samples.items()}
+    read = run([tools.floor, "read", emesh_path, runs])[1]
+    result["read_ms"] = number(r"median_ms ([\d.]+)", read)
+    return result
+
+
+BENCH_CASES = {"fill": "fill", "outline_paper": "outline (paper, with depth pre-pass)",
+               "outline_pulled": "outline (pulled, with depth pre-pass)",
+               "outline_geometry": "outline (geometry, with depth pre-pass)",
+               "fill_outline": "fill+outline (pulled)", "shadow": "shadow (with depth pre-pass)",
+               "smooth_silhouette": "smooth-silhouette (with depth pre-pass)", "fill_marks": "fill+marks"}
+
+
+def measure_draw(tools, emesh_path, work, frames, has_marks):
+    out = run([tools.inkview, emesh_path, "--headless", "-o", work / "draw.png", "--size", "1024x1024",
+               "--bench", frames])[1]
+    result = {}
+    for key, name in BENCH_CASES.items():
+        result[key] = number(r"bench: %s\s+median\s+([\d.]+) ms" % re.escape(name), out)
+    if not has_marks:
+        result["fill_marks"] = None
+    memory = re.search(r"fin extra: paper (\d+), pulled (\d+), geometry (\d+)", out)
+    if memory:
+        result["fin_bytes"] = {"paper": int(memory.group(1)), "pulled": int(memory.group(2)),
+                               "geometry": int(memory.group(3))}
+    mesh = re.search(r"mesh buffers (\d+) bytes", out)
+    result["mesh_gpu_bytes"] = int(mesh.group(1)) if mesh else None
+    return result
+
+
+def measure_blender(tools, obj, work, runs):
+    script = ROOT / "scripts" / "bench" / "blender_freestyle.py"
+    out = run([tools.blender, "-b", "--factory-startup", "-noaudio", "--python-exit-code", "1", "-P", script, "--",
+               obj, 1024, work / "freestyle.png", runs], timeout=7200)[1]
+    with_lines = number(r"freestyle_ms ([\d.]+)", out)
+    plain = number(r"plain_ms ([\d.]+)", out)
+    if with_lines is None or plain is None:
+        raise RuntimeError("blender printed no timings:\n" + out[-2000:])
+    return {"freestyle_ms": with_lines, "plain_ms": plain, "lines_ms": with_lines - plain}
+
+
+def fmt(value, digits=1):
+    if value is None:
+        return "—"
+    if isinstance(value, int) or abs(value) >= 100:
+        return "{:,.0f}".format(value)
+    return "{:.{}f}".format(value, digits)
+
+
+def ratio(a, b):
+    return "%.2f×" % (a / b) if a is not None and b else "—"
+
+
+def tables(rows, fixed_ms, machine):
+    lines = ["Machine: %s. Medians; ratios are between figures of this run." % machine, ""]
+    lines += ["**Bake** (whole `inkbake` process, OBJ in, .emesh written and synced)", "",
+              "| triangles | inkbake ms | M tri/s | tinyobjloader parse ms | inkbake ÷ parse | gltfpack ms | inkbake ÷ gltfpack |",
+              "|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append("| {:,} | {} | {} | {} | {} | {} | {} |".format(
+            r["triangles"], fmt(r["inkbake_ms"]), fmt(r["triangles"] / r["inkbake_ms"] / 1000, 2),
+            fmt(r.get("tinyobj_ms")), ratio(r["inkbake_ms"], r.get("tinyobj_ms")), fmt(r.get("gltfpack_ms")),
+            ratio(r["inkbake_ms"], r.get("gltfpack_ms"))))
+    lines += ["", "**Size** (bytes per triangle)", "",
+              "| triangles | .emesh | GLB (gltfpack) | GLB (gltfpack -noq) | paper layout (EVO ×4) |",
+              "|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        t = r["triangles"]
+        lines.append("| {:,} | {} | {} | {} | {} |".format(
+            t, fmt(r["emesh_bytes"] / t), fmt(r["glb_bytes"] / t) if r.get("glb_bytes") else "—",
+            fmt(r["glb_noq_bytes"] / t) if r.get("glb_noq_bytes") else "—", fmt(r["paper_bytes"] / t)))
+    lines += ["", "**Load** (inkview headless, fill+outline, 1024×1024). Fixed cost %s ms: start → first frame of "
+              "a 12-triangle cube (EGL context, programs, Mesa's shader compile at the first draw)." % fmt(fixed_ms), "",
+              "| triangles | start → first frame ms | read bytes ms | (first frame − fixed) ÷ read | map+check ms | upload ms | first draw ms | OBJ import + edges ms | OBJ path ÷ baked path |",
+              "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        variable = r["first_frame_ms"] - fixed_ms
+        obj_path = r["import_ms"] + r["pipeline_ms"]
+        lines.append("| {:,} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+            r["triangles"], fmt(r["first_frame_ms"]), fmt(r["read_ms"], 2), ratio(variable, r["read_ms"]),
+            fmt(r["map_ms"], 2), fmt(r["upload_ms"]), fmt(r["draw_ms"]), fmt(obj_path),
+            ratio(obj_path + fixed_ms + r["draw_ms"], r["first_frame_ms"])))
+    lines += ["", "**Draw** (ms per frame, 1024×1024; passes with a depth pre-pass when drawn alone)", "",
+              "| triangles | fill | outline paper | outline pulled | outline geometry | smooth silhouette | shadow | fill+marks | fin memory paper / pulled / geometry (MB) |",
+              "|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+    for r in rows:
+        fins = r.get("fin_bytes") or {}
+        memory = " / ".join(fmt(fins.get(k, 0) / 1e6, 2) for k in ("paper", "pulled", "geometry")) if fins else "—"
+        lines.append("| {:,} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+            r["triangles"], fmt(r["fill"]), fmt(r["outline_paper"]), fmt(r["outline_pulled"]),
+            fmt(r["outline_geometry"]), fmt(r["smooth_silhouette"]), fmt(r["shadow"]), fmt(r["fill_marks"]), memory))
+    lines += ["", "**Peer**: Blender %s Freestyle (silhouette, border, crease; Cycles 1 sample underneath) against "
+              "inkview, 1024×1024" % (rows[0].get("blender_version") or ""), "",
+              "| triangles | Blender render with lines ms | without ms | Freestyle lines ms | inkview outline ms (pulled fins + depth pre-pass) | Freestyle ÷ inkview |",
+              "|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        # The outline pass alone, with the depth pre-pass it needs for hidden lines: what
+        # Freestyle's line time (its own visibility included) compares with.
+        inkview_lines = r.get("outline_pulled")
+        lines.append("| {:,} | {} | {} | {} | {} | {} |".format(
+            r["triangles"], fmt(r.get("freestyle_ms")), fmt(r.get("plain_ms")), fmt(r.get("lines_ms")),
+            fmt(inkview_lines), ratio(r.get("lines_ms"), inkview_lines)))
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows, fixed_ms, path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        log("bench: matplotlib is not installed (Debian: python3-matplotlib): no plot")
+        return False
+    x = [r["triangles"] for r in rows]
+    figure, axes = plt.subplots(2, 2, figsize=(12, 9))
+    panels = [
+        (axes[0][0], "Bake: OBJ in, file out", [("inkbake", "inkbake_ms"), ("tinyobjloader parse only", "tinyobj_ms"),
+                                                 ("gltfpack to GLB", "gltfpack_ms")]),
+        (axes[0][1], "Load: start to first frame", [("inkview start → first frame", "first_frame_ms"),
+                                                     ("read the .emesh bytes", "read_ms"),
+                                                     ("OBJ import + edges (no bake)", "obj_path_ms")]),
+        (axes[1][0], "Draw at 1024×1024 (llvmpipe)", [("fill", "fill"), ("outline (pulled fins)", "outline_pulled"),
+                                                       ("smooth silhouette", "smooth_silhouette"), ("shadow", "shadow"),
+                                                       ("fill+marks", "fill_marks")]),
+        (axes[1][1], "Lines: Blender Freestyle vs inkview", [("Freestyle lines", "lines_ms"),
+                                                              ("inkview outline + depth pre-pass", "outline_pulled")]),
+    ]
+    for r in rows:
+        r["obj_path_ms"] = r["import_ms"] + r["pipeline_ms"]
+    for axis, title, series in panels:
+        for label, key in series:
+            points = [(r["triangles"], r[key]) for r in rows if r.get(key)]
+            if points:
+                axis.plot(*zip(*points), marker="o", label=label)
+        if title.startswith("Load"):
+            axis.axhline(fixed_ms, color="gray", linestyle=":", label="fixed cost (a cube's first frame)")
+        axis.set_xscale("log")
+        axis.set_yscale("log")
+        axis.set_xlabel("triangles")
+        axis.set_ylabel("ms")
+        axis.set_title(title)
+        axis.grid(True, which="both", alpha=0.3)
+        axis.legend(fontsize=8)
+    figure.suptitle("inkfin benchmark (medians, one run of scripts/bench.py)")
+    figure.tight_layout()
+    figure.savefig(path, dpi=90)
+    return True
+
+
+def machine_name(tools, work):
+    cpu = "unknown CPU"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    renderer = "?"
+    try:
+        probe = Path("/tmp/inkfin_bench_probe_%d.png" % os.getpid())
+        out = run([tools.inkview, ROOT / "tests" / "format" / "golden" / "cube_v1.emesh", "--headless", "-o",
+                   probe, "--size", "8x8", "--profile"])[1]
+        probe.unlink()
+        found = re.search(r"profile: (.+?\)), [\d.]+ \(Core", out)
+        renderer = found.group(1) if found else "?"
+    except (RuntimeError, OSError):
+        pass
+    return "%s, %d cores, GL renderer %s" % (cpu, os.cpu_count() or 0, renderer)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--small", action="store_true", help="one small size, one run each: the test suite's smoke run")
+    parser.add_argument("--out", type=Path, default=ROOT / "bench-out", help="output folder (default: bench-out/)")
+    parser.add_argument("--bin", type=Path, default=ROOT / "build" / "bin", help="the built programs")
+    parser.add_argument("--max-level", type=int, default=5, help="largest subdivision level of spot (5: 6.0M triangles)")
+    parser.add_argument("--runs", type=int, default=5, help="runs per figure below 1M triangles (3 above)")
+    parser.add_argument("--blender-max-triangles", type=int, default=1_600_000,
+                        help="largest mesh given to Blender (its Freestyle takes minutes above)")
+    parser.add_argument("--marks-max-triangles", type=int, default=400_000,
+                        help="largest mesh baked with --field --marks for the marks pass (the field solve is slow)")
+    args = parser.parse_args()
+
+    tools = Tools(args.bin)
+    args.out.mkdir(parents=True, exist_ok=True)
+    work = args.out / "work"
+    work.mkdir(exist_ok=True)
+    levels = [0] if args.small else list(range(args.max_level + 1))
+    blender_version = None
+    if tools.blender:
+        try:
+            blender_version = run([tools.blender, "--version"])[1].split("\n")[0].replace("Blender ", "")
+        except RuntimeError:
+            tools.blender = None
+
+    # The fixed cost of showing anything: start -> first frame of a 12-triangle cube (context,
+    # programs, Mesa's shader compile at the first draw, a 1024x1024 clear).
+    fixed = measure_load(tools, ROOT / "tests" / "format" / "golden" / "cube_v1.emesh", work, 1 if args.small else args.runs)
+    fixed_ms = fixed["first_frame_ms"]
+    log("bench: fixed cost (a cube's first frame) %.1f ms, of which EGL context %.1f ms" % (fixed_ms, fixed["context_ms"]))
+
+    rows = []
+    for level in levels:
+        obj, triangles = prepare(tools, level, work)
+        emesh_path = work / ("spot_L%d.emesh" % level)
+        runs = 1 if args.small else (args.runs if triangles < 1_000_000 else 3)
+        log("bench: %s triangles, %d runs per figure" % ("{:,}".format(triangles), runs))
+        row = measure_bake(tools, obj, emesh_path, runs)
+        info = row.pop("info")
+        row["paper_bytes"] = (section_bytes(info, "VERT") + section_bytes(info, "TRIS") +
+                              4 * section_bytes(info, "EVOS"))
+        row["tinyobj_ms"] = measure_tinyobj(tools, obj, runs)
+        row.update(measure_gltfpack(tools, obj, work, runs))
+        row.update(measure_load(tools, emesh_path, work, runs))
+        has_marks = row["triangles"] <= args.marks_max_triangles
+        draw_file = emesh_path
+        if has_marks:
+            draw_file = work / ("spot_L%d.marks.emesh" % level)
+            run([tools.inkbake, obj, "-o", draw_file, "--field", "--marks", 20000, "--quiet"])
+        row.update(measure_draw(tools, draw_file, work, 2 if args.small else (5 if runs > 3 else 3), has_marks))
+        if tools.blender and row["triangles"] <= args.blender_max_triangles:
+            row.update(measure_blender(tools, obj, work, 1 if args.small else min(runs, 3)))
+            row["blender_version"] = blender_version
+        rows.append(row)
+        if draw_file != emesh_path:
+            draw_file.unlink()
+    report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine_name(tools, work))
+    if not tools.gltfpack:
+        report += "\ngltfpack is not installed (Debian: gltfpack): its columns are empty.\n"
+    if not tools.blender:
+        report += "\nBlender is not installed (Debian: blender): the peer table is empty.\n"
+    if not tools.has_tinyobj:
+        report += "\nbench_floor was built without tinyobjloader (Debian: libtinyobjloader-dev).\n"
+    report += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
+               "inkview --headless --bench runs there unchanged).\n")
+    (args.out / "bench.md").write_text(report)
+    (args.out / "bench.json").write_text(json.dumps({"fixed_context_ms": fixed_ms, "rows": rows}, indent=1))
+    plotted = plot(rows, fixed_ms, args.out / "bench.png")
+    print(report)
+    print("bench: wrote %s%s" % (args.out / "bench.md", " and bench.png" if plotted else ""))
+
+
+if __name__ == "__main__":
+    main()
