@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -33,6 +35,7 @@ constexpr GLint kExtractParamAxisX = 8;
 constexpr GLint kExtractParamAxisY = 9;
 constexpr GLint kExtractPieces = 10;
 constexpr GLint kExtractHasBoundary = 11;
+constexpr GLint kExtractCapacity = 12;
 // Uniform locations of contour_stroke.vert / .frag.
 constexpr GLint kStrokeViewProjection = 0;
 constexpr GLint kStrokeViewport = 4;
@@ -44,6 +47,7 @@ constexpr GLint kStrokeInk = 9;
 constexpr GLint kStrokeSoftEdges = 10;
 constexpr GLint kStrokeTaper = 11;
 constexpr GLint kStrokeTaperPeriod = 12;
+constexpr GLint kStrokeCapacity = 13;
 
 constexpr GLuint kExtractGroupSize = 64;  // local_size_x of both compute shaders
 // The shader loops over triangles with a grid stride, so this many groups cover any mesh.
@@ -102,13 +106,32 @@ void ContourPass::create_buffers(const GpuMesh& mesh) {
 
 void ContourPass::prepare(const GpuMesh& mesh) {
     const size_t limit = size_t(std::max(max_storage_block_bytes_, 0));
-    const size_t needs[] = {size_t(mesh.vertex_count) * GpuMesh::kVertexStride, size_t(mesh.triangle_count) * 12,
-                            size_t(capacity_) * sizeof(ContourSegment)};
+    const size_t needs[] = {size_t(mesh.vertex_count) * GpuMesh::kVertexStride, size_t(mesh.triangle_count) * 12};
     for (size_t bytes : needs)
         if (bytes > limit)
             throw InternalError("the surface strokes need a storage buffer of " + std::to_string(bytes) +
                                 " bytes, above this GL's limit of " + std::to_string(limit));
-    if (!segments_) create_buffers(mesh);
+    if (!segments_) {
+        // Room for a segment from every triangle is what no frame needs (a line crosses a small
+        // fraction of them) but what is safe; where GL's block limit is lower (128 MiB on
+        // llvmpipe: about 500,000 triangles of smooth silhouette), the buffer is capped there and
+        // the shaders drop what does not fit.
+        size_t segment_limit = limit;
+        // Test seam: INKFIN_TEST_SEGMENT_LIMIT=BYTES lowers the segment buffer's limit, so the
+        // render tests can show on a small mesh what a capped buffer does on a huge one.
+        if (const char* forced = std::getenv("INKFIN_TEST_SEGMENT_LIMIT"))
+            segment_limit = std::min<size_t>(limit, size_t(std::strtoull(forced, nullptr, 10)));
+        const uint32_t fits = uint32_t(std::min<size_t>(segment_limit / sizeof(ContourSegment), UINT32_MAX));
+        if (capacity_ > fits) {
+            std::fprintf(stderr,
+                         "inkview: %s: %u triangles could give %u segments; this GL stores at most %u per frame "
+                         "(a frame that finds more drops the rest)\n",
+                         kind_ == ContourKind::shadow ? "shadow" : "smooth-silhouette", mesh.triangle_count, capacity_,
+                         fits);
+            capacity_ = fits;
+        }
+        create_buffers(mesh);
+    }
     if (!values_program_) values_program_ = build_program({{GL_COMPUTE_SHADER, "contour_vertex_values.comp"}});
     if (!extract_program_) extract_program_ = build_program({{GL_COMPUTE_SHADER, "contour_extract.comp"}});
     if (!stroke_program_)
@@ -149,6 +172,7 @@ void ContourPass::extract(const GpuMesh& mesh, const Camera& camera, const Conto
     glProgramUniform3fv(program, kExtractParamAxisY, 1, glm::value_ptr(axis_y));
     glProgramUniform1i(program, kExtractPieces, GLint(pieces_per_triangle()));
     glProgramUniform1i(program, kExtractHasBoundary, mesh.triangle_boundary_edges ? 1 : 0);
+    glProgramUniform1ui(program, kExtractCapacity, capacity_);
 
     glNamedBufferSubData(draw_command_.get(), 0, sizeof(kEmptyDrawCommand), kEmptyDrawCommand);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh.triangles.get());
@@ -184,6 +208,7 @@ void ContourPass::draw(const GpuMesh& mesh, const Camera& camera, const ContourS
     glProgramUniform1i(program, kStrokeSoftEdges, settings.soft_edges ? 1 : 0);
     glProgramUniform1f(program, kStrokeTaper, settings.taper);
     glProgramUniform1f(program, kStrokeTaperPeriod, kTaperPeriodWidths * settings.line_width_px);
+    glProgramUniform1ui(program, kStrokeCapacity, capacity_);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);

@@ -19,6 +19,7 @@ layout(location = 8) uniform vec3 u_param_axis_x;   //   in the plane of these t
 layout(location = 9) uniform vec3 u_param_axis_y;
 layout(location = 10) uniform int u_pieces;         // segments per triangle; above 1: on the curved surface
 layout(location = 11) uniform int u_has_boundary;   // the boundary buffer is bound
+layout(location = 12) uniform uint u_capacity;      // segments the buffer holds
 
 layout(std430, binding = 0) readonly buffer VertexBuffer {
     float vertex_floats[];  // 6 per vertex: position, normal (the file's VERT section)
@@ -147,6 +148,7 @@ void main() {
         if (count != 2) continue;  // 0 (no sign change) or, by parity, never anything else
         if (!curved) {
             uint slot = atomicAdd(draw_vertex_count, 6u) / 6u;
+            if (slot >= u_capacity) continue;  // full: counted, not stored (the stroke shader skips it)
             segments[slot] = Segment(ends[0], ends[1], uvec4(edge_of[0], edge_of[1]), uvec4(free_ends, 0u, 0u, 0u));
             continue;
         }
@@ -155,6 +157,7 @@ void main() {
         vec3 corner_p[3] = vec3[3](vertex_position(v[0]), vertex_position(v[1]), vertex_position(v[2]));
         vec3 corner_n[3] = vec3[3](vertex_normal(v[0]), vertex_normal(v[1]), vertex_normal(v[2]));
         uint slot = atomicAdd(draw_vertex_count, 6u * uint(pieces)) / 6u;
+        if (slot + uint(pieces) > u_capacity) continue;
         vec4 from = ends[0];
         vec3 from_lift = ends[0].xyz - flat_ends[0];
         uvec2 from_key = edge_of[0];

@@ -16,6 +16,7 @@ layout(location = 6) uniform float u_depth_bias;    // NDC depth pulled toward t
 layout(location = 7) uniform float u_param_scale;   // pixels per radian of the stroke parameter
 layout(location = 11) uniform float u_taper;        // 0: constant width; 1: width varies down to 0
 layout(location = 12) uniform float u_taper_period; // pixels of u per width variation
+layout(location = 13) uniform uint u_capacity;      // segments the buffer holds (the count may pass it)
 
 struct Segment {
     vec4 a;
@@ -53,11 +54,14 @@ float half_width_at(float u) {
 }
 
 void main() {
-    Segment s = segments[gl_VertexID / 6];
+    // The extraction counts every segment it finds, also those a full buffer could not take:
+    // past the capacity there is nothing to read (and nothing may be read).
+    bool stored = uint(gl_VertexID / 6) < u_capacity;
+    Segment s = stored ? segments[gl_VertexID / 6] : Segment(vec4(0.0), vec4(0.0), uvec4(0u), uvec4(0u));
     int corner = kCornerOfVertex[gl_VertexID % 6];
     vec4 c0 = u_view_projection * vec4(s.a.xyz, 1.0);
     vec4 c1 = u_view_projection * vec4(s.b.xyz, 1.0);
-    if (c0.w <= 0.0 || c1.w <= 0.0) {  // behind the eye: only with the camera inside the model
+    if (!stored || c0.w <= 0.0 || c1.w <= 0.0) {  // behind the eye: only with the camera inside the model
         gl_Position = kNotDrawn;
         v_stroke_px = vec2(0.0);
         v_length_px = 0.0;

@@ -498,5 +498,42 @@ TEST(RaggedTerminator, RaggedRepeatableAndFixedToTheSurface) {
     EXPECT_GT(camera_light, 5 * fixed);
 }
 
+// Where GL's storage block limit is below a segment per triangle (llvmpipe: 128 MiB, reached at
+// about 500,000 triangles of smooth silhouette), the segment buffer is capped and the shaders
+// drop what does not fit, with a note on stderr. Shown here on a small mesh by lowering the limit
+// through the test seam: a full buffer is drawn unchanged, a tiny one draws part of the lines
+// and nothing is read past it.
+TEST(SegmentCapacity, ACappedBufferDropsSegmentsButNeverReadsPastIt) {
+    const std::vector<std::string> args = {coarse_sphere_file(), "--headless", "--size", "256x256", "--passes",
+                                           "smooth-silhouette,shadow", "--view", "30,20", "--light", "1,0.3,0.5"};
+    auto render_with_limit = [&](const std::string& limit, const std::string& name, RunResult& run) {
+        std::vector<std::string> full = args;
+        full.insert(full.end(), {"-o", scratch_dir() + name});
+        run = run_program(inkview_path(), full, limit.empty() ? "" : "env INKFIN_TEST_SEGMENT_LIMIT=" + limit);
+        EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+        return read_png(scratch_dir() + name);
+    };
+    RunResult plain_run, roomy_run, tight_run;
+    const Picture plain = render_with_limit("", "capacity_plain.png", plain_run);
+    const Picture roomy = render_with_limit(std::to_string(1 << 30), "capacity_roomy.png", roomy_run);
+    const Picture tight = render_with_limit(std::to_string(8 * 64), "capacity_tight.png", tight_run);
+    EXPECT_EQ(count_differing(plain, roomy, 0), 0);
+    EXPECT_TRUE(roomy_run.stderr_text.empty()) << roomy_run.stderr_text;
+    EXPECT_NE(tight_run.stderr_text.find("smooth-silhouette: 320 triangles could give 1280 segments; this GL stores at "
+                                         "most 8 per frame"),
+              std::string::npos)
+        << tight_run.stderr_text;
+    EXPECT_NE(tight_run.stderr_text.find("shadow: 320 triangles could give 320 segments"), std::string::npos)
+        << tight_run.stderr_text;
+    long ink_plain = 0, ink_tight = 0;
+    for (int y = 0; y < plain.height; ++y)
+        for (int x = 0; x < plain.width; ++x) {
+            ink_plain += plain.is_ink(x, y);
+            ink_tight += tight.is_ink(x, y);
+        }
+    EXPECT_GT(ink_tight, 0);
+    EXPECT_LT(ink_tight, ink_plain / 2);
+}
+
 }  // namespace
 }  // namespace inkfin_test
