@@ -26,6 +26,23 @@ void check_gl(const char* what) {
     throw InternalError(std::string("GL error ") + code + " in " + what);
 }
 
+void buffer_storage_checked(unsigned buffer, size_t bytes, const void* data, unsigned flags, const char* what) {
+    // GL takes 64-bit sizes, but drivers address a buffer's contents with 32-bit signed offsets
+    // in places (llvmpipe's shaders crashed on a 2.7 GB buffer that it had allocated fine).
+    constexpr size_t kMaxBufferBytes = (size_t(1) << 31) - 1;
+    if (bytes > kMaxBufferBytes)
+        throw InternalError(std::string("too_large: ") + what + " needs " + std::to_string(bytes) +
+                            " bytes in one buffer, above the 2 GiB a GL buffer is given here");
+    check_gl("before allocating a buffer");  // an earlier error must not be blamed on this one
+    glNamedBufferStorage(buffer, GLsizeiptr(bytes), data, flags);
+    const GLenum error = glGetError();
+    if (error == GL_NO_ERROR) return;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    throw InternalError(std::string(error == GL_OUT_OF_MEMORY ? "out of GPU memory" : "cannot allocate a buffer") +
+                        ": " + what + " needs " + std::to_string(bytes) + " bytes");
+}
+
 const char* gl_renderer_name() {
     const GLubyte* name = glGetString(GL_RENDERER);
     return name ? reinterpret_cast<const char*>(name) : "unknown renderer";

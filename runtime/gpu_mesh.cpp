@@ -23,10 +23,10 @@ namespace {
 
 // Immutable storage initialized from the mapping: the driver reads the pages directly.
 template <class T>
-GlBuffer buffer_from_section(const emesh::Span<T>& section) {
+GlBuffer buffer_from_section(const emesh::Span<T>& section, const char* what) {
     if (section.empty()) return {};
     GlBuffer buffer = create_buffer();
-    glNamedBufferStorage(buffer.get(), GLsizeiptr(section.size * sizeof(T)), section.data, 0);
+    buffer_storage_checked(buffer.get(), section.size * sizeof(T), section.data, 0, what);
     return buffer;
 }
 
@@ -81,11 +81,16 @@ GpuMesh upload_mesh(const LoadedMesh& mesh) {
     gpu.edge_count = uint32_t(view.evos.size);
     gpu.center = mesh.bbox_center;
     gpu.radius = mesh.radius;
-    gpu.vertices = buffer_from_section(view.vertices);
-    gpu.triangles = buffer_from_section(view.triangles);
-    gpu.evos = buffer_from_section(view.evos);
-    gpu.field = buffer_from_section(view.field);
-    gpu.seeds = buffer_from_section(view.seeds);
+    try {
+        gpu.vertices = buffer_from_section(view.vertices, "the VERT section");
+        gpu.triangles = buffer_from_section(view.triangles, "the TRIS section");
+        gpu.evos = buffer_from_section(view.evos, "the EVOS section");
+        gpu.field = buffer_from_section(view.field, "the FELD section");
+        gpu.seeds = buffer_from_section(view.seeds, "the SEED section");
+    } catch (Failure& failure) {
+        failure.set_subject_if_empty(mesh.path);
+        throw;
+    }
     if (view.seeds.size > size_t(INT_MAX / 6))
         throw Failure(kExitInternal, mesh.path,
                       "too_large: " + std::to_string(view.seeds.size) + " seeds are more than one draw call takes");

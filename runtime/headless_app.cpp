@@ -1,6 +1,7 @@
 // `inkview FILE --headless -o OUT.png`: EGL surfaceless context, offscreen framebuffer, PNG.
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -62,12 +63,20 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         settings.fins = c.fins;
         return settings;
     };
-    for (const Case& c : cases) {  // warm-up: lazy programs, the paper layout, shader JIT
-        renderer.draw(settings_of(c), base.width, base.height);
-        glFinish();
+    // Why a case could not be prepared (e.g. out of memory); empty when it was drawn.
+    std::vector<std::string> not_drawn(std::size(cases));
+    for (Case& c : cases) {  // warm-up: lazy programs, the paper layout, shader JIT
+        try {
+            renderer.draw(settings_of(c), base.width, base.height);
+            glFinish();
+        } catch (const InternalError& error) {
+            // One mode beyond this GL (2.7 GB of paper fins on llvmpipe) must not cost the others.
+            not_drawn[size_t(&c - cases)] = error.what();
+        }
     }
     for (int i = 0; i < frames; ++i) {
         for (Case& c : cases) {
+            if (!not_drawn[size_t(&c - cases)].empty()) continue;
             const RenderSettings settings = settings_of(c);
             const auto start = Clock::now();
             renderer.draw(settings, base.width, base.height);
@@ -79,6 +88,10 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
                  frames, renderer.mesh().triangle_count, renderer.mesh().edge_count);
     double fill_ms = 0.0;
     for (Case& c : cases) {
+        if (const std::string& why = not_drawn[size_t(&c - cases)]; !why.empty()) {
+            std::fprintf(stderr, "bench: %-40s not drawn: %s\n", c.name, why.c_str());
+            continue;
+        }
         std::sort(c.times.begin(), c.times.end());
         const double median = c.times[c.times.size() / 2];
         if (c.fill && !c.outline && !c.shadow && !c.silhouette) fill_ms = c.times.front();

@@ -95,8 +95,13 @@ void ContourPass::attach(const GpuMesh& mesh) {
 
 void ContourPass::create_buffers(const GpuMesh& mesh) {
     segments_ = create_buffer();
-    glNamedBufferStorage(segments_.get(), GLsizeiptr(std::max<size_t>(capacity_, 1) * sizeof(ContourSegment)),
-                         nullptr, 0);
+    try {
+        buffer_storage_checked(segments_.get(), std::max<size_t>(capacity_, 1) * sizeof(ContourSegment), nullptr, 0,
+                               "the stroke segments");
+    } catch (...) {
+        segments_ = GlBuffer();
+        throw;
+    }
     vertex_values_ = create_buffer();
     glNamedBufferStorage(vertex_values_.get(), GLsizeiptr(std::max<size_t>(mesh.vertex_count, 1) * sizeof(float)),
                          nullptr, 0);

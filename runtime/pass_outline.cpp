@@ -118,10 +118,16 @@ void OutlinePass::build_paper_layout(const GpuMesh& mesh) {
     if (!expand_program_) expand_program_ = build_program({{GL_COMPUTE_SHADER, "paper_expand.comp"}});
 
     paper_corners_ = create_buffer();
-    glNamedBufferStorage(paper_corners_.get(), GLsizeiptr(corner_bytes), nullptr, 0);
     paper_indices_ = create_buffer();
-    glNamedBufferStorage(paper_indices_.get(), GLsizeiptr(size_t(mesh.edge_count) * 6 * sizeof(uint32_t)),
-                         nullptr, 0);
+    try {
+        buffer_storage_checked(paper_corners_.get(), corner_bytes, nullptr, 0, "--fins paper (4 corners per edge; --fins pulled needs none)");
+        buffer_storage_checked(paper_indices_.get(), size_t(mesh.edge_count) * 6 * sizeof(uint32_t), nullptr, 0,
+                               "--fins paper (6 indices per edge)");
+    } catch (...) {
+        paper_corners_ = GlBuffer();  // not half built: the next prepare() tries again
+        paper_indices_ = GlBuffer();
+        throw;
+    }
     glUseProgram(expand_program_.get());
     // A slice is 512 work groups, well inside the 65535 every GL allows.
     for (uint32_t first = 0; first < mesh.edge_count; first += kPaperSliceEdges) {
