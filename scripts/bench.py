@@ -320,7 +320,7 @@ def main():
     parser.add_argument("--runs", type=int, default=5, help="runs per figure below 1M triangles (3 above)")
     parser.add_argument("--blender-max-triangles", type=int, default=1_600_000,
                         help="largest mesh given to Blender (its Freestyle takes minutes above)")
-    parser.add_argument("--marks-max-triangles", type=int, default=400_000,
+    parser.add_argument("--marks-max-triangles", type=int, default=1_600_000,
                         help="largest mesh baked with --field --marks for the marks pass (the field solve is slow)")
     args = parser.parse_args()
 

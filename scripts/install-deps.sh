@@ -9,7 +9,7 @@ packages=(
   # build
   cmake ninja-build g++ pkg-config
   # inkbake: importers and geometry
-  libtinygltf-dev nlohmann-json3-dev libdraco-dev libosd-dev libeigen3-dev
+  libtinygltf-dev nlohmann-json3-dev libdraco-dev libosd-dev libeigen3-dev libsuitesparse-dev
   # command lines
   libcli11-dev
   # inkview: window, GL loader, headless EGL, math, PNG

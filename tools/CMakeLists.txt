@@ -57,8 +57,12 @@ find_path(INKFIN_OSD_INCLUDE_DIR opensubdiv/version.h REQUIRED)
 # After find_package(CGAL) a plain find_package(Eigen3) gets CGAL's module without a target:
 # ask for the package's own config.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_include_directories(inkbake_core SYSTEM PRIVATE ${INKFIN_OSD_INCLUDE_DIR})
-target_link_libraries(inkbake_core PRIVATE ${INKFIN_OSD_CPU_LIBRARY} Eigen3::Eigen)
+# CHOLMOD (SuiteSparse) factorizes the direction field's system; Debian ships no CMake config
+# or pkg-config file for it in bookworm, so the library and header are found directly.
+find_library(INKFIN_CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
+find_path(INKFIN_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+target_include_directories(inkbake_core SYSTEM PRIVATE ${INKFIN_OSD_INCLUDE_DIR} ${INKFIN_CHOLMOD_INCLUDE_DIR})
+target_link_libraries(inkbake_core PRIVATE ${INKFIN_OSD_CPU_LIBRARY} ${INKFIN_CHOLMOD_LIBRARY} Eigen3::Eigen)
 
 find_package(CLI11 CONFIG REQUIRED)
 

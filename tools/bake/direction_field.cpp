@@ -1,8 +1,8 @@
-// direction_field.cpp — the connection Laplacian, its sparse Hermitian factorization (Eigen's
-// SimplicialLDLT on complex numbers), one solve, and the directions it encodes.
+// direction_field.cpp — the connection Laplacian, its sparse Hermitian factorization (CHOLMOD's
+// supernodal Cholesky on complex numbers, through Eigen), one solve, and the directions it encodes.
 #include "direction_field.h"
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
 #include <cmath>
 #include <complex>
@@ -84,12 +84,13 @@ DirectionField smooth_direction_field(const std::vector<emesh::Vertex>& vertices
     system.setFromTriplets(entries.begin(), entries.end());
     entries = {};
 
-    // One sparse factorization: exact and deterministic. On a subdivided scan (about 800k complex
-    // unknowns) it dominates the bake (see the report); conjugate gradients with a Jacobi
+    // One sparse factorization: exact and deterministic. CHOLMOD's supernodal factorization
+    // (with its fill-reducing ordering) replaced Eigen's SimplicialLDLT, which took 84 s of a
+    // 92 s bake on an 834k-vertex subdivided scan; conjugate gradients with a Jacobi
     // preconditioner were tried and converged more slowly at this shift.
     Eigen::VectorXcd u = Eigen::VectorXcd::Zero(Eigen::Index(nv));
     if (rhs.squaredNorm() > 0) {
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>> solver;
+        Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> solver;
         solver.compute(system);
         if (solver.info() == Eigen::Success) u = solver.solve(rhs);
     }
