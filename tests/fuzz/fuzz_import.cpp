@@ -33,7 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     close(fd);
     inkbake::PolygonSoup soup;
-    if (inkbake::import_any(path, soup)) return 0;
+    const bool failed = bool(inkbake::import_any(path, soup));
+    unlink(path.c_str());  // read: nothing is left behind in /dev/shm when the run ends
+    if (failed) return 0;
     // Keep inputs that expand into huge meshes from dominating the run.
     if (soup.corner_position.size() > 4'000'000) return 0;
     inkbake::BakedMesh mesh;

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -164,6 +165,8 @@ TEST(MalformedInputs, EveryKindEndsInACleanErrorOrARepairNeverACrash) {
     std::vector<std::string> kinds = malformed::kKinds;
     kinds.push_back("third-party bad files");
 
+    // Made here, before any fork, so that every child works under this process's folder.
+    const std::string scratch = scratch_folder();
     std::map<std::string, Row> rows;
     for (const Case& c : cases) {
         Row& row = rows[c.kind];
@@ -179,7 +182,8 @@ TEST(MalformedInputs, EveryKindEndsInACleanErrorOrARepairNeverACrash) {
         EXPECT_TRUE(allowed) << c.kind << ", " << c.format << ", " << c.name << ": "
                              << malformed::outcome_name(result.outcome);
     }
-    rmdir(scratch_folder().c_str());
+    std::error_code ignored;
+    std::filesystem::remove_all(scratch, ignored);  // also what a crashed child left
 
     const std::string report = "Malformed inputs (tests/malformed): " + std::to_string(cases.size()) +
                                " inputs, each in its own process.\n\n" + table(kinds, rows);
