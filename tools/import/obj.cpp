@@ -318,8 +318,11 @@ private:
 std::vector<std::string_view> split_at_statements(std::string_view text, size_t count) {
     std::vector<std::string_view> chunks;
     size_t begin = 0;
+    // Chunk 0 is parsed while the others are still being counted (a pass at about a sixth of
+    // a parse's cost), so it gets that much more text: weights 1 + 1/6 : 1 : 1 ...
+    const double total = double(count) + 1.0 / 6.0;
     for (size_t i = 1; i < count && begin < text.size(); ++i) {
-        size_t cut = std::max(begin, text.size() * i / count);
+        size_t cut = std::max(begin, size_t(double(text.size()) * (double(i) + 1.0 / 6.0) / total));
         for (;;) {
             const size_t newline = text.find('\n', cut);
             if (newline == std::string_view::npos) {
@@ -435,34 +438,42 @@ ImportError parse_obj_text(std::string_view text, PolygonSoup& out, size_t chunk
     const bool corner_normal_was_empty = out.corner_normal.empty();
 
     const std::vector<std::string_view> chunks = split_at_statements(text, std::max<size_t>(chunk_count, 1));
-    // Phase one: what each chunk holds, so the next knows where it starts.
-    std::vector<ChunkStart> counts(chunks.size());
-    parallel_chunks(chunks.size() - 1, 1, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) counts[i] = count_chunk(chunks[i]);
-    });
-    std::vector<ChunkStart> starts(chunks.size());
-    for (size_t i = 1; i < chunks.size(); ++i)
-        starts[i] = {starts[i - 1].positions + counts[i - 1].positions, starts[i - 1].normals + counts[i - 1].normals,
-                     starts[i - 1].lines + counts[i - 1].lines};
-    // Phase two: every chunk into its own part.
     std::vector<PolygonSoup> parts(chunks.size());
     std::vector<ImportError> errors(chunks.size());
     std::vector<ObjParser::Summary> summaries(chunks.size());
-    parallel_chunks(chunks.size(), 1, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) {
-            ObjParser parser(parts[i], starts[i], position_base, normal_base);
-            errors[i] = parser.parse(chunks[i]);
-            summaries[i] = parser.summary();
-        }
-    });
+    auto parse_chunk = [&](size_t i, const ChunkStart& start) {
+        ObjParser parser(parts[i], start, position_base, normal_base);
+        errors[i] = parser.parse(chunks[i]);
+        summaries[i] = parser.summary();
+    };
+    // The first chunk starts at the file's start: it is parsed at once, while the other threads
+    // count what the chunks before theirs hold (phase one) and then parse theirs (phase two).
+    // split_at_statements gave it a little more text for the counting the others do first.
+    run_concurrently([&] { parse_chunk(0, ChunkStart{}); },
+                     [&] {
+                         if (chunks.size() < 2) return;
+                         std::vector<ChunkStart> counts(chunks.size());
+                         parallel_chunks(chunks.size() - 1, 1, [&](size_t begin, size_t end) {
+                             for (size_t i = begin; i < end; ++i) counts[i] = count_chunk(chunks[i]);
+                         });
+                         std::vector<ChunkStart> starts(chunks.size());
+                         for (size_t i = 1; i < chunks.size(); ++i)
+                             starts[i] = {starts[i - 1].positions + counts[i - 1].positions,
+                                          starts[i - 1].normals + counts[i - 1].normals,
+                                          starts[i - 1].lines + counts[i - 1].lines};
+                         parallel_chunks(chunks.size() - 1, 1, [&](size_t begin, size_t end) {
+                             for (size_t i = begin; i < end; ++i) parse_chunk(i + 1, starts[i + 1]);
+                         });
+                     });
     for (const ImportError& error : errors)
         if (error) return error;  // the first in the file, as one pass would stop at
-    if (chunks.size() == 1 && out.positions.empty() && out.normals.empty() && out.corner_position.empty()) {
+    size_t joined = 0;
+    if (out.positions.empty() && out.normals.empty() && out.corner_position.empty()) {
         parts[0].warnings = std::move(out.warnings);
-        out = std::move(parts[0]);  // the common case: nothing to join
-    } else {
-        for (PolygonSoup& part : parts) join(out, part);
+        out = std::move(parts[0]);  // the first part becomes the soup: no copy
+        joined = 1;
     }
+    for (size_t i = joined; i < parts.size(); ++i) join(out, parts[i]);
     return finish(out, summaries, position_base, normal_base, corner_base, corner_normal_was_empty);
 }
 
