@@ -218,8 +218,10 @@ def tables(rows, fixed_ms, machine):
     for r in rows:
         variable = r["first_frame_ms"] - fixed_ms
         obj_path = r["import_ms"] + r["pipeline_ms"]
+        # Below the noise of the fixed cost the ratio says nothing: shown as such.
+        load_ratio = ratio(variable, r["read_ms"]) if variable > 0.05 * fixed_ms else "(in the fixed cost's noise)"
         lines.append("| {:,} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
-            r["triangles"], fmt(r["first_frame_ms"]), fmt(r["read_ms"], 2), ratio(variable, r["read_ms"]),
+            r["triangles"], fmt(r["first_frame_ms"]), fmt(r["read_ms"], 2), load_ratio,
             fmt(r["map_ms"], 2), fmt(r["upload_ms"]), fmt(r["draw_ms"]), fmt(obj_path),
             ratio(obj_path + fixed_ms + r["draw_ms"], r["first_frame_ms"])))
     lines += ["", "**Draw** (ms per frame, 1024×1024; passes with a depth pre-pass when drawn alone)", "",
@@ -322,7 +324,19 @@ def main():
                         help="largest mesh given to Blender (its Freestyle takes minutes above)")
     parser.add_argument("--marks-max-triangles", type=int, default=1_600_000,
                         help="largest mesh baked with --field --marks for the marks pass (the field solve is slow)")
+    parser.add_argument("--from-json", type=Path,
+                        help="no measuring: redo the tables and the plot from an earlier run's bench.json")
     args = parser.parse_args()
+
+    if args.from_json:
+        saved = json.loads(args.from_json.read_text())
+        args.out.mkdir(parents=True, exist_ok=True)
+        report = "## inkfin benchmark\n\n" + tables(saved["rows"], saved["fixed_context_ms"], saved.get("machine", "?"))
+        report += saved.get("notes", "")
+        (args.out / "bench.md").write_text(report)
+        plot(saved["rows"], saved["fixed_context_ms"], args.out / "bench.png")
+        print(report)
+        return
 
     tools = Tools(args.bin)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -367,17 +381,20 @@ def main():
         rows.append(row)
         if draw_file != emesh_path:
             draw_file.unlink()
-    report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine_name(tools, work))
+    machine = machine_name(tools, work)
+    notes = ""
     if not tools.gltfpack:
-        report += "\ngltfpack is not installed (Debian: gltfpack): its columns are empty.\n"
+        notes += "\ngltfpack is not installed (Debian: gltfpack): its columns are empty.\n"
     if not tools.blender:
-        report += "\nBlender is not installed (Debian: blender): the peer table is empty.\n"
+        notes += "\nBlender is not installed (Debian: blender): the peer table is empty.\n"
     if not tools.has_tinyobj:
-        report += "\nbench_floor was built without tinyobjloader (Debian: libtinyobjloader-dev).\n"
-    report += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
-               "inkview --headless --bench runs there unchanged).\n")
+        notes += "\nbench_floor was built without tinyobjloader (Debian: libtinyobjloader-dev).\n"
+    notes += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
+              "inkview --headless --bench runs there unchanged).\n")
+    report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine) + notes
     (args.out / "bench.md").write_text(report)
-    (args.out / "bench.json").write_text(json.dumps({"fixed_context_ms": fixed_ms, "rows": rows}, indent=1))
+    (args.out / "bench.json").write_text(json.dumps({"fixed_context_ms": fixed_ms, "machine": machine, "notes": notes,
+                                                     "rows": rows}, indent=1))
     plotted = plot(rows, fixed_ms, args.out / "bench.png")
     print(report)
     print("bench: wrote %s%s" % (args.out / "bench.md", " and bench.png" if plotted else ""))
