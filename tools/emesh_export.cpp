@@ -25,6 +25,15 @@ public:
         const auto result = std::to_chars(digits, digits + sizeof digits, value);
         buffer_.append(digits, result.ptr);
     }
+    // "keyword x y z\n"
+    void line(const char* keyword, const float xyz[3]) {
+        text(keyword);
+        for (int i = 0; i < 3; ++i) {
+            text(" ");
+            number(xyz[i]);
+        }
+        text("\n");
+    }
     // Writes out the buffer once it holds a chunk (or always, when `force`).
     emesh::Error flush(bool force = false) {
         if (error_ || (!force && buffer_.size() < kChunk)) return error_;
@@ -51,19 +60,8 @@ int run_export(const std::string& path, const emesh::View& view, const std::stri
         out.text(path.c_str());
         out.text("\n");
         for (const emesh::Vertex& v : view.vertices) {
-            out.text("v ");
-            out.number(v.position[0]);
-            out.text(" ");
-            out.number(v.position[1]);
-            out.text(" ");
-            out.number(v.position[2]);
-            out.text("\nvn ");
-            out.number(v.normal[0]);
-            out.text(" ");
-            out.number(v.normal[1]);
-            out.text(" ");
-            out.number(v.normal[2]);
-            out.text("\n");
+            out.line("v", v.position);
+            out.line("vn", v.normal);
             if (emesh::Error e = out.flush()) return e;
         }
         for (const emesh::Triangle& t : view.triangles) {
