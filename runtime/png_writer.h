@@ -1,5 +1,5 @@
-// PNG output that never leaves a partial file: encode in memory, write a temporary beside the
-// destination, fsync, rename over it.
+// PNG output that never leaves a partial file: encode in memory, then emesh::write_atomically
+// (a temporary beside the destination, fsync, rename over it).
 #pragma once
 
 #include <string>
