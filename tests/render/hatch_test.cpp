@@ -32,17 +32,6 @@ const std::string& sphere_with_field() {
     return path;
 }
 
-Picture render(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
-               std::string* stderr_text = nullptr) {
-    const std::string out = scratch_dir() + name;
-    std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    RunResult run = run_inkview(args);
-    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
-    if (stderr_text) *stderr_text = run.stderr_text;
-    return read_png(out);
-}
-
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
     args.insert(args.end(), more.begin(), more.end());
     return args;
@@ -69,9 +58,9 @@ Counts count_where(const Picture& p, const Picture& reference, Where where) {
 
 TEST(Hatch, StrokesInTheShadowAndTheBandOnlyAndTheSameEveryRun) {
     if (sphere_with_field().empty()) GTEST_SKIP() << "inkbake is not built";
-    const Picture fill = render(sphere_with_field(), with(kSideLight, {"--passes", "fill"}), "hatch_fill.png");
-    const Picture hatched = render(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}), "hatch_a.png");
-    const Picture again = render(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}), "hatch_b.png");
+    const Picture fill = render_256(sphere_with_field(), with(kSideLight, {"--passes", "fill"}), "hatch_fill.png");
+    const Picture hatched = render_256(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}), "hatch_a.png");
+    const Picture again = render_256(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}), "hatch_b.png");
     ASSERT_EQ(hatched.width, 256);
     EXPECT_EQ(count_differing(hatched, again, 0), 0);
     // Beyond the band (n.l - alpha > 0.15, with a margin for the mesh's facets): the fill's pixels.
@@ -91,8 +80,8 @@ TEST(Hatch, StrokesInTheShadowAndTheBandOnlyAndTheSameEveryRun) {
 
 TEST(Hatch, FileWithoutFieldDrawsNothingAndSaysSo) {
     std::string note;
-    const Picture hatched = render(sphere_file(), {"--passes", "fill,outline,hatch"}, "hatch_none.png", &note);
-    const Picture plain = render(sphere_file(), {"--passes", "fill,outline"}, "hatch_none_plain.png");
+    const Picture hatched = render_256(sphere_file(), {"--passes", "fill,outline,hatch"}, "hatch_none.png", &note);
+    const Picture plain = render_256(sphere_file(), {"--passes", "fill,outline"}, "hatch_none_plain.png");
     ASSERT_EQ(hatched.width, 256);
     EXPECT_EQ(count_differing(hatched, plain, 0), 0);
     EXPECT_NE(note.find("hatch pass draws nothing"), std::string::npos) << note;

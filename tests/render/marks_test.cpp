@@ -40,17 +40,6 @@ const std::string& marked_sphere() {
     return path;
 }
 
-Picture render(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
-               std::string* stderr_text = nullptr) {
-    const std::string out = scratch_dir() + name;
-    std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    RunResult run = run_inkview(args);
-    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
-    if (stderr_text) *stderr_text = run.stderr_text;
-    return read_png(out);
-}
-
 long ink_pixels(const Picture& p) {
     long count = 0;
     for (int y = 0; y < p.height; ++y)
@@ -96,12 +85,12 @@ const std::vector<std::string> kMarksAlone = {"--passes", "marks", "--ortho", "-
 TEST(Marks, TwoRendersOfTheSameViewAreIdentical) {
     if (marked_sphere().empty()) GTEST_SKIP() << "inkbake is not built";
     const std::vector<std::string> view = {"--passes", "fill,outline,marks", "--view", "30,20"};
-    const Picture a = render(marked_sphere(), view, "marks_repeat_a.png");
-    const Picture b = render(marked_sphere(), view, "marks_repeat_b.png");
+    const Picture a = render_256(marked_sphere(), view, "marks_repeat_a.png");
+    const Picture b = render_256(marked_sphere(), view, "marks_repeat_b.png");
     ASSERT_EQ(a.width, kSide);
     EXPECT_EQ(count_differing(a, b, 0), 0);
     // And the marks are there: more ink than the outline alone gives.
-    const Picture outline = render(marked_sphere(), {"--passes", "fill,outline", "--view", "30,20"}, "marks_repeat_c.png");
+    const Picture outline = render_256(marked_sphere(), {"--passes", "fill,outline", "--view", "30,20"}, "marks_repeat_c.png");
     EXPECT_GT(ink_pixels(a), ink_pixels(outline) + 200);
 }
 
@@ -113,7 +102,7 @@ TEST(Marks, OnlyOnVisibleSurface) {
     ASSERT_FALSE(mesh.empty());
     // The square's screen rectangle from its own outline (boundary edges are always drawn): the
     // first ink from the image's center outward, each way.
-    const Picture outline = render(mesh, {"--passes", "outline", "--ortho", "--view", "0,0", "--line-width", "2"},
+    const Picture outline = render_256(mesh, {"--passes", "outline", "--ortho", "--view", "0,0", "--line-width", "2"},
                                    "marks_hidden_outline.png");
     ASSERT_EQ(outline.width, kSide);
     auto first_ink = [&](int dx, int dy) {
@@ -128,7 +117,7 @@ TEST(Marks, OnlyOnVisibleSurface) {
         std::vector<std::string> args = kMarksAlone;
         args[1] = passes;
         args.insert(args.end(), {"--mark-band", "0.6"});
-        const Picture p = render(mesh, args, std::string("marks_hidden_") + passes + ".png");
+        const Picture p = render_256(mesh, args, std::string("marks_hidden_") + passes + ".png");
         ASSERT_EQ(p.width, kSide);
         long hidden = 0, visible = 0;
         for (int y = 0; y < p.height; ++y)
@@ -148,8 +137,8 @@ TEST(Marks, StayOnTheSurfaceAsTheCameraMoves) {
     if (marked_sphere().empty()) GTEST_SKIP() << "inkbake is not built";
     std::vector<std::string> a_args = kMarksAlone, b_args = kMarksAlone;
     b_args[4] = "1.5,0";
-    const Picture a = render(marked_sphere(), a_args, "marks_move_a.png");
-    const Picture b = render(marked_sphere(), b_args, "marks_move_b.png");
+    const Picture a = render_256(marked_sphere(), a_args, "marks_move_a.png");
+    const Picture b = render_256(marked_sphere(), b_args, "marks_move_b.png");
     const std::vector<Pixel> before = blob_centroids(a), after = blob_centroids(b);
     ASSERT_GT(before.size(), 40u);
     size_t followed = 0;
@@ -170,8 +159,8 @@ TEST(Marks, ScreenDensityIsTheSameAtAnyZoom) {
     std::vector<std::string> near_args = kMarksAlone, far_args = kMarksAlone;
     near_args.insert(near_args.end(), {"--mark-band", "0.6"});
     far_args.insert(far_args.end(), {"--mark-band", "0.6", "--fit", "0.45"});
-    const Picture near = render(marked_sphere(), near_args, "marks_zoom_near.png");
-    const Picture far = render(marked_sphere(), far_args, "marks_zoom_far.png");
+    const Picture near = render_256(marked_sphere(), near_args, "marks_zoom_near.png");
+    const Picture far = render_256(marked_sphere(), far_args, "marks_zoom_far.png");
     // Disk areas: radius 0.9 and 0.45 of the half side (inkbake's radius of the unit sphere is 1).
     const double near_share = ink_pixels(near) / (3.14159265 * 115.2 * 115.2);
     const double far_share = ink_pixels(far) / (3.14159265 * 57.6 * 57.6);
@@ -182,8 +171,8 @@ TEST(Marks, ScreenDensityIsTheSameAtAnyZoom) {
 
 TEST(Marks, FileWithoutSeedsDrawsNothingAndSaysSo) {
     std::string note;
-    const Picture with_marks = render(sphere_file(), {"--passes", "fill,outline,marks"}, "marks_none.png", &note);
-    const Picture fill = render(sphere_file(), {"--passes", "fill,outline"}, "marks_none_fill.png");
+    const Picture with_marks = render_256(sphere_file(), {"--passes", "fill,outline,marks"}, "marks_none.png", &note);
+    const Picture fill = render_256(sphere_file(), {"--passes", "fill,outline"}, "marks_none_fill.png");
     ASSERT_EQ(with_marks.width, kSide);
     EXPECT_EQ(count_differing(with_marks, fill, 0), 0);
     EXPECT_NE(note.find("marks pass draws nothing"), std::string::npos) << note;

@@ -148,4 +148,15 @@ long count_differing(const Picture& a, const Picture& b, int level) {
     return count;
 }
 
+Picture render_256(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
+                   std::string* stderr_text) {
+    const std::string out = scratch_dir() + name;
+    std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    RunResult run = run_inkview(args);
+    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+    if (stderr_text) *stderr_text = run.stderr_text;
+    return read_png(out);
+}
+
 }  // namespace inkfin_test
