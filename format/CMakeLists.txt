@@ -5,6 +5,7 @@ add_library(inkfin_format STATIC
   read.cpp
   validate.cpp
   write.cpp
+  write_file.cpp
   atomic_file.cpp
   huge_pages.cpp
   mapped_file.cpp

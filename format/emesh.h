@@ -282,11 +282,17 @@ void install_truncation_guard();
 // ---------------------------------------------------------------------------------------------
 // Writing
 
+// One section's payload: either `data` (count * stride bytes, not copied; must stay alive until
+// the write returns) or, with data null, `generate`, which fills `out` with the n elements that
+// start at element `first` (n * stride bytes). The writer calls it piece by piece, from several
+// threads at once and in no set order, so a big derived section (the EVOs) is written without
+// ever being held whole in memory. It must not throw, and must give the same bytes every call.
 struct SectionSource {
     uint32_t tag;
     uint32_t stride;
     uint64_t count;
-    const void* data;  // count * stride bytes, not copied; must stay alive until write
+    const void* data;
+    std::function<void(uint64_t first, uint64_t n, void* out)> generate = nullptr;
 };
 
 struct WriteInput {
@@ -312,6 +318,22 @@ Error write_all(int fd, const void* data, size_t size, uint64_t offset);
 
 // Helpers shared by the writer, the validator and the tools.
 uint64_t xxh64(const void* data, size_t size, uint64_t seed = 0);
+// The same hash over bytes that arrive in pieces (the writer hashes a section while it is
+// generated): update() with every piece in order, then digest(). Any split gives xxh64()'s value.
+class Xxh64 {
+public:
+    explicit Xxh64(uint64_t seed = 0);
+    void update(const void* data, size_t size);
+    uint64_t digest() const;
+
+private:
+    void consume_stripe(const uint8_t* stripe);
+    uint64_t lanes_[4];
+    uint64_t seed_;
+    uint64_t total_ = 0;
+    uint8_t stripe_[32];  // bytes of an incomplete 32-byte stripe
+    size_t buffered_ = 0;
+};
 // The header's table_hash: XXH64 of the table bytes, seeded with XXH64 (seed 0) of the first
 // header_size bytes of the file with the table_hash field itself read as zero. `file` must hold
 // the header and the table (the caller checks their bounds).

@@ -41,28 +41,55 @@ inline uint64_t merge(uint64_t acc, uint64_t lane) {
 
 }  // namespace
 
-uint64_t xxh64(const void* data, size_t size, uint64_t seed) {
+Xxh64::Xxh64(uint64_t seed)
+    : lanes_{seed + kPrime1 + kPrime2, seed + kPrime2, seed, seed - kPrime1}, seed_(seed) {}
+
+void Xxh64::update(const void* data, size_t size) {
     const uint8_t* p = static_cast<const uint8_t*>(data);
-    const uint8_t* end = p + size;
+    total_ += size;
+    if (buffered_ + size < 32) {  // not a whole stripe yet: keep the bytes for later
+        if (size) std::memcpy(stripe_ + buffered_, p, size);
+        buffered_ += size;
+        return;
+    }
+    if (buffered_) {  // complete the stripe left over from the last call
+        const size_t fill = 32 - buffered_;
+        std::memcpy(stripe_ + buffered_, p, fill);
+        consume_stripe(stripe_);
+        p += fill, size -= fill, buffered_ = 0;
+    }
+    uint64_t v1 = lanes_[0], v2 = lanes_[1], v3 = lanes_[2], v4 = lanes_[3];
+    for (; size >= 32; p += 32, size -= 32) {
+        v1 = round(v1, read64(p));
+        v2 = round(v2, read64(p + 8));
+        v3 = round(v3, read64(p + 16));
+        v4 = round(v4, read64(p + 24));
+    }
+    lanes_[0] = v1, lanes_[1] = v2, lanes_[2] = v3, lanes_[3] = v4;
+    if (size) std::memcpy(stripe_, p, size);
+    buffered_ = size;
+}
+
+void Xxh64::consume_stripe(const uint8_t* p) {
+    for (int i = 0; i < 4; ++i) lanes_[i] = round(lanes_[i], read64(p + 8 * i));
+}
+
+uint64_t Xxh64::digest() const {
     uint64_t h;
-    if (size >= 32) {
-        uint64_t v1 = seed + kPrime1 + kPrime2, v2 = seed + kPrime2, v3 = seed, v4 = seed - kPrime1;
-        while (end - p >= 32) {
-            v1 = round(v1, read64(p));
-            v2 = round(v2, read64(p + 8));
-            v3 = round(v3, read64(p + 16));
-            v4 = round(v4, read64(p + 24));
-            p += 32;
-        }
+    if (total_ >= 32) {
+        const uint64_t v1 = lanes_[0], v2 = lanes_[1], v3 = lanes_[2], v4 = lanes_[3];
         h = rotl(v1, 1) + rotl(v2, 7) + rotl(v3, 12) + rotl(v4, 18);
         h = merge(h, v1);
         h = merge(h, v2);
         h = merge(h, v3);
         h = merge(h, v4);
     } else {
-        h = seed + kPrime5;
+        h = seed_ + kPrime5;
     }
-    h += uint64_t(size);
+    h += total_;
+    // The tail: the bytes after the last whole stripe.
+    const uint8_t* p = stripe_;
+    const uint8_t* end = stripe_ + buffered_;
     while (end - p >= 8) {
         h ^= round(0, read64(p));
         h = rotl(h, 27) * kPrime1 + kPrime4;
@@ -84,6 +111,12 @@ uint64_t xxh64(const void* data, size_t size, uint64_t seed) {
     h *= kPrime3;
     h ^= h >> 32;
     return h;
+}
+
+uint64_t xxh64(const void* data, size_t size, uint64_t seed) {
+    Xxh64 hash(seed);
+    hash.update(data, size);
+    return hash.digest();
 }
 
 uint64_t header_table_hash(const uint8_t* file) {

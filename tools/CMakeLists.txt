@@ -26,7 +26,7 @@ add_library(inkbake_import STATIC
 )
 target_include_directories(inkbake_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import)
 find_package(Threads REQUIRED)
-target_link_libraries(inkbake_import PUBLIC Threads::Threads
+target_link_libraries(inkbake_import PUBLIC Threads::Threads inkfin_format
   PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 
 # The bake pipeline: weld, subdivide, triangulate, orient, normals, edges, EVOs, curvature and

@@ -173,6 +173,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     inkfin::reexec_with_huge_pages(argv);  // big meshes: far fewer page faults (huge_pages.h)
+    emesh::install_truncation_guard();      // big inputs are mapped: a truncation is an error, not SIGBUS
     try {
         return run(argc, argv);
     } catch (const std::bad_alloc&) {

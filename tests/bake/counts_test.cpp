@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "evo.h"
 #include "soup_builders.h"
 
 using bake_test::bake_ok;
@@ -118,12 +119,13 @@ TEST(Counts, ThreeTrianglesOnOneEdgeMakeANonManifoldEdgeThatIsAlwaysDrawn) {
     Counts c = counts(m);
     EXPECT_EQ(c.edges, 7u);
     EXPECT_EQ(c.nonmanifold, 1u);
+    const std::vector<emesh::Evo> evos = inkbake::build_evos(m.edges, m.vertices);
     for (size_t i = 0; i < m.edges.size(); ++i) {
         const emesh::Edge& e = m.edges[i];
         if (!(e.flags & emesh::kEdgeNonManifold)) continue;
         EXPECT_EQ(e.face_count, 3u);
         EXPECT_TRUE(e.flags & emesh::kEdgeAlwaysDraw);
-        EXPECT_EQ(0, std::memcmp(m.evos[i].v3, m.evos[i].v2, 12)) << "always-draw EVOs repeat v2 as v3";
+        EXPECT_EQ(0, std::memcmp(evos[i].v3, evos[i].v2, 12)) << "always-draw EVOs repeat v2 as v3";
     }
 }
 

@@ -4,12 +4,13 @@
 
 #include <cstring>
 
+#include "evo.h"
 #include "soup_builders.h"
 
 namespace {
 
-template <class T>
-void expect_same(const std::vector<T>& mem, emesh::Span<T> file, const char* what) {
+template <class T, class A>
+void expect_same(const std::vector<T, A>& mem, emesh::Span<T> file, const char* what) {
     ASSERT_EQ(mem.size(), file.size) << what;
     EXPECT_EQ(0, std::memcmp(mem.data(), file.data, mem.size() * sizeof(T))) << what;
 }
@@ -29,7 +30,7 @@ TEST(BakeRoundTrip, FileHoldsExactlyTheBakedMeshAndValidates) {
     expect_same(m.vertices, view.vertices, "vertices");
     expect_same(m.triangles, view.triangles, "triangles");
     expect_same(m.edges, view.edges, "edges");
-    expect_same(m.evos, view.evos, "evos");
+    expect_same(inkbake::build_evos(m.edges, m.vertices), view.evos, "evos");  // streamed by the writer
     EXPECT_EQ(std::string(view.metadata.data, view.metadata.size), meta);
     std::vector<emesh::Error> problems = emesh::validate(file.data(), file.size());
     EXPECT_TRUE(problems.empty()) << problems.front().message;

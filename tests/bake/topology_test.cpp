@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "evo.h"
 #include "soup_builders.h"
 
 using bake_test::bake_ok;
@@ -24,6 +25,7 @@ uint32_t third(const emesh::Triangle& t, uint32_t a, uint32_t b) {
 }
 
 void expect_edges_describe_triangles(const inkbake::BakedMesh& m) {
+    const std::vector<emesh::Evo> evos = inkbake::build_evos(m.edges, m.vertices);
     for (size_t i = 0; i < m.edges.size(); ++i) {
         const emesh::Edge& e = m.edges[i];
         ASSERT_LT(e.f0, m.triangles.size());
@@ -38,9 +40,9 @@ void expect_edges_describe_triangles(const inkbake::BakedMesh& m) {
         }
         // The EVO is the edge's vertices and normals, bit for bit.
         const uint32_t v3 = (e.flags & emesh::kEdgeAlwaysDraw) ? e.v2 : e.v3;
-        EXPECT_EQ(0, std::memcmp(m.evos[i].v0, m.vertices[e.v0].position, 12));
-        EXPECT_EQ(0, std::memcmp(m.evos[i].v3, m.vertices[v3].position, 12));
-        EXPECT_EQ(0, std::memcmp(m.evos[i].n1, m.vertices[e.v1].normal, 12));
+        EXPECT_EQ(0, std::memcmp(evos[i].v0, m.vertices[e.v0].position, 12));
+        EXPECT_EQ(0, std::memcmp(evos[i].v3, m.vertices[v3].position, 12));
+        EXPECT_EQ(0, std::memcmp(evos[i].n1, m.vertices[e.v1].normal, 12));
     }
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <string>
 
 #include "emesh.h"
@@ -69,6 +70,57 @@ TEST(RoundTrip, AtomicWriteThenMapGivesTheSameBytesAsSerialize) {
     ASSERT_FALSE(mapped.map(path));
     ASSERT_EQ(mapped.size(), expected.size());
     EXPECT_EQ(0, std::memcmp(mapped.data(), expected.data(), expected.size()));
+    unlink(path.c_str());
+}
+
+// The disk writer cuts sections into pieces of a few MiB, writes them on several threads and
+// hashes each section in piece order; sections given by a generator are never held whole. The
+// file must still be the one serialize() builds in memory, byte for byte, hashes included.
+TEST(RoundTrip, ManyPieceSectionsWrittenInParallelMatchSerializeAndValidate) {
+    const std::string path = ::testing::TempDir() + "/roundtrip_pieces.emesh";
+    std::vector<emesh::Vertex> vertices(400000);  // 9.6 MB: three pieces
+    for (size_t i = 0; i < vertices.size(); ++i)
+        for (int a = 0; a < 3; ++a) {
+            vertices[i].position[a] = float(i % 1000) * 0.001f + float(a);
+            vertices[i].normal[a] = a == 1 ? 1.0f : 0.0f;
+        }
+    // 29 MB of generated EVOs: seven pieces, and the last one short.
+    const uint64_t evo_count = 400001;
+    size_t generated_bytes = 0;
+    std::mutex generated_mutex;
+    auto generate = [&](uint64_t first, uint64_t n, void* out) {
+        auto* evos = static_cast<emesh::Evo*>(out);
+        for (uint64_t i = 0; i < n; ++i) {
+            float* f = &evos[i].v0[0];
+            for (size_t k = 0; k < sizeof(emesh::Evo) / sizeof(float); ++k) f[k] = float((first + i) * 18 + k);
+        }
+        std::lock_guard<std::mutex> lock(generated_mutex);
+        generated_bytes += size_t(n) * sizeof(emesh::Evo);
+    };
+    const std::string metadata = "{\"pieces\":true}";
+    emesh::WriteInput in{};
+    in.sections = {{emesh::kTagVertices, sizeof(emesh::Vertex), vertices.size(), vertices.data()},
+                   {emesh::kTagEvos, sizeof(emesh::Evo), evo_count, nullptr, generate},
+                   {emesh::kTagMetadata, 1, metadata.size(), metadata.data()}};
+    emesh::compute_bounds({vertices.data(), vertices.size()}, in.bbox_min, in.bbox_max, in.radius);
+    const std::vector<uint8_t> expected = emesh::serialize(in);
+    generated_bytes = 0;
+    ASSERT_FALSE(emesh::write_file_atomic(path, in));
+    EXPECT_EQ(generated_bytes, evo_count * sizeof(emesh::Evo)) << "every EVO generated exactly once";
+    emesh::MappedFile mapped;
+    ASSERT_FALSE(mapped.map(path));
+    ASSERT_EQ(mapped.size(), expected.size());
+    EXPECT_EQ(0, std::memcmp(mapped.data(), expected.data(), expected.size()));
+    // (Not a mesh open() accepts, with no triangles: the table is read directly.)
+    emesh::Header header;
+    std::memcpy(&header, mapped.data(), sizeof header);
+    ASSERT_EQ(header.section_count, 3u);
+    for (uint32_t i = 0; i < header.section_count; ++i) {
+        emesh::SectionEntry e;
+        std::memcpy(&e, mapped.data() + header.table_offset + i * sizeof e, sizeof e);
+        EXPECT_EQ(e.hash, emesh::xxh64(mapped.data() + e.offset, size_t(e.size))) << emesh::tag_name(e.tag);
+    }
+    EXPECT_EQ(header.table_hash, emesh::header_table_hash(mapped.data()));
     unlink(path.c_str());
 }
 

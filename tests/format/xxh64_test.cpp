@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <xxhash.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -23,4 +24,22 @@ TEST(Xxh64, MatchesLibxxhashForEveryLengthUpTo300AndSeveralSeeds) {
 TEST(Xxh64, EmptyInputHasTheSpecifiedValue) {
     // The published XXH64 of zero bytes with seed 0.
     EXPECT_EQ(emesh::xxh64(nullptr, 0), 0xEF46DB3751D8E999ull);
+}
+
+TEST(Xxh64, PiecewiseUpdatesGiveTheOneShotValueForAnySplit) {
+    std::mt19937 rng(11);
+    std::vector<uint8_t> bytes(5000);
+    for (auto& b : bytes) b = uint8_t(rng());
+    for (int trial = 0; trial < 200; ++trial) {
+        const size_t len = rng() % bytes.size();
+        const uint64_t seed = trial % 3 == 0 ? 0 : rng();
+        emesh::Xxh64 hash(seed);
+        // Pieces of 0 to 70 bytes: across, inside and exactly on 32-byte stripes.
+        for (size_t done = 0; done < len;) {
+            const size_t piece = std::min<size_t>(len - done, rng() % 71);
+            hash.update(bytes.data() + done, piece);
+            done += piece;
+        }
+        ASSERT_EQ(hash.digest(), XXH64(bytes.data(), len, seed)) << "len " << len << " trial " << trial;
+    }
 }

@@ -1,4 +1,6 @@
 // shared_pieces_test.cpp — PolygonSoup::add_polygon, file reading and text scanning.
+#include <unistd.h>
+
 #include <cmath>
 
 #include "file_bytes.h"
@@ -48,6 +50,28 @@ TEST(FileBytes, ReadsWholeFilesAndHeads) {
     ImportError error = read_file_bytes(dir.path("absent"), bytes);
     EXPECT_EQ(error.kind, ImportError::io);
     EXPECT_EQ(error.message, "cannot open: No such file or directory");
+}
+
+// Files of 1 MiB and more are mapped, not read: the same bytes, and a file truncated while it is
+// parsed reads as zeros past the cut (no SIGBUS, with the guard the programs install) and is
+// reported by check_unchanged(), which import_file() calls after every parse.
+TEST(FileBytes, BigFilesAreMappedAndATruncationWhileParsingIsReported) {
+    emesh::install_truncation_guard();
+    ScratchDir dir;
+    std::string big(3 << 20, 'v');
+    big.back() = 'z';
+    const std::string path = dir.write("big.obj", big);
+    FileBytes file;
+    ASSERT_FALSE(read_file_bytes(path, file));
+    EXPECT_EQ(file.view(), big);
+    EXPECT_FALSE(file.check_unchanged());
+    ASSERT_EQ(truncate(path.c_str(), 1 << 20), 0);
+    const std::string_view view = file.view();
+    EXPECT_EQ(view[(1 << 20) - 1], 'v');
+    EXPECT_EQ(view[view.size() - 1], '\0') << "past the cut the guard maps zeros";
+    ImportError error = file.check_unchanged();
+    EXPECT_EQ(error.kind, ImportError::io);
+    EXPECT_NE(error.message.find("changed while being read"), std::string::npos) << error.message;
 }
 
 TEST(FileBytes, TextEncodings) {

@@ -1,6 +1,7 @@
 // bake.cpp — the pipeline's order of work; each step lives in its own file.
 #include "bake.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -20,6 +21,12 @@
 
 namespace inkbake {
 namespace {
+
+// Frees a vector's memory now rather than when its owner goes away.
+template <class T>
+void release(std::vector<T>& v) {
+    std::vector<T>().swap(v);
+}
 
 inline bool finite(const Vec3f& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -129,6 +136,13 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
                                 welded_corners.size(), weld.positions, tris, scratch);
         }
     }
+    // The polygons are triangles now: give their memory back before the big arrays below are
+    // made (only the given normals are still needed). On a big mesh this is a few hundred MB
+    // that the topology arrays then reuse instead of faulting in fresh pages.
+    release(soup.positions);
+    release(soup.face_offsets);
+    release(soup.corner_position);
+    release(soup.corner_normal);
     if (st.nonfinite_positions)
         out.warnings.push_back("dropped " + plural(st.nonfinite_positions, "position", "positions") +
                                " with NaN or infinite coordinates and the " +
@@ -158,6 +172,7 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     std::vector<uint32_t> compact(weld.positions.size(), emesh::kNoIndex);
     for (const SoupTriangle& t : tris)
         for (uint32_t v : t.v) compact[v] = 0;
+    out.vertices.reserve(size_t(std::count(compact.begin(), compact.end(), 0u)));
     for (size_t i = 0; i < compact.size(); ++i) {
         if (compact[i] == emesh::kNoIndex) continue;
         compact[i] = uint32_t(out.vertices.size());
@@ -167,6 +182,8 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
         v.position[2] = weld.positions[i].z;
         out.vertices.push_back(v);
     }
+    release(weld.positions);
+    release(weld.remap);
     {
         // The header stores bounds and radius as floats: a model whose radius overflows them
         // (coordinates near 3.4e38) could only be written with an infinity, which never is.
@@ -183,6 +200,7 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
         input_edges[t] = tris[t].input_edge_mask;
         polygon_of[t] = tris[t].polygon;
     }
+    release(compact);
 
     stage("edges", 0.45);
     EdgeGroups groups = group_edges(out.triangles, out.vertices.size());
@@ -200,8 +218,6 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     run_concurrently(
         [&] { compute_vertex_normals(out.vertices, out.triangles, tris, soup.normals, st); },
         [&] { out.edges = build_edges(groups, out.triangles, input_edges, out.vertices, options.crease_angle_deg, st); });
-    stage("evos", 0.8);
-    out.evos = build_evos(out.edges, out.vertices);
 
     if (st.inconsistent_edges_found) {
         std::string what = plural(st.inconsistent_edges_found, "edge joins", "edges join") +
@@ -238,7 +254,11 @@ emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const s
         {emesh::kTagVertices, sizeof(emesh::Vertex), mesh.vertices.size(), mesh.vertices.data()},
         {emesh::kTagTriangles, sizeof(emesh::Triangle), mesh.triangles.size(), mesh.triangles.data()},
         {emesh::kTagEdges, sizeof(emesh::Edge), mesh.edges.size(), mesh.edges.data()},
-        {emesh::kTagEvos, sizeof(emesh::Evo), mesh.evos.size(), mesh.evos.data()},
+        // Built piece by piece while the file is written, never held whole (evo.h).
+        {emesh::kTagEvos, sizeof(emesh::Evo), mesh.edges.size(), nullptr,
+         [&mesh](uint64_t first, uint64_t n, void* out) {
+             write_evos(mesh.edges, mesh.vertices, size_t(first), size_t(n), static_cast<emesh::Evo*>(out));
+         }},
         {emesh::kTagMetadata, 1, metadata.size(), metadata.data()},
     };
     // Optional sections only when baked: a plain bake stays a 1.0 file.

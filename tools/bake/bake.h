@@ -17,9 +17,10 @@ struct BakeError {
 using ProgressFn = std::function<void(const char* stage, double fraction)>;
 
 // Weld, (subdivide,) triangulate, drop degenerate triangles, orient, compute normals, build edges
-// and EVOs, (then curvature and the direction field, and mark seeds, when the options ask).
+// (the EVOs are derived from them as the file is written), (then curvature and the direction field, and mark seeds, when the options ask).
 // Non-finite positions are repaired by dropping them and every polygon that uses them, with a
-// warning; a soup with no triangle left is an error. `soup` is consumed (moved from).
+// warning; a soup with no triangle left is an error. `soup` is consumed: its arrays are freed
+// as soon as the bake is done with them.
 BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, const ProgressFn& progress = {});
 
 // The META section: UTF-8 JSON naming the source, the options, the tool version and the stats.

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "emesh.h"
@@ -59,11 +61,35 @@ struct StageTime {
     double ms;
 };
 
+// An allocator whose elements start uninitialised (default-, not value-initialised), for big
+// arrays that are filled at once in parallel: zeroing them first would touch every page on one
+// core, and first touches are most of the cost of fresh memory.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U* p) noexcept {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
+using EdgeList = std::vector<emesh::Edge, UninitializedAllocator<emesh::Edge>>;
+
 struct BakedMesh {
     std::vector<emesh::Vertex> vertices;
     std::vector<emesh::Triangle> triangles;
-    std::vector<emesh::Edge> edges;
-    std::vector<emesh::Evo> evos;
+    EdgeList edges;
+    // No EVOs: they are derived from edges and vertices as the file is written (evo.h).
     std::vector<emesh::FieldSample> field;  // empty unless BakeOptions::field
     std::vector<emesh::Seed> seeds;         // empty unless BakeOptions::marks
     BakeStats stats;

@@ -33,19 +33,18 @@ OrientationResult orient_triangles(const EdgeGroups& groups, std::vector<emesh::
 
     const size_t n = triangles.size();
     std::vector<int8_t> flip(n, -1);  // -1: not reached yet; 0 keep; 1 reverse
-    std::vector<uint32_t> queue, members;
+    // The breadth-first queue: once a component is done, it holds exactly its triangles.
+    std::vector<uint32_t> queue;
     queue.reserve(n);
     for (size_t seed = 0; seed < n; ++seed) {
         if (flip[seed] != -1) continue;
         ++result.components;
         flip[seed] = 0;
         queue.assign(1, uint32_t(seed));
-        members.clear();
         bool closed = true;
         size_t flips = 0;
         for (size_t q = 0; q < queue.size(); ++q) {
             const uint32_t t = queue[q];
-            members.push_back(t);
             flips += size_t(flip[t]);
             for (uint32_t k = 0; k < 3; ++k) {
                 const uint32_t side = t * 3 + k, g = groups.side_to_group[side];
@@ -64,14 +63,14 @@ OrientationResult orient_triangles(const EdgeGroups& groups, std::vector<emesh::
             }
         }
         // Reverse as few triangles as possible, unless a closed component needs to face out.
-        bool invert = flips * 2 > members.size();
+        bool invert = flips * 2 > queue.size();
         if (closed) {
             double volume = 0;
-            for (uint32_t t : members) volume += (flip[t] ? -1.0 : 1.0) * signed_volume_term(vertices, triangles[t]);
+            for (uint32_t t : queue) volume += (flip[t] ? -1.0 : 1.0) * signed_volume_term(vertices, triangles[t]);
             invert = volume < 0;
         }
         if (invert)
-            for (uint32_t t : members) flip[t] ^= 1;
+            for (uint32_t t : queue) flip[t] ^= 1;
     }
     if (!repair) return result;
     for (size_t t = 0; t < n; ++t) {

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+
+#include "parallel.h"
 
 namespace inkbake {
 
@@ -78,72 +81,93 @@ void face_normal(const std::vector<emesh::Vertex>& vs, const emesh::Triangle& t,
     n[2] = e1[0] * e2[1] - e1[1] * e2[0];
 }
 
-}  // namespace
+struct EdgeCounts {
+    uint64_t diagonal = 0, boundary = 0, inconsistent = 0, nonmanifold = 0, crease = 0;
+};
 
-std::vector<emesh::Edge> build_edges(const EdgeGroups& groups, const std::vector<emesh::Triangle>& triangles,
-                                     const std::vector<uint8_t>& input_edge_mask,
-                                     const std::vector<emesh::Vertex>& vertices, float crease_angle_deg,
-                                     BakeStats& stats) {
-    const double cos_crease = std::cos(double(crease_angle_deg) * M_PI / 180.0);
-    std::vector<emesh::Edge> edges(groups.size());
-    for (size_t g = 0; g < groups.size(); ++g) {
-        const uint32_t first = groups.offsets[g], count = groups.offsets[g + 1] - first;
-        const uint32_t s0 = groups.sides[first];
-        const emesh::Triangle& t0 = triangles[s0 / 3];
-        const uint32_t k0 = s0 % 3;
-        emesh::Edge& e = edges[g];
-        e.v0 = t0.v[k0];
-        e.v1 = t0.v[(k0 + 1) % 3];
-        e.v2 = t0.v[(k0 + 2) % 3];
-        e.f0 = s0 / 3;
-        e.v3 = emesh::kNoIndex;
-        e.f1 = emesh::kNoIndex;
-        e.face_count = count;
-        e.flags = 0;
-        bool input_edge = false;
-        for (uint32_t i = first; i < first + count; ++i) {
-            const uint32_t s = groups.sides[i];
-            if (input_edge_mask[s / 3] & (1u << (s % 3))) input_edge = true;
-        }
-        if (!input_edge) {
-            e.flags |= emesh::kEdgeDiagonal;
-            ++stats.diagonal_edges;
-        }
-        if (count == 1) {
-            e.flags |= emesh::kEdgeBoundary | emesh::kEdgeAlwaysDraw;
-            ++stats.boundary_edges;
-            continue;
-        }
-        const uint32_t s1 = groups.sides[first + 1];
-        const emesh::Triangle& t1 = triangles[s1 / 3];
-        const uint32_t k1 = s1 % 3;
-        e.f1 = s1 / 3;
-        e.v3 = t1.v[(k1 + 2) % 3];
-        if (t1.v[k1] == e.v0) {  // both faces run v0 -> v1: their windings disagree
-            e.flags |= emesh::kEdgeInconsistent;
-            ++stats.inconsistent_edges;
-        }
-        if (count > 2) {
-            e.flags |= emesh::kEdgeNonManifold | emesh::kEdgeAlwaysDraw;
-            ++stats.nonmanifold_edges;
-            continue;
-        }
-        double na[3], nb[3];
-        face_normal(vertices, t0, na);
-        face_normal(vertices, t1, nb);
-        const double la = std::sqrt(na[0] * na[0] + na[1] * na[1] + na[2] * na[2]);
-        const double lb = std::sqrt(nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
-        if (la > 0 && lb > 0) {
-            double c = (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2]) / (la * lb);
-            // A consistently wound pair traverses the edge in opposite directions; if the
-            // windings disagree, one normal points the other way, so compare with its reverse.
-            if (e.flags & emesh::kEdgeInconsistent) c = -c;
-            if (c < cos_crease) {
-                e.flags |= emesh::kEdgeCrease;
-                ++stats.crease_edges;
-            }
+emesh::Edge edge_of_group(const EdgeGroups& groups, size_t g, const std::vector<emesh::Triangle>& triangles,
+                          const std::vector<uint8_t>& input_edge_mask, const std::vector<emesh::Vertex>& vertices,
+                          double cos_crease, EdgeCounts& counts) {
+    const uint32_t first = groups.offsets[g], count = groups.offsets[g + 1] - first;
+    const uint32_t s0 = groups.sides[first];
+    const emesh::Triangle& t0 = triangles[s0 / 3];
+    const uint32_t k0 = s0 % 3;
+    emesh::Edge e;
+    e.v0 = t0.v[k0];
+    e.v1 = t0.v[(k0 + 1) % 3];
+    e.v2 = t0.v[(k0 + 2) % 3];
+    e.f0 = s0 / 3;
+    e.v3 = emesh::kNoIndex;
+    e.f1 = emesh::kNoIndex;
+    e.face_count = count;
+    e.flags = 0;
+    bool input_edge = false;
+    for (uint32_t i = first; i < first + count; ++i) {
+        const uint32_t s = groups.sides[i];
+        if (input_edge_mask[s / 3] & (1u << (s % 3))) input_edge = true;
+    }
+    if (!input_edge) {
+        e.flags |= emesh::kEdgeDiagonal;
+        ++counts.diagonal;
+    }
+    if (count == 1) {
+        e.flags |= emesh::kEdgeBoundary | emesh::kEdgeAlwaysDraw;
+        ++counts.boundary;
+        return e;
+    }
+    const uint32_t s1 = groups.sides[first + 1];
+    const emesh::Triangle& t1 = triangles[s1 / 3];
+    const uint32_t k1 = s1 % 3;
+    e.f1 = s1 / 3;
+    e.v3 = t1.v[(k1 + 2) % 3];
+    if (t1.v[k1] == e.v0) {  // both faces run v0 -> v1: their windings disagree
+        e.flags |= emesh::kEdgeInconsistent;
+        ++counts.inconsistent;
+    }
+    if (count > 2) {
+        e.flags |= emesh::kEdgeNonManifold | emesh::kEdgeAlwaysDraw;
+        ++counts.nonmanifold;
+        return e;
+    }
+    double na[3], nb[3];
+    face_normal(vertices, t0, na);
+    face_normal(vertices, t1, nb);
+    const double la = std::sqrt(na[0] * na[0] + na[1] * na[1] + na[2] * na[2]);
+    const double lb = std::sqrt(nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
+    if (la > 0 && lb > 0) {
+        double c = (na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2]) / (la * lb);
+        // A consistently wound pair traverses the edge in opposite directions; if the
+        // windings disagree, one normal points the other way, so compare with its reverse.
+        if (e.flags & emesh::kEdgeInconsistent) c = -c;
+        if (c < cos_crease) {
+            e.flags |= emesh::kEdgeCrease;
+            ++counts.crease;
         }
     }
+    return e;
+}
+
+}  // namespace
+
+EdgeList build_edges(const EdgeGroups& groups, const std::vector<emesh::Triangle>& triangles,
+                     const std::vector<uint8_t>& input_edge_mask, const std::vector<emesh::Vertex>& vertices,
+                     float crease_angle_deg, BakeStats& stats) {
+    const double cos_crease = std::cos(double(crease_angle_deg) * M_PI / 180.0);
+    // Each edge depends only on its own group, so halves of the list are built on separate
+    // cores; the list is not zeroed first, so its pages are first touched there too.
+    EdgeList edges(groups.size());
+    std::mutex stats_mutex;
+    parallel_chunks(groups.size(), 1 << 16, [&](size_t begin, size_t end) {
+        EdgeCounts counts;
+        for (size_t g = begin; g < end; ++g)
+            edges[g] = edge_of_group(groups, g, triangles, input_edge_mask, vertices, cos_crease, counts);
+        std::lock_guard<std::mutex> lock(stats_mutex);
+        stats.diagonal_edges += counts.diagonal;
+        stats.boundary_edges += counts.boundary;
+        stats.inconsistent_edges += counts.inconsistent;
+        stats.nonmanifold_edges += counts.nonmanifold;
+        stats.crease_edges += counts.crease;
+    });
     return edges;
 }
 

@@ -25,9 +25,8 @@ EdgeGroups group_edges(const std::vector<emesh::Triangle>& triangles, size_t ver
 // The EDGE records: endpoints in the direction the first face traverses them, opposite
 // vertices, faces, flags (boundary, non-manifold, crease, diagonal, inconsistent, always-draw).
 // `input_edge_mask` holds each triangle's SoupTriangle::input_edge_mask.
-std::vector<emesh::Edge> build_edges(const EdgeGroups& groups, const std::vector<emesh::Triangle>& triangles,
-                                     const std::vector<uint8_t>& input_edge_mask,
-                                     const std::vector<emesh::Vertex>& vertices, float crease_angle_deg,
-                                     BakeStats& stats);
+EdgeList build_edges(const EdgeGroups& groups, const std::vector<emesh::Triangle>& triangles,
+                     const std::vector<uint8_t>& input_edge_mask, const std::vector<emesh::Vertex>& vertices,
+                     float crease_angle_deg, BakeStats& stats);
 
 }  // namespace inkbake

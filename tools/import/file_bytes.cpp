@@ -164,8 +164,19 @@ ImportError read_file_bytes(const std::string& path, FileBytes& bytes) {
     if (error) return error;
     size_t expected = S_ISREG(info.st_mode) ? static_cast<size_t>(info.st_size) : 0;
     bytes.size_ = 0;  // stays 0 if reading fails half-way
+    constexpr size_t kMapAtLeast = size_t(1) << 20;
+    if (S_ISREG(info.st_mode) && expected >= kMapAtLeast) {
+        // Every byte is parsed, so map them all at once rather than fault page by page. If the
+        // map fails (a file system without mmap), fall back to reading.
+        if (!bytes.mapped_.map(path, emesh::MappedFile::Prefault::all)) return {};
+    }
     return read_up_to(fd, expected, static_cast<size_t>(-1),
                       UninitializedBuffer{bytes.data_, bytes.size_});
+}
+
+ImportError FileBytes::check_unchanged() const {
+    if (emesh::Error e = mapped_.check_unchanged()) return ImportError{ImportError::io, e.message};
+    return {};
 }
 
 ImportError read_file_bytes(const std::string& path, std::string& bytes) {
@@ -213,6 +224,8 @@ ImportError import_file(const std::string& path, PolygonSoup& out, ParseBytes pa
         FileBytes bytes;
         error = read_file_bytes(path, bytes);
         if (!error) error = parse(bytes.view(), out);
+        // A file changed under its map was not the file that was parsed, whatever parse() said.
+        if (ImportError changed = bytes.check_unchanged()) error = changed;
     } catch (const std::bad_alloc&) {
         error = ImportError{ImportError::io, "out of memory"};
     } catch (const std::exception& e) {

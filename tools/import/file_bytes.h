@@ -10,24 +10,36 @@
 #include <string>
 #include <string_view>
 
+#include "emesh.h"
 #include "polygon_soup.h"
 
 namespace inkbake {
 
-// A whole file in memory. Unlike a std::string it is not zero-filled before the file is read
-// into it: touching fresh memory twice costs more than parsing it (measured on a 2.4 MB OBJ).
+// A whole file in memory. A regular file of 1 MiB or more is mapped, not read: its bytes are
+// already in the page cache, and reading them would first make the kernel zero as much fresh
+// memory and then copy into it (for a 500 MB OBJ that was a fifth of the whole bake). Anything
+// else (small files, pipes) is read into a buffer that, unlike a std::string, is not zero-filled
+// first.
 class FileBytes {
 public:
-    std::string_view view() const { return {data_.get(), size_}; }
+    std::string_view view() const {
+        if (mapped_.data()) return {reinterpret_cast<const char*>(mapped_.data()), mapped_.size()};
+        return {data_.get(), size_};
+    }
+    // For a mapped file: whether it was truncated or rewritten while it was parsed (what was
+    // parsed is then not the file). Programs install emesh::install_truncation_guard() so a
+    // truncation reads zeros and is reported here, instead of killing the process.
+    ImportError check_unchanged() const;
 
 private:
     friend ImportError read_file_bytes(const std::string& path, FileBytes& bytes);
+    emesh::MappedFile mapped_;
     std::unique_ptr<char[]> data_;
     size_t size_ = 0;
 };
 
-// Reads all of `path` into `bytes`. Failures are ImportError::io, e.g. "cannot open: No such
-// file or directory", "cannot read: Is a directory".
+// Reads or maps all of `path` into `bytes`. Failures are ImportError::io, e.g. "cannot open: No
+// such file or directory", "cannot read: Is a directory".
 ImportError read_file_bytes(const std::string& path, FileBytes& bytes);
 ImportError read_file_bytes(const std::string& path, std::string& bytes);
 

@@ -1,0 +1,22 @@
+// write_layout.h — where each section of a file being written goes, shared by serialize() (the
+// file in memory) and write_file_atomic() (the file on disk, written in parallel pieces).
+#pragma once
+
+#include <vector>
+
+#include "emesh.h"
+
+namespace emesh {
+
+struct Layout {
+    Header header;                     // table_hash still 0
+    std::vector<SectionEntry> entries; // offsets and sizes; hashes still 0
+};
+
+// Offsets and sizes for every section, in input order, each on a 4096-byte boundary.
+Layout plan_layout(const WriteInput& input);
+
+// Puts the sections' content hashes into the table and computes the header's table_hash.
+void seal_layout(Layout& layout, const std::vector<uint64_t>& section_hashes);
+
+}  // namespace emesh
