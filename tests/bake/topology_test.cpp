@@ -3,10 +3,13 @@
 
 #include <cmath>
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <tuple>
 
 #include "evo.h"
 #include "soup_builders.h"
+#include "topology.h"
 
 using bake_test::bake_ok;
 
@@ -130,4 +133,66 @@ TEST(Topology, UpZTurnsZToY) {
     EXPECT_EQ(m.vertices[2].position[2], 0.0f);
     // The triangle faced -Y in the Z-up file (x cross z = -y); turned, it faces +Z.
     EXPECT_NEAR(m.vertices[0].normal[2], 1.0f, 1e-6);
+}
+
+namespace {
+
+// What group_edges must return, by brute force: every side keyed by (smaller endpoint, larger
+// endpoint, side), sorted; a group per distinct endpoint pair.
+inkbake::EdgeGroups reference_groups(const std::vector<emesh::Triangle>& tris) {
+    std::vector<std::tuple<uint32_t, uint32_t, uint32_t>> keyed;
+    for (uint32_t s = 0; s < tris.size() * 3; ++s) {
+        const uint32_t a = tris[s / 3].v[s % 3], b = tris[s / 3].v[(s % 3 + 1) % 3];
+        keyed.emplace_back(std::min(a, b), std::max(a, b), s);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    inkbake::EdgeGroups g;
+    g.sides.resize(keyed.size());
+    g.side_to_group.resize(keyed.size());
+    for (size_t i = 0; i < keyed.size(); ++i) {
+        const auto [lo, hi, s] = keyed[i];
+        if (i == 0 || std::get<0>(keyed[i - 1]) != lo || std::get<1>(keyed[i - 1]) != hi)
+            g.offsets.push_back(uint32_t(i));
+        g.sides[i] = s;
+        g.side_to_group[s] = uint32_t(g.offsets.size() - 1);
+    }
+    g.offsets.push_back(uint32_t(keyed.size()));
+    return g;
+}
+
+void expect_groups_equal(const inkbake::EdgeGroups& got, const inkbake::EdgeGroups& want) {
+    EXPECT_EQ(got.offsets, want.offsets);
+    EXPECT_EQ(got.sides, want.sides);
+    EXPECT_EQ(got.side_to_group, want.side_to_group);
+}
+
+}  // namespace
+
+// group_edges splits the vertices into one range per thread; the result must not depend on it.
+// 180,000 vertices give more than one range; the shuffled numbering makes neighbours far apart.
+TEST(Topology, EdgeGroupsAreTheSortedSidePairsWithOneOrManyThreads) {
+    inkbake::BakedMesh m = bake_ok(bake_test::grid(424, 424));
+    std::vector<emesh::Triangle> tris = m.triangles;
+    std::vector<uint32_t> renumber(m.vertices.size());
+    for (uint32_t i = 0; i < renumber.size(); ++i) renumber[i] = uint32_t((uint64_t(i) * 7919) % renumber.size());
+    for (emesh::Triangle& t : tris)
+        for (uint32_t& v : t.v) v = renumber[v];
+    ASSERT_GT(m.vertices.size(), 2u << 16);
+    const inkbake::EdgeGroups want = reference_groups(tris);
+    for (const char* threads : {"1", "2", "3"}) {
+        setenv("INKFIN_THREADS", threads, 1);
+        expect_groups_equal(inkbake::group_edges(tris, m.vertices.size()), want);
+    }
+    unsetenv("INKFIN_THREADS");
+}
+
+// A vertex shared by more than 32 sides is sorted differently (std::sort); a fan of 100
+// triangles around one centre, with a few sides repeated, covers it.
+TEST(Topology, HighValenceVertexGroupsMatchTheReference) {
+    std::vector<emesh::Triangle> tris;
+    for (uint32_t i = 0; i < 100; ++i) tris.push_back({{0, 1 + i, 1 + (i + 1) % 100}});
+    tris.push_back({{0, 5, 6}});  // a third face on two spokes and a rim edge
+    const inkbake::EdgeGroups got = inkbake::group_edges(tris, 101);
+    expect_groups_equal(got, reference_groups(tris));
+    EXPECT_EQ(got.size(), 200u);
 }

@@ -205,6 +205,7 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     stage("edges", 0.45);
     EdgeGroups groups = group_edges(out.triangles, out.vertices.size());
     st.resplit_quads = resolve_diagonal_collisions(out.triangles, input_edges, polygon_of, out.vertices, groups);
+    stage("orient", 0.55);
     OrientationResult orient = orient_triangles(groups, out.triangles, input_edges, out.vertices, options.fix_orientation);
     st.inconsistent_edges_found = orient.inconsistent_edges;
     st.flipped_triangles = orient.flipped;

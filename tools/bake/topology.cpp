@@ -1,70 +1,108 @@
-// topology.cpp — edges by counting sort on the smaller vertex id: O(V + T), no hashing.
+// topology.cpp — edges by counting sort on the smaller vertex id: O(V + T), no hashing, on
+// every core.
 #include "topology.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <mutex>
 
 #include "parallel.h"
 
 namespace inkbake {
 
+namespace {
+
+// Contiguous ranges of smaller-endpoint vertex ids, one per thread. Every pass below works on
+// the sides whose smaller endpoint lies in its range, so threads never write the same bucket.
+std::vector<size_t> vertex_ranges(size_t vertex_count) {
+    const size_t parts = std::max<size_t>(1, std::min<size_t>(bake_threads(), vertex_count >> 16));
+    std::vector<size_t> bounds(parts + 1);
+    for (size_t i = 0; i <= parts; ++i) bounds[i] = vertex_count * i / parts;
+    return bounds;
+}
+
+// Calls f(side, lo, hi) for every triangle side whose smaller endpoint lo is in [lo_begin, lo_end),
+// in side order. Each thread reads all the triangles (a sequential read) to find its own sides.
+template <class F>
+void for_each_side(const std::vector<emesh::Triangle>& triangles, size_t lo_begin, size_t lo_end, F&& f) {
+    for (size_t t = 0; t < triangles.size(); ++t)
+        for (uint32_t k = 0; k < 3; ++k) {
+            const uint32_t a = triangles[t].v[k], b = triangles[t].v[(k + 1) % 3];
+            const uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
+            if (lo >= lo_begin && lo < lo_end) f(uint32_t(t * 3 + k), lo, hi);
+        }
+}
+
+inline uint32_t hi_of(uint64_t key) { return uint32_t(key >> 32); }
+inline uint32_t side_of(uint64_t key) { return uint32_t(key); }
+
+}  // namespace
+
 EdgeGroups group_edges(const std::vector<emesh::Triangle>& triangles, size_t vertex_count) {
     const size_t side_count = triangles.size() * 3;
-    // Bucket every side by its smaller endpoint (counting sort, stable in side order).
+    const std::vector<size_t> ranges = vertex_ranges(vertex_count);
+    const size_t parts = ranges.size() - 1;
+    auto each_range = [&](const std::function<void(size_t part, size_t lo_begin, size_t lo_end)>& work) {
+        parallel_chunks(parts, 1, [&](size_t begin, size_t end) {
+            for (size_t r = begin; r < end; ++r) work(r, ranges[r], ranges[r + 1]);
+        });
+    };
+    // 1. Bucket every side by its smaller endpoint: count, then a prefix sum.
     std::vector<uint32_t> bucket_start(vertex_count + 1, 0);
-    for (const emesh::Triangle& t : triangles)
-        for (int k = 0; k < 3; ++k) {
-            uint32_t a = t.v[k], b = t.v[(k + 1) % 3];
-            ++bucket_start[(a < b ? a : b) + 1];
-        }
+    each_range([&](size_t, size_t b, size_t e) {
+        for_each_side(triangles, b, e, [&](uint32_t, uint32_t lo, uint32_t) { ++bucket_start[lo + 1]; });
+    });
     for (size_t i = 0; i < vertex_count; ++i) bucket_start[i + 1] += bucket_start[i];
-    std::vector<uint32_t> bucketed(side_count);
+    // 2. Scatter (larger endpoint, side) keys into the buckets, in side order.
+    std::vector<uint64_t, UninitializedAllocator<uint64_t>> keys(side_count);
     {
         std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-        for (size_t s = 0; s < side_count; ++s) {
-            const emesh::Triangle& t = triangles[s / 3];
-            uint32_t a = t.v[s % 3], b = t.v[(s % 3 + 1) % 3];
-            bucketed[fill[a < b ? a : b]++] = uint32_t(s);
-        }
+        each_range([&](size_t, size_t b, size_t e) {
+            for_each_side(triangles, b, e,
+                          [&](uint32_t s, uint32_t lo, uint32_t hi) { keys[fill[lo]++] = uint64_t(hi) << 32 | s; });
+        });
     }
-    auto other_end = [&](uint32_t s, uint32_t lo) {
-        const emesh::Triangle& t = triangles[s / 3];
-        uint32_t a = t.v[s % 3], b = t.v[(s % 3 + 1) % 3];
-        return a == lo ? b : a;
-    };
-    // Within a bucket (a vertex's few neighbours), a stable sort by the larger endpoint keeps side
-    // order for equal keys; buckets are small, so this stays linear in practice.
+    // 3. Sort each bucket by its keys: by larger endpoint, then side, which is the order a stable
+    //    sort by larger endpoint would give. A vertex has few neighbours, so insertion sort; a
+    //    high-valence vertex gets std::sort to stay O(k log k). Count the groups of each range.
+    std::vector<size_t> groups_in(parts + 1, 0);
+    each_range([&](size_t part, size_t b, size_t e) {
+        size_t groups = 0;
+        for (size_t lo = b; lo < e; ++lo) {
+            uint64_t* begin = keys.data() + bucket_start[lo];
+            uint64_t* end = keys.data() + bucket_start[lo + 1];
+            if (end - begin > 32) {
+                std::sort(begin, end);
+            } else {
+                for (uint64_t* i = begin + 1; i < end; ++i) {
+                    const uint64_t key = *i;
+                    uint64_t* j = i;
+                    for (; j > begin && *(j - 1) > key; --j) *j = *(j - 1);
+                    *j = key;
+                }
+            }
+            for (uint64_t* i = begin; i < end; ++i) groups += i == begin || hi_of(*i) != hi_of(*(i - 1));
+        }
+        groups_in[part + 1] = groups;
+    });
+    for (size_t r = 0; r < parts; ++r) groups_in[r + 1] += groups_in[r];
+    // 4. Number the groups: each range starts where the ranges before it left off.
     EdgeGroups g;
     g.sides.resize(side_count);
     g.side_to_group.resize(side_count);
-    g.offsets.reserve(side_count / 2 + 2);
-    for (size_t lo = 0; lo < vertex_count; ++lo) {
-        uint32_t* begin = bucketed.data() + bucket_start[lo];
-        uint32_t* end = bucketed.data() + bucket_start[lo + 1];
-        if (end - begin > 32) {  // a high-valence vertex: keep it O(k log k)
-            std::stable_sort(begin, end, [&](uint32_t x, uint32_t y) {
-                return other_end(x, uint32_t(lo)) < other_end(y, uint32_t(lo));
-            });
-        } else {
-            for (uint32_t* i = begin + 1; i < end; ++i) {
-                uint32_t s = *i, key = other_end(s, uint32_t(lo));
-                uint32_t* j = i;
-                for (; j > begin && other_end(*(j - 1), uint32_t(lo)) > key; --j) *j = *(j - 1);
-                *j = s;
+    g.offsets.resize(groups_in[parts] + 1);
+    each_range([&](size_t part, size_t b, size_t e) {
+        uint32_t group = uint32_t(groups_in[part]);
+        for (size_t lo = b; lo < e; ++lo)
+            for (uint32_t i = bucket_start[lo]; i < bucket_start[lo + 1]; ++i) {
+                if (i == bucket_start[lo] || hi_of(keys[i]) != hi_of(keys[i - 1])) g.offsets[group++] = i;
+                const uint32_t side = side_of(keys[i]);
+                g.sides[i] = side;
+                g.side_to_group[side] = group - 1;
             }
-        }
-        for (uint32_t* i = begin; i < end;) {
-            uint32_t key = other_end(*i, uint32_t(lo));
-            const uint32_t group = uint32_t(g.offsets.size());
-            g.offsets.push_back(uint32_t(i - bucketed.data()));
-            for (; i < end && other_end(*i, uint32_t(lo)) == key; ++i) {
-                g.sides[size_t(i - bucketed.data())] = *i;
-                g.side_to_group[*i] = group;
-            }
-        }
-    }
-    g.offsets.push_back(uint32_t(side_count));
+    });
+    g.offsets.back() = uint32_t(side_count);
     return g;
 }
 
