@@ -148,22 +148,27 @@ inkbake::EdgeGroups reference_groups(const std::vector<emesh::Triangle>& tris) {
     std::sort(keyed.begin(), keyed.end());
     inkbake::EdgeGroups g;
     g.sides.resize(keyed.size());
-    g.side_to_group.resize(keyed.size());
+    g.twin.assign(keyed.size(), emesh::kNoIndex);
     for (size_t i = 0; i < keyed.size(); ++i) {
         const auto [lo, hi, s] = keyed[i];
         if (i == 0 || std::get<0>(keyed[i - 1]) != lo || std::get<1>(keyed[i - 1]) != hi)
             g.offsets.push_back(uint32_t(i));
         g.sides[i] = s;
-        g.side_to_group[s] = uint32_t(g.offsets.size() - 1);
     }
     g.offsets.push_back(uint32_t(keyed.size()));
+    for (size_t group = 0; group < g.size(); ++group)
+        if (g.offsets[group + 1] - g.offsets[group] == 2) {
+            const uint32_t a = g.sides[g.offsets[group]], b = g.sides[g.offsets[group] + 1];
+            g.twin[a] = b;
+            g.twin[b] = a;
+        }
     return g;
 }
 
 void expect_groups_equal(const inkbake::EdgeGroups& got, const inkbake::EdgeGroups& want) {
     EXPECT_EQ(got.offsets, want.offsets);
     EXPECT_EQ(got.sides, want.sides);
-    EXPECT_EQ(got.side_to_group, want.side_to_group);
+    EXPECT_EQ(got.twin, want.twin);
 }
 
 }  // namespace

@@ -47,14 +47,12 @@ OrientationResult orient_triangles(const EdgeGroups& groups, std::vector<emesh::
             const uint32_t t = queue[q];
             flips += size_t(flip[t]);
             for (uint32_t k = 0; k < 3; ++k) {
-                const uint32_t side = t * 3 + k, g = groups.side_to_group[side];
-                const uint32_t count = groups.offsets[g + 1] - groups.offsets[g];
-                if (count != 2) {
+                const uint32_t side = t * 3 + k, other = groups.twin[side];
+                if (other == emesh::kNoIndex) {  // a boundary or non-manifold edge
                     closed = false;
                     continue;
                 }
-                const uint32_t a = groups.sides[groups.offsets[g]], b = groups.sides[groups.offsets[g] + 1];
-                const uint32_t other = (a == side ? b : a), u = other / 3;
+                const uint32_t u = other / 3;
                 if (flip[u] != -1) continue;
                 // Consistent neighbours traverse the shared edge in opposite directions.
                 const bool same_direction = runs_up(triangles, side) == runs_up(triangles, other);

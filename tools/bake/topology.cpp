@@ -90,19 +90,26 @@ EdgeGroups group_edges(const std::vector<emesh::Triangle>& triangles, size_t ver
     // 4. Number the groups: each range starts where the ranges before it left off.
     EdgeGroups g;
     g.sides.resize(side_count);
-    g.side_to_group.resize(side_count);
+    g.twin.resize(side_count);
     g.offsets.resize(groups_in[parts] + 1);
     each_range([&](size_t part, size_t b, size_t e) {
         uint32_t group = uint32_t(groups_in[part]);
         for (size_t lo = b; lo < e; ++lo)
             for (uint32_t i = bucket_start[lo]; i < bucket_start[lo + 1]; ++i) {
                 if (i == bucket_start[lo] || hi_of(keys[i]) != hi_of(keys[i - 1])) g.offsets[group++] = i;
-                const uint32_t side = side_of(keys[i]);
-                g.sides[i] = side;
-                g.side_to_group[side] = group - 1;
+                g.sides[i] = side_of(keys[i]);
             }
     });
     g.offsets.back() = uint32_t(side_count);
+    // 5. Pair the sides of manifold edges.
+    parallel_chunks(g.size(), 1 << 16, [&](size_t begin, size_t end) {
+        for (size_t group = begin; group < end; ++group) {
+            const uint32_t first = g.offsets[group], last = g.offsets[group + 1];
+            const bool manifold = last - first == 2;
+            for (uint32_t i = first; i < last; ++i)
+                g.twin[g.sides[i]] = manifold ? g.sides[first + last - 1 - i] : emesh::kNoIndex;
+        }
+    });
     return g;
 }
 

@@ -16,7 +16,9 @@ namespace inkbake {
 struct EdgeGroups {
     std::vector<uint32_t> offsets;
     std::vector<uint32_t> sides;
-    std::vector<uint32_t> side_to_group;  // triangle * 3 + k -> group
+    // Per side (triangle * 3 + k): the other side of its edge when exactly two share it (a
+    // manifold edge), else kNoIndex. What the orientation walk needs, without a group look-up.
+    std::vector<uint32_t> twin;
     size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
 };
 
