@@ -124,6 +124,22 @@ TEST(Topology, GivenNormalsAreKeptAndNormalized) {
     EXPECT_EQ(m.stats.given_normals_used, 3u);
 }
 
+// A mesh with normals on only some corners: those vertices keep them, the others (and one whose
+// given normals cancel out) get the faces' angle-weighted normal.
+TEST(Topology, VerticesWithoutUsableGivenNormalsGetComputedOnes) {
+    inkbake::PolygonSoup s = bake_test::soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {});
+    s.normals = {{1, 0, 0}, {-1, 0, 0}};
+    const uint32_t a[3] = {0, 1, 2}, a_normals[3] = {0, 0, inkbake::kNoNormal};
+    const uint32_t b[3] = {2, 1, 3}, b_normals[3] = {inkbake::kNoNormal, 1, inkbake::kNoNormal};
+    s.add_polygon(a, a_normals, 3);
+    s.add_polygon(b, b_normals, 3);
+    inkbake::BakedMesh m = bake_ok(std::move(s));
+    EXPECT_EQ(m.stats.given_normals_used, 1u);  // vertex 0
+    EXPECT_EQ(m.stats.computed_normals, 3u);    // vertex 1 (+x and -x cancel), 2 and 3
+    EXPECT_FLOAT_EQ(m.vertices[0].normal[0], 1.0f);
+    for (int v = 1; v < 4; ++v) EXPECT_FLOAT_EQ(std::fabs(m.vertices[v].normal[2]), 1.0f) << "vertex " << v;
+}
+
 TEST(Topology, UpZTurnsZToY) {
     inkbake::BakeOptions o;
     o.up = inkbake::UpAxis::z;

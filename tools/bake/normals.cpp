@@ -20,27 +20,37 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
                             const std::vector<SoupTriangle>& corner_normals, const std::vector<Vec3f>& given,
                             BakeStats& stats) {
     const size_t nv = vertices.size();
-    std::vector<D3> given_sum(nv), computed_sum(nv);
+    std::vector<D3> given_sum(given.empty() ? 0 : nv);
     std::vector<uint8_t> has_given(nv, 0);
-    for (size_t t = 0; t < triangles.size(); ++t) {
-        const emesh::Triangle& tri = triangles[t];
-        // Given normals are looked up by vertex, so the orientation repair's corner swap is harmless.
-        const SoupTriangle& src = corner_normals[t];
-        for (int k = 0; k < 3; ++k) {
-            const uint32_t ni = src.n[k];
-            if (ni == kNoNormal || ni >= given.size()) continue;
-            const Vec3f& g = given[ni];
-            const double len = std::sqrt(double(g.x) * g.x + double(g.y) * g.y + double(g.z) * g.z);
-            if (!(len > 0) || !std::isfinite(len)) {
-                ++stats.unusable_given_normals;
-                continue;
+    if (!given.empty()) {
+        for (size_t t = 0; t < triangles.size(); ++t) {
+            // Given normals are looked up by vertex, so the orientation repair's corner swap is harmless.
+            const SoupTriangle& src = corner_normals[t];
+            for (int k = 0; k < 3; ++k) {
+                const uint32_t ni = src.n[k];
+                if (ni == kNoNormal || ni >= given.size()) continue;
+                const Vec3f& g = given[ni];
+                const double len = std::sqrt(double(g.x) * g.x + double(g.y) * g.y + double(g.z) * g.z);
+                if (!(len > 0) || !std::isfinite(len)) {
+                    ++stats.unusable_given_normals;
+                    continue;
+                }
+                D3& sum = given_sum[src.v[k]];
+                sum.x += g.x / len;
+                sum.y += g.y / len;
+                sum.z += g.z / len;
+                has_given[src.v[k]] = 1;
             }
-            D3& sum = given_sum[src.v[k]];
-            sum.x += g.x / len;
-            sum.y += g.y / len;
-            sum.z += g.z / len;
-            has_given[src.v[k]] = 1;
         }
+    }
+    auto given_is_usable = [&](size_t i) { return has_given[i] && length(given_sum[i]) > 1e-6; };
+    // Face normals only where some vertex has no usable given normal: a mesh that brings its
+    // normals (most exported ones) skips three arc cosines per triangle and an array.
+    bool any_needs_computed = false;
+    for (size_t i = 0; i < nv && !any_needs_computed; ++i) any_needs_computed = !given_is_usable(i);
+    std::vector<D3> computed_sum(any_needs_computed ? nv : 0);
+    for (size_t t = 0; t < triangles.size() && any_needs_computed; ++t) {
+        const emesh::Triangle& tri = triangles[t];
         const float* p[3] = {vertices[tri.v[0]].position, vertices[tri.v[1]].position, vertices[tri.v[2]].position};
         D3 n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
         const double nl = length(n);
@@ -60,7 +70,7 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
     for (size_t i = 0; i < nv; ++i) {
         float* out = vertices[i].normal;
         const D3* pick = nullptr;
-        if (has_given[i] && length(given_sum[i]) > 1e-6) {
+        if (given_is_usable(i)) {
             pick = &given_sum[i];
             ++stats.given_normals_used;
         } else if (length(computed_sum[i]) > 0) {
