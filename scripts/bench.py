@@ -20,7 +20,7 @@ by `emesh export`, so every tool reads the same file. For each size, in the same
 Every figure is a median over several runs; every ratio is taken between figures of this run.
 Writes OUT/bench.md (the tables), OUT/bench.json and OUT/bench.png (cost against size).
 
-  scripts/bench.py [--small] [--out DIR] [--bin DIR] [--max-level N] [--runs N]
+  scripts/bench.py [--small] [--out DIR] [--bin DIR] [--max-level N] [--runs N] [--reuse-draw JSON]
 """
 import argparse
 import json
@@ -181,6 +181,11 @@ def measure_blender(tools, obj, work, runs):
     return {"freestyle_ms": with_lines, "plain_ms": plain, "lines_ms": with_lines - plain}
 
 
+# What measure_draw and measure_blender add to a row (what --reuse-draw copies).
+DRAW_AND_PEER_KEYS = {"fill", "fill_outline", "mesh_gpu_bytes", "outline_paper", "outline_pulled", "outline_geometry", "smooth_silhouette", "shadow",
+                      "fill_marks", "fin_bytes", "freestyle_ms", "plain_ms", "lines_ms", "blender_version"}
+
+
 def fmt(value, digits=1):
     if value is None:
         return "—"
@@ -324,6 +329,10 @@ def main():
                         help="largest mesh given to Blender (its Freestyle takes minutes above)")
     parser.add_argument("--marks-max-triangles", type=int, default=1_600_000,
                         help="largest mesh baked with --field --marks for the marks pass (the field solve is slow)")
+    parser.add_argument("--reuse-draw", type=Path, metavar="JSON",
+                        help="take the draw and peer figures (the slow half: every pass, Blender) from a saved "
+                             "bench.json instead of measuring them; bake, size and load are measured. For a rerun "
+                             "after work on the converter, when the renderer did not change; the report says so")
     parser.add_argument("--from-json", type=Path,
                         help="no measuring: redo the tables and the plot from an earlier run's bench.json")
     args = parser.parse_args()
@@ -338,6 +347,10 @@ def main():
         print(report)
         return
 
+    reused = {}
+    if args.reuse_draw:
+        for saved_row in json.loads(args.reuse_draw.read_text())["rows"]:
+            reused[saved_row["triangles"]] = {k: v for k, v in saved_row.items() if k in DRAW_AND_PEER_KEYS}
     tools = Tools(args.bin)
     args.out.mkdir(parents=True, exist_ok=True)
     work = args.out / "work"
@@ -369,6 +382,12 @@ def main():
         row["tinyobj_ms"] = measure_tinyobj(tools, obj, runs)
         row.update(measure_gltfpack(tools, obj, work, runs))
         row.update(measure_load(tools, emesh_path, work, runs))
+        if args.reuse_draw:
+            if row["triangles"] not in reused:
+                raise SystemExit("bench: %s holds no row with %d triangles" % (args.reuse_draw, row["triangles"]))
+            row.update(reused[row["triangles"]])
+            rows.append(row)
+            continue
         has_marks = row["triangles"] <= args.marks_max_triangles
         draw_file = emesh_path
         if has_marks:
@@ -389,6 +408,10 @@ def main():
         notes += "\nBlender is not installed (Debian: blender): the peer table is empty.\n"
     if not tools.has_tinyobj:
         notes += "\nbench_floor was built without tinyobjloader (Debian: libtinyobjloader-dev).\n"
+    if args.reuse_draw:
+        notes += ("\nThe Draw and Peer tables (and the plot's lower half) are from an earlier run (%s), reused "
+                  "because only the converter changed since; the Bake, Size and Load tables are this run's.\n"
+                  % args.reuse_draw.name)
     notes += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
               "inkview --headless --bench runs there unchanged).\n")
     report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine) + notes

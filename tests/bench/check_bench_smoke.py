@@ -27,4 +27,19 @@ try:
         sys.exit("matplotlib is installed but bench.png is empty")
 except ImportError:
     print("matplotlib not installed: the plot is not checked")
+# A rerun that reuses the draw and peer figures (--reuse-draw) must give the same five tables
+# with the reused Draw row, and say that it reused them.
+saved = out / "saved.json"
+saved.write_text((out / "bench.json").read_text())
+draw_row = re.search(r"^\| 5,856 \| [^\n]*$", report.split("**Draw**")[1], re.MULTILINE).group(0)
+again = subprocess.run([sys.executable, bench, "--small", "--bin", bin_dir, "--out", str(out), "--reuse-draw", str(saved)],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+if again.returncode != 0:
+    print(again.stdout)
+    sys.exit("bench.py --reuse-draw failed with exit %d" % again.returncode)
+rerun = (out / "bench.md").read_text()
+if len(re.findall(r"^\| 5,856 \| ([0-9][0-9,.]*) \|", rerun, re.MULTILINE)) != 5:
+    sys.exit("the --reuse-draw report lacks a row in some table")
+if draw_row not in rerun.split("**Draw**")[1] or "from an earlier run" not in rerun:
+    sys.exit("the --reuse-draw report does not carry the saved Draw row, or does not say it was reused")
 print("bench smoke: ok")
