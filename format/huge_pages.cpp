@@ -1,6 +1,7 @@
 // huge_pages.cpp — see huge_pages.h.
 #include "huge_pages.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -22,6 +23,16 @@ bool huge_pages_on_request_only() {
     return text.find("[madvise]") != std::string::npos;
 }
 
+// Whether any argument names a regular file of at least `bytes` (the mesh to bake or view; the
+// command line is not parsed yet, so every argument is asked).
+bool names_a_file_of_at_least(char** argv, off_t bytes) {
+    for (char** arg = argv + 1; *arg; ++arg) {
+        struct stat info;
+        if (**arg != '-' && stat(*arg, &info) == 0 && S_ISREG(info.st_mode) && info.st_size >= bytes) return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 void reexec_with_huge_pages(char** argv) {
@@ -30,6 +41,7 @@ void reexec_with_huge_pages(char** argv) {
     if (current && std::strstr(current, "glibc.malloc.hugetlb")) return;
     if (std::getenv("INKFIN_NO_HUGE_PAGES")) return;
     if (!huge_pages_on_request_only()) return;
+    if (!names_a_file_of_at_least(argv, off_t(1) << 20)) return;
     const std::string value = current && *current ? std::string(current) + ":" + kTunable : std::string(kTunable);
     if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
     execv("/proc/self/exe", argv);

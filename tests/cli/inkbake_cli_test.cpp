@@ -123,9 +123,11 @@ TEST(InkbakeCli, SameInputBakesToIdenticalBytes) {
     EXPECT_EQ(read_file(dir + "/a.emesh"), read_file(dir + "/b.emesh"));
 }
 
-// The bake splits work across cores (normals beside edges, EVOs and the write in chunks), and
-// glibc's huge-page tunable is set by a re-exec: none of it may change a byte of the output.
-// 100,000 triangles make 150,000 edges and an 18 MB file: more than one chunk of each.
+// The bake splits work across cores (normals beside edges, the edges in halves, the file and its
+// generated EVOs in 4 MiB pieces on several threads), and glibc's huge-page tunable is set by a
+// re-exec: none of it may change a byte of the output. 100,000 triangles make 150,000 edges (two
+// halves) and an 18 MB file (five pieces). The edge grouping's and the OBJ parser's splits need
+// bigger meshes and have their own tests (topology_test, obj_chunks_test).
 TEST(InkbakeCli, ThreadsAndHugePagesDoNotChangeTheBytes) {
     const std::string dir = fresh_dir("threads");
     inkfin_test::write_torus_obj(dir + "/torus.obj");
