@@ -17,7 +17,9 @@ by `emesh export`, so every tool reads the same file. For each size, in the same
          its line time (render with Freestyle - render without) against inkview's
          (fill+outline - fill).
 
-Every figure is a median over several runs; every ratio is taken between figures of this run.
+Every figure is a median over several runs; every ratio is taken between figures of this run. The
+bake's three tools run in turns (one of each per round) and its ratios are medians of the rounds'
+ratios, because this kind of shared machine has slow spells that last several runs.
 Writes OUT/bench.md (the tables), OUT/bench.json and OUT/bench.png (cost against size).
 
   scripts/bench.py [--small] [--out DIR] [--bin DIR] [--max-level N] [--runs N] [--reuse-draw JSON]
@@ -89,37 +91,35 @@ def prepare(tools, level, work):
     return obj, info["triangles"]
 
 
-def measure_bake(tools, obj, emesh_path, runs):
-    walls, imports, bakes, writes = [], [], [], []
+def measure_bake(tools, obj, emesh_path, work, runs):
+    """inkbake, tinyobjloader's parse and gltfpack, taken in turns: one of each per round, so a slow
+    spell of a shared machine (they last tens of seconds here) hits all three alike. The ratios
+    are medians of the rounds' own ratios."""
+    walls, imports, bakes, writes, parses, packs = [], [], [], [], [], []
+    glb = work / (obj.stem + ".glb")
     for _ in range(runs):
         seconds, out = run([tools.inkbake, obj, "-o", emesh_path, "-v"])
         walls.append(seconds * 1000)
         imports.append(number(r"import ([\d.]+) ms", out, 0))
         bakes.append(number(r"bake ([\d.]+) ms", out, 0))
         writes.append(number(r"write ([\d.]+) ms", out, 0))
+        if tools.has_tinyobj:
+            parses.append(number(r"median_ms ([\d.]+)", run([tools.floor, "tinyobj", obj, 1])[1]))
+        if tools.gltfpack:
+            packs.append(run([tools.gltfpack, "-i", obj, "-o", glb])[0] * 1000)
     info = json.loads(run([tools.emesh, "info", emesh_path, "--json"])[1])
-    return {"inkbake_ms": median(walls), "import_ms": median(imports), "pipeline_ms": median(bakes),
-            "write_ms": median(writes), "triangles": info["triangles"], "edges": info["edges"],
-            "emesh_bytes": emesh_path.stat().st_size, "info": info}
-
-
-def measure_tinyobj(tools, obj, runs):
-    if not tools.has_tinyobj:
-        return None
-    out = run([tools.floor, "tinyobj", obj, runs])[1]
-    return number(r"median_ms ([\d.]+)", out)
-
-
-def measure_gltfpack(tools, obj, work, runs):
-    if not tools.gltfpack:
-        return {}
-    glb = work / (obj.stem + ".glb")
-    times = [run([tools.gltfpack, "-i", obj, "-o", glb])[0] * 1000 for _ in range(runs)]
-    result = {"gltfpack_ms": median(times), "glb_bytes": glb.stat().st_size}
-    run([tools.gltfpack, "-noq", "-i", obj, "-o", glb])
-    result["glb_noq_bytes"] = glb.stat().st_size
-    glb.unlink()
-    return result
+    row = {"inkbake_ms": median(walls), "import_ms": median(imports), "pipeline_ms": median(bakes),
+           "write_ms": median(writes), "triangles": info["triangles"], "edges": info["edges"],
+           "emesh_bytes": emesh_path.stat().st_size, "info": info, "tinyobj_ms": median(parses)}
+    if parses:
+        row["parse_ratio"] = median([w / p for w, p in zip(walls, parses)])
+    if packs:
+        row.update({"gltfpack_ms": median(packs), "glb_bytes": glb.stat().st_size,
+                    "gltfpack_ratio": median([w / g for w, g in zip(walls, packs)])})
+        run([tools.gltfpack, "-noq", "-i", obj, "-o", glb])
+        row["glb_noq_bytes"] = glb.stat().st_size
+        glb.unlink()
+    return row
 
 
 def section_bytes(info, tag):
@@ -198,16 +198,24 @@ def ratio(a, b):
     return "%.2f×" % (a / b) if a is not None and b else "—"
 
 
+def paired_ratio(row, key, peer_key):
+    """The median of the rounds' ratios; rows saved before rounds were paired have only medians."""
+    if row.get(key) is not None:
+        return "%.2f×" % row[key]
+    return ratio(row["inkbake_ms"], row.get(peer_key))
+
+
 def tables(rows, fixed_ms, machine):
     lines = ["Machine: %s. Medians; ratios are between figures of this run." % machine, ""]
-    lines += ["**Bake** (whole `inkbake` process, OBJ in, .emesh written and synced)", "",
+    lines += ["**Bake** (whole `inkbake` process, OBJ in, .emesh written and synced; the three tools run in "
+              "turns, and each ratio is the median of the rounds' ratios)", "",
               "| triangles | inkbake ms | M tri/s | tinyobjloader parse ms | inkbake ÷ parse | gltfpack ms | inkbake ÷ gltfpack |",
               "|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lines.append("| {:,} | {} | {} | {} | {} | {} | {} |".format(
             r["triangles"], fmt(r["inkbake_ms"]), fmt(r["triangles"] / r["inkbake_ms"] / 1000, 2),
-            fmt(r.get("tinyobj_ms")), ratio(r["inkbake_ms"], r.get("tinyobj_ms")), fmt(r.get("gltfpack_ms")),
-            ratio(r["inkbake_ms"], r.get("gltfpack_ms"))))
+            fmt(r.get("tinyobj_ms")), paired_ratio(r, "parse_ratio", "tinyobj_ms"), fmt(r.get("gltfpack_ms")),
+            paired_ratio(r, "gltfpack_ratio", "gltfpack_ms")))
     lines += ["", "**Size** (bytes per triangle)", "",
               "| triangles | .emesh | GLB (gltfpack) | GLB (gltfpack -noq) | paper layout (EVO ×4) |",
               "|---:|---:|---:|---:|---:|"]
@@ -324,7 +332,8 @@ def main():
     parser.add_argument("--out", type=Path, default=ROOT / "bench-out", help="output folder (default: bench-out/)")
     parser.add_argument("--bin", type=Path, default=ROOT / "build" / "bin", help="the built programs")
     parser.add_argument("--max-level", type=int, default=5, help="largest subdivision level of spot (5: 6.0M triangles)")
-    parser.add_argument("--runs", type=int, default=5, help="runs per figure below 1M triangles (3 above)")
+    parser.add_argument("--runs", type=int, default=5,
+                        help="rounds per bake figure; runs per load and draw figure below 1M triangles (3 above)")
     parser.add_argument("--blender-max-triangles", type=int, default=1_600_000,
                         help="largest mesh given to Blender (its Freestyle takes minutes above)")
     parser.add_argument("--marks-max-triangles", type=int, default=1_600_000,
@@ -375,12 +384,11 @@ def main():
         emesh_path = work / ("spot_L%d.emesh" % level)
         runs = 1 if args.small else (args.runs if triangles < 1_000_000 else 3)
         log("bench: %s triangles, %d runs per figure" % ("{:,}".format(triangles), runs))
-        row = measure_bake(tools, obj, emesh_path, runs)
+        # The bake's rounds are paired (see measure_bake), so they keep the full count at every size.
+        row = measure_bake(tools, obj, emesh_path, work, 1 if args.small else args.runs)
         info = row.pop("info")
         row["paper_bytes"] = (section_bytes(info, "VERT") + section_bytes(info, "TRIS") +
                               4 * section_bytes(info, "EVOS"))
-        row["tinyobj_ms"] = measure_tinyobj(tools, obj, runs)
-        row.update(measure_gltfpack(tools, obj, work, runs))
         row.update(measure_load(tools, emesh_path, work, runs))
         if args.reuse_draw:
             if row["triangles"] not in reused:
