@@ -104,7 +104,9 @@ def measure_bake(tools, obj, emesh_path, work, runs):
         bakes.append(number(r"bake ([\d.]+) ms", out, 0))
         writes.append(number(r"write ([\d.]+) ms", out, 0))
         if tools.has_tinyobj:
-            parses.append(number(r"median_ms ([\d.]+)", run([tools.floor, "tinyobj", obj, 1])[1]))
+            # Three parses in one process, the median: the first primes the allocator, so the
+            # floor is a warm parse, stricter than the cold one a converter's process gets.
+            parses.append(number(r"median_ms ([\d.]+)", run([tools.floor, "tinyobj", obj, 3])[1]))
         if tools.gltfpack:
             packs.append(run([tools.gltfpack, "-i", obj, "-o", glb])[0] * 1000)
     info = json.loads(run([tools.emesh, "info", emesh_path, "--json"])[1])
