@@ -170,11 +170,50 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
     out = view;
 }
 
+namespace {
+
+// Sections whose element counts must agree.
+void check_counts(const View& view, Problems& problems) {
+    if (view.field.data && view.field.size != view.vertices.size)
+        problems.add(ErrorCode::size_mismatch, "FELD has " + num(view.field.size) + " entries, VERT has " +
+                                                   num(view.vertices.size) + " (one sample per vertex)");
+    if (view.evos.size != view.edges.size)
+        problems.add(ErrorCode::size_mismatch, "EVOS has " + num(view.evos.size) + " entries, EDGE has " +
+                                                   num(view.edges.size) + " (one EVO per edge)");
+}
+
+// Whether every index is in range, as one branch-free pass (the compiler vectorizes it): the
+// load path of a viewer runs this over every file it opens, and the reporting loops below, with
+// a branch per index, took a third of a second on a 6M-triangle file. They run only when this
+// finds something to report.
+bool all_indices_in_range(const View& view, uint32_t nv, uint32_t nt) {
+    uint32_t bad = 0;
+    if (view.triangles.size) {
+        const uint32_t* corners = &view.triangles.data[0].v[0];
+        for (size_t i = 0; i < view.triangles.size * 3; ++i) bad |= uint32_t(corners[i] >= nv);
+    }
+    for (size_t i = 0; i < view.edges.size; ++i) {
+        const Edge& e = view.edges[i];
+        const uint32_t no_second = uint32_t(e.f1 == kNoIndex);
+        bad |= uint32_t(e.v0 >= nv) | uint32_t(e.v1 >= nv) | uint32_t(e.v2 >= nv) | uint32_t(e.f0 >= nt);
+        bad |= uint32_t(e.v3 >= nv) & ~(no_second & uint32_t(e.v3 == kNoIndex));
+        bad |= uint32_t(e.f1 >= nt) & ~no_second;
+    }
+    for (size_t i = 0; i < view.seeds.size; ++i) bad |= uint32_t(view.seeds[i].face >= nt);
+    return bad == 0;
+}
+
+}  // namespace
+
 void check_indices(const View& view, Problems& problems) {
     const uint64_t nv = view.vertices.size, nt = view.triangles.size;
     if (nv > kNoIndex || nt > kNoIndex) {
         problems.add(ErrorCode::too_large, num(nv) + " vertices and " + num(nt) +
                                                " triangles: version 1 indexes with 32 bits");
+        return;
+    }
+    if (all_indices_in_range(view, uint32_t(nv), uint32_t(nt))) {
+        check_counts(view, problems);
         return;
     }
     // Bounded reports: a corrupt section can hold millions of bad indices; name the first few.
@@ -226,12 +265,7 @@ void check_indices(const View& view, Problems& problems) {
     }
     if (reported > kMaxReported)
         problems.add(ErrorCode::index_out_of_range, num(bad) + " out-of-range indices in all");
-    if (view.field.data && view.field.size != view.vertices.size)
-        problems.add(ErrorCode::size_mismatch, "FELD has " + num(view.field.size) + " entries, VERT has " +
-                                                   num(view.vertices.size) + " (one sample per vertex)");
-    if (view.evos.size != view.edges.size)
-        problems.add(ErrorCode::size_mismatch, "EVOS has " + num(view.evos.size) + " entries, EDGE has " +
-                                                   num(view.edges.size) + " (one EVO per edge)");
+    check_counts(view, problems);
 }
 
 }  // namespace detail

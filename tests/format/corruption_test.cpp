@@ -99,6 +99,48 @@ TEST(Corruption, EdgeFaceIndexOutOfRangeIsRefusedByOpen) {
     EXPECT_EQ(e.message, "EDGE[3].f1 = 1000, limit 12");
 }
 
+// open() first checks every index in one branch-free pass and only then names the bad ones: each
+// field, just past its limit, must be caught by that pass (a miss would open the file).
+TEST(Corruption, EveryEdgeIndexFieldJustPastItsLimitIsRefused) {
+    const std::vector<uint8_t> good = format_test::cube_file();
+    struct Field {
+        const char* name;
+        size_t offset;
+        uint32_t value;  // cube: 8 vertices, 12 triangles
+    };
+    const Field fields[] = {{"v0", offsetof(emesh::Edge, v0), 8}, {"v1", offsetof(emesh::Edge, v1), 8},
+                            {"v2", offsetof(emesh::Edge, v2), 8}, {"v3", offsetof(emesh::Edge, v3), 8},
+                            {"f0", offsetof(emesh::Edge, f0), 12}, {"f1", offsetof(emesh::Edge, f1), 12},
+                            // "No second face" is only allowed where there is none.
+                            {"v3", offsetof(emesh::Edge, v3), emesh::kNoIndex}};
+    for (const Field& field : fields) {
+        std::vector<uint8_t> bytes = good;
+        AlignedBytes file(bytes);
+        emesh::View view;
+        ASSERT_FALSE(emesh::open(file.data(), file.size, view));
+        const uint64_t offset = view.find(emesh::kTagEdges)->offset + 5 * sizeof(emesh::Edge) + field.offset;
+        std::memcpy(bytes.data() + offset, &field.value, 4);
+        AlignedBytes broken(bytes);
+        emesh::Error e = emesh::open(broken.data(), broken.size, view);
+        EXPECT_EQ(e.code, emesh::ErrorCode::index_out_of_range) << field.name << " = " << field.value;
+        EXPECT_EQ(e.message.rfind(std::string("EDGE[5].") + field.name + " = ", 0), 0u) << e.message;
+    }
+}
+
+TEST(Corruption, AnEdgeWithNeitherSecondFaceNorOppositeVertexOpens) {
+    // A boundary edge: f1 and v3 both "none" is the valid encoding the fast check must let through.
+    std::vector<uint8_t> bytes = format_test::cube_file();
+    AlignedBytes file(bytes);
+    emesh::View view;
+    ASSERT_FALSE(emesh::open(file.data(), file.size, view));
+    const uint64_t edge = view.find(emesh::kTagEdges)->offset + 5 * sizeof(emesh::Edge);
+    const uint32_t none = emesh::kNoIndex;
+    std::memcpy(bytes.data() + edge + offsetof(emesh::Edge, f1), &none, 4);
+    std::memcpy(bytes.data() + edge + offsetof(emesh::Edge, v3), &none, 4);
+    AlignedBytes boundary(bytes);
+    EXPECT_FALSE(emesh::open(boundary.data(), boundary.size, view));
+}
+
 TEST(Corruption, HugeCountIsRefusedWithoutOverflow) {
     std::vector<uint8_t> bytes = format_test::cube_file();
     const emesh::Header h = header_of(bytes);
