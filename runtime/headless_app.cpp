@@ -12,6 +12,7 @@
 #include "gl_check.h"
 #include "gpu_mesh.h"
 #include "loaded_mesh.h"
+#include "pass_outline.h"
 #include "png_writer.h"
 #include "renderer.h"
 #include "segment_dump.h"
@@ -109,7 +110,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
 }  // namespace
 
 int run_headless(const Options& options, Clock::time_point start) {
-    const RenderSettings& settings = options.render;
+    RenderSettings settings = options.render;
     // The file is checked before there is a context: a bad file never meets GL.
     auto step = Clock::now();
     LoadedMesh mesh = load_mesh(options.input);
@@ -118,6 +119,7 @@ int run_headless(const Options& options, Clock::time_point start) {
     step = Clock::now();
     EglContext context;
     require_gl_45();
+    if (!options.fins_given) settings.fins = default_fin_mode();
     OffscreenFramebuffer framebuffer(settings.width, settings.height, settings.msaa);
     glFinish();
     const double context_ms = milliseconds_since(step);

@@ -195,7 +195,8 @@ ParseResult parse_options(int argc, char** argv) {
     app.add_option("--fins", fins_text,
                    "How outline fins reach the GPU: paper (each edge 4 times, the paper's "
                    "layout), pulled (one per edge, vertex pulling), geometry (geometry shader); "
-                   "same image (default: pulled)")
+                   "same image (default: geometry on a software renderer such as llvmpipe, where it "
+                   "is fastest, pulled elsewhere)")
         ->group(look_group);
     app.add_option("--crease-angle", crease,
                    "Also draw edges whose two face normals differ by more than DEG degrees (default: off; "
@@ -271,6 +272,7 @@ ParseResult parse_options(int argc, char** argv) {
         if (!background_text.empty()) render.background = parse_color(background_text);
         if (app.count("--passes")) render.passes = parse_passes(passes_text);
         if (!fins_text.empty()) {
+            options.fins_given = true;
             if (fins_text == "paper") render.fins = FinMode::paper;
             else if (fins_text == "pulled") render.fins = FinMode::pulled;
             else if (fins_text == "geometry") render.fins = FinMode::geometry;

@@ -69,6 +69,8 @@ struct Options {
     int bench_frames = 0;          // headless: also time this many frames of each pass
     std::string dump_segments;     // headless: write the surface strokes' segments here (tests)
     RenderSettings render;
+    bool fins_given = false;       // --fins was on the command line (else the driver picks, see
+                                   // default_fin_mode())
 };
 
 // The key list, shared by --help and the window's start-up message.

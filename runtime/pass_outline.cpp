@@ -13,6 +13,13 @@
 
 namespace inkfin {
 
+FinMode default_fin_mode() {
+    const GLubyte* renderer = glGetString(GL_RENDERER);
+    const std::string name = renderer ? reinterpret_cast<const char*>(renderer) : "";
+    const bool software = name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos;
+    return software ? FinMode::geometry : FinMode::pulled;
+}
+
 namespace {
 
 // Uniform locations of fin_common.glsl, fin.frag and paper_expand.comp.

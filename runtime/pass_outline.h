@@ -20,6 +20,13 @@
 
 namespace inkfin {
 
+// The fin mode used when --fins is not given, for the current context's renderer. The three give
+// the same pixels; what differs is speed. On Mesa's software renderers (llvmpipe, softpipe) the
+// geometry shader is fastest at every size the benchmark runs (1.2 to 1.9 times faster than
+// pulled fins, 5,856 to 6M triangles, docs/bench.md), so they get it; GPUs get vertex pulling,
+// the usual choice there (their geometry-shader cost varies by vendor; not measured here).
+FinMode default_fin_mode();
+
 struct OutlineSettings {
     FinMode mode = FinMode::pulled;
     float line_width_px = 3.0f;

@@ -16,6 +16,7 @@
 #include "gl_check.h"
 #include "gpu_mesh.h"
 #include "loaded_mesh.h"
+#include "pass_outline.h"
 #include "png_writer.h"
 #include "renderer.h"
 #include "window_controls.h"
@@ -155,6 +156,7 @@ int run_window(const Options& options, Clock::time_point start) {
     WindowState state;
     state.options = &options;
     state.controls.settings = options.render;
+    if (!options.fins_given) state.controls.settings.fins = default_fin_mode();
     glfwSetWindowUserPointer(window.get(), &state);
     glfwSetKeyCallback(window.get(), on_key);
     glfwSetMouseButtonCallback(window.get(), on_mouse_button);

@@ -250,19 +250,24 @@ def tables(rows, fixed_ms, machine):
             fmt(r["outline_geometry"]), fmt(r["smooth_silhouette"]), fmt(r["shadow"]), fmt(r["fill_marks"]), memory))
     lines += ["", "**Peer**: Blender %s Freestyle (silhouette, border, crease; Cycles 1 sample underneath) against "
               "inkview, 1024×1024" % (rows[0].get("blender_version") or ""), "",
-              "| triangles | Blender render with lines ms | without ms | Freestyle lines ms | inkview outline ms (pulled fins + depth pre-pass) | Freestyle ÷ inkview |",
+              "| triangles | Blender render with lines ms | without ms | Freestyle lines ms | inkview outline ms (%s fins, its default here, + depth pre-pass) | Freestyle ÷ inkview |" % default_fins(machine),
               "|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         # The outline pass alone, with the depth pre-pass it needs for hidden lines: what
         # Freestyle's line time (its own visibility included) compares with.
-        inkview_lines = r.get("outline_pulled")
+        inkview_lines = r.get("outline_" + default_fins(machine))
         lines.append("| {:,} | {} | {} | {} | {} | {} |".format(
             r["triangles"], fmt(r.get("freestyle_ms")), fmt(r.get("plain_ms")), fmt(r.get("lines_ms")),
             fmt(inkview_lines), ratio(r.get("lines_ms"), inkview_lines)))
     return "\n".join(lines) + "\n"
 
 
-def plot(rows, fixed_ms, path):
+def default_fins(machine):
+    """The fin mode inkview uses without --fins on this machine's renderer (pass_outline.h)."""
+    return "geometry" if "llvmpipe" in machine or "softpipe" in machine else "pulled"
+
+
+def plot(rows, fixed_ms, path, machine):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -271,6 +276,7 @@ def plot(rows, fixed_ms, path):
         log("bench: matplotlib is not installed (Debian: python3-matplotlib): no plot")
         return False
     x = [r["triangles"] for r in rows]
+    fins = default_fins(machine)
     figure, axes = plt.subplots(2, 2, figsize=(12, 9))
     panels = [
         (axes[0][0], "Bake: OBJ in, file out", [("inkbake", "inkbake_ms"), ("tinyobjloader parse only", "tinyobj_ms"),
@@ -278,11 +284,11 @@ def plot(rows, fixed_ms, path):
         (axes[0][1], "Load: start to first frame", [("inkview start → first frame", "first_frame_ms"),
                                                      ("read the .emesh bytes", "read_ms"),
                                                      ("OBJ import + edges (no bake)", "obj_path_ms")]),
-        (axes[1][0], "Draw at 1024×1024 (llvmpipe)", [("fill", "fill"), ("outline (pulled fins)", "outline_pulled"),
+        (axes[1][0], "Draw at 1024×1024 (llvmpipe)", [("fill", "fill"), ("outline (%s fins)" % fins, "outline_" + fins),
                                                        ("smooth silhouette", "smooth_silhouette"), ("shadow", "shadow"),
                                                        ("fill+marks", "fill_marks")]),
         (axes[1][1], "Lines: Blender Freestyle vs inkview", [("Freestyle lines", "lines_ms"),
-                                                              ("inkview outline + depth pre-pass", "outline_pulled")]),
+                                                              ("inkview outline + depth pre-pass", "outline_" + fins)]),
     ]
     for r in rows:
         r["obj_path_ms"] = r["import_ms"] + r["pipeline_ms"]
@@ -354,7 +360,7 @@ def main():
         report = "## inkfin benchmark\n\n" + tables(saved["rows"], saved["fixed_context_ms"], saved.get("machine", "?"))
         report += saved.get("notes", "")
         (args.out / "bench.md").write_text(report)
-        plot(saved["rows"], saved["fixed_context_ms"], args.out / "bench.png")
+        plot(saved["rows"], saved["fixed_context_ms"], args.out / "bench.png", saved.get("machine", "?"))
         print(report)
         return
 
@@ -428,7 +434,7 @@ def main():
     (args.out / "bench.md").write_text(report)
     (args.out / "bench.json").write_text(json.dumps({"fixed_context_ms": fixed_ms, "machine": machine, "notes": notes,
                                                      "rows": rows}, indent=1))
-    plotted = plot(rows, fixed_ms, args.out / "bench.png")
+    plotted = plot(rows, fixed_ms, args.out / "bench.png", machine)
     print(report)
     print("bench: wrote %s%s" % (args.out / "bench.md", " and bench.png" if plotted else ""))
 

@@ -46,5 +46,20 @@ TEST(FinModes, SameImageOnSpot) {
     expect_modes_agree(baked_spot(), {"--view", "40,15", "--line-width", "2"}, "modes_spot");
 }
 
+// Without --fins the renderer picks: geometry on Mesa's software renderers, where it is fastest,
+// pulled on anything else. --profile names the renderer and the mode it used; --fins still wins.
+TEST(FinModes, TheDefaultModeFollowsTheRenderer) {
+    const std::string out = scratch_dir() + "default_mode.png";
+    RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "64x64", "--profile"});
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const bool software = run.stderr_text.find("llvmpipe") != std::string::npos ||
+                          run.stderr_text.find("softpipe") != std::string::npos;
+    EXPECT_NE(run.stderr_text.find(software ? "(geometry fins)" : "(pulled fins)"), std::string::npos)
+        << run.stderr_text;
+    RunResult chosen = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "64x64", "--profile", "--fins", "paper"});
+    ASSERT_EQ(chosen.exit_code, 0) << chosen.stderr_text;
+    EXPECT_NE(chosen.stderr_text.find("(paper fins)"), std::string::npos) << chosen.stderr_text;
+}
+
 }  // namespace
 }  // namespace inkfin_test
