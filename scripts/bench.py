@@ -267,7 +267,7 @@ def default_fins(machine):
     return "geometry" if "llvmpipe" in machine or "softpipe" in machine else "pulled"
 
 
-def plot(rows, fixed_ms, path, machine):
+def plot(rows, fixed_ms, path, machine, draw_reused=False):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -306,7 +306,8 @@ def plot(rows, fixed_ms, path, machine):
         axis.set_title(title)
         axis.grid(True, which="both", alpha=0.3)
         axis.legend(fontsize=8)
-    figure.suptitle("inkfin benchmark (medians, one run of scripts/bench.py)")
+    figure.suptitle("inkfin benchmark (medians, one run of scripts/bench.py%s)" %
+                    ("; the lower half from an earlier run" if draw_reused else ""))
     figure.tight_layout()
     figure.savefig(path, dpi=90)
     return True
@@ -360,7 +361,8 @@ def main():
         report = "## inkfin benchmark\n\n" + tables(saved["rows"], saved["fixed_context_ms"], saved.get("machine", "?"))
         report += saved.get("notes", "")
         (args.out / "bench.md").write_text(report)
-        plot(saved["rows"], saved["fixed_context_ms"], args.out / "bench.png", saved.get("machine", "?"))
+        plot(saved["rows"], saved["fixed_context_ms"], args.out / "bench.png", saved.get("machine", "?"),
+             "from an earlier run" in saved.get("notes", ""))
         print(report)
         return
 
@@ -426,15 +428,15 @@ def main():
         notes += "\nbench_floor was built without tinyobjloader (Debian: libtinyobjloader-dev).\n"
     if args.reuse_draw:
         notes += ("\nThe Draw and Peer tables (and the plot's lower half) are from an earlier run (%s), reused "
-                  "because only the converter changed since; the Bake, Size and Load tables are this run's.\n"
-                  % args.reuse_draw.name)
+                  "(--reuse-draw) because the passes' drawing code had not changed since; the Bake, Size and "
+                  "Load tables are this run's.\n" % args.reuse_draw.name)
     notes += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
               "inkview --headless --bench runs there unchanged).\n")
     report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine) + notes
     (args.out / "bench.md").write_text(report)
     (args.out / "bench.json").write_text(json.dumps({"fixed_context_ms": fixed_ms, "machine": machine, "notes": notes,
                                                      "rows": rows}, indent=1))
-    plotted = plot(rows, fixed_ms, args.out / "bench.png", machine)
+    plotted = plot(rows, fixed_ms, args.out / "bench.png", machine, bool(args.reuse_draw))
     print(report)
     print("bench: wrote %s%s" % (args.out / "bench.md", " and bench.png" if plotted else ""))
 
