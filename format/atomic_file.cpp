@@ -47,7 +47,15 @@ Error write_atomically(const std::string& path, const std::function<Error(int fd
     mode_t mask = umask(0);
     umask(mask);
     if (fchmod(fd, 0666 & ~mask) != 0) return fail({ErrorCode::io, std::string("cannot chmod: ") + std::strerror(errno)});
-    if (Error e = write_contents(fd)) return fail(e);
+    Error written;
+    try {
+        written = write_contents(fd);
+    } catch (...) {  // the caller hears of it, but no temporary stays behind
+        ::close(fd);
+        unlink(tmp_name.data());
+        throw;
+    }
+    if (written) return fail(written);
     if (fsync(fd) != 0) return fail({ErrorCode::io, std::string("cannot sync: ") + std::strerror(errno)});
     if (::close(fd) != 0) {
         unlink(tmp_name.data());

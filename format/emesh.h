@@ -300,6 +300,7 @@ struct WriteInput {
     float bbox_min[3];
     float bbox_max[3];
     float radius;
+    unsigned threads = 0;  // threads write_file_atomic() may use; 0: one per core (at most 8)
 };
 
 // The complete file as bytes (tests and tools that want it in memory).

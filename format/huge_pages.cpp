@@ -26,6 +26,7 @@ bool huge_pages_on_request_only() {
 // Whether any argument names a regular file of at least `bytes` (the mesh to bake or view; the
 // command line is not parsed yet, so every argument is asked).
 bool names_a_file_of_at_least(char** argv, off_t bytes) {
+    if (!argv || !argv[0]) return false;
     for (char** arg = argv + 1; *arg; ++arg) {
         struct stat info;
         if (**arg != '-' && stat(*arg, &info) == 0 && S_ISREG(info.st_mode) && info.st_size >= bytes) return true;

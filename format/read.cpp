@@ -188,9 +188,9 @@ void check_counts(const View& view, Problems& problems) {
 // finds something to report.
 bool all_indices_in_range(const View& view, uint32_t nv, uint32_t nt) {
     uint32_t bad = 0;
-    if (view.triangles.size) {
-        const uint32_t* corners = &view.triangles.data[0].v[0];
-        for (size_t i = 0; i < view.triangles.size * 3; ++i) bad |= uint32_t(corners[i] >= nv);
+    for (size_t t = 0; t < view.triangles.size; ++t) {
+        const uint32_t* v = view.triangles.data[t].v;
+        bad |= uint32_t(v[0] >= nv) | uint32_t(v[1] >= nv) | uint32_t(v[2] >= nv);
     }
     for (size_t i = 0; i < view.edges.size; ++i) {
         const Edge& e = view.edges[i];

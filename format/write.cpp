@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "write_layout.h"
 
@@ -87,6 +88,7 @@ std::vector<uint8_t> serialize(const WriteInput& input) {
         const size_t size = size_t(layout.entries[i].size);
         if (s.data && size) std::memcpy(payload, s.data, size);
         else if (s.generate && size) s.generate(0, s.count, payload);
+        else if (size) throw std::invalid_argument("serialize: section " + tag_name(s.tag) + " has neither data nor a generator");
         hashes.push_back(xxh64(payload, size));
     }
     seal_layout(layout, hashes);

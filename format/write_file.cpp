@@ -69,7 +69,12 @@ public:
     Error run(unsigned threads) {
         std::vector<Error> errors(threads);
         std::vector<std::thread> helpers;
-        for (unsigned t = 1; t < threads; ++t) helpers.emplace_back([this, &errors, t] { errors[t] = drain(); });
+        try {
+            for (unsigned t = 1; t < threads; ++t) helpers.emplace_back([this, &errors, t] { errors[t] = drain(); });
+        } catch (const std::exception&) {
+            // No more threads to be had: the pieces come from a shared counter, so the threads
+            // already started (or this one alone) still write them all.
+        }
         errors[0] = drain();
         for (std::thread& helper : helpers) helper.join();
         for (const Error& e : errors)
@@ -94,6 +99,8 @@ private:
             return {};
         } catch (const std::bad_alloc&) {
             return fail({ErrorCode::io, "out of memory"});
+        } catch (const std::exception& e) {  // a generator that broke its contract
+            return fail({ErrorCode::io, std::string("cannot build a section: ") + e.what()});
         }
     }
 
@@ -148,20 +155,23 @@ private:
     std::atomic<bool> failed_{false};   // set under mutex_, so waiters cannot miss it
 };
 
-unsigned writer_threads(size_t pieces) {
-    const unsigned cores = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-    return unsigned(std::min<size_t>(cores, std::max<size_t>(1, pieces)));
+unsigned writer_threads(const WriteInput& input, size_t pieces) {
+    const unsigned wanted = input.threads ? input.threads : std::thread::hardware_concurrency();
+    return unsigned(std::min<size_t>(std::max(1u, std::min(8u, wanted)), std::max<size_t>(1, pieces)));
 }
 
 }  // namespace
 
 Error write_file_atomic(const std::string& path, const WriteInput& input) {
+    for (const SectionSource& s : input.sections)
+        if (s.count && s.stride && !s.data && !s.generate)
+            return {ErrorCode::io, "cannot write section " + tag_name(s.tag) + ": it has neither data nor a generator"};
     Layout layout = plan_layout(input);
     return write_atomically(path, [&](int fd) -> Error {
         if (ftruncate(fd, off_t(layout.header.file_size)) != 0)  // zero padding for free
             return {ErrorCode::io, std::string("cannot size the file: ") + std::strerror(errno)};
         std::vector<Piece> pieces = cut_into_pieces(input, layout);
-        const unsigned threads = writer_threads(pieces.size());
+        const unsigned threads = writer_threads(input, pieces.size());
         PieceWriter writer(fd, input, std::move(pieces));
         if (Error e = writer.run(threads)) return e;
         seal_layout(layout, writer.section_hashes());

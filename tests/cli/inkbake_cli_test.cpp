@@ -126,7 +126,7 @@ TEST(InkbakeCli, SameInputBakesToIdenticalBytes) {
 // The bake splits work across cores (normals beside edges, the edges in halves, the file and its
 // generated EVOs in 4 MiB pieces on several threads), and glibc's huge-page tunable is set by a
 // re-exec: none of it may change a byte of the output. 100,000 triangles make 150,000 edges (two
-// halves) and an 18 MB file (five pieces). The edge grouping's and the OBJ parser's splits need
+// halves) and an 18 MB file (eight pieces). The edge grouping's and the OBJ parser's splits need
 // bigger meshes and have their own tests (topology_test, obj_chunks_test).
 TEST(InkbakeCli, ThreadsAndHugePagesDoNotChangeTheBytes) {
     const std::string dir = fresh_dir("threads");

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include "emesh.h"
@@ -122,6 +123,44 @@ TEST(RoundTrip, ManyPieceSectionsWrittenInParallelMatchSerializeAndValidate) {
     }
     EXPECT_EQ(header.table_hash, emesh::header_table_hash(mapped.data()));
     unlink(path.c_str());
+}
+
+// A piece that fails while other threads wait for their turn to hash must end the whole write:
+// no deadlock, an error back, no temporary left, the old file untouched. (A generator is not
+// allowed to throw; one that does stands in for a failed piece, which the file system cannot be
+// made to produce on demand here.)
+TEST(RoundTrip, APieceThatFailsEndsTheParallelWriteCleanly) {
+    const std::string dir = ::testing::TempDir() + "/piece_fail";
+    mkdir(dir.c_str(), 0755);
+    const std::string path = dir + "/out.emesh";
+    { std::ofstream(path) << "old contents"; }
+    auto generate = [](uint64_t first, uint64_t n, void* out) {
+        if (first > 100000) throw std::runtime_error("piece failed");  // the third piece and later
+        std::memset(out, 0, size_t(n) * sizeof(emesh::Evo));
+    };
+    emesh::WriteInput in{};
+    in.sections = {{emesh::kTagEvos, sizeof(emesh::Evo), 1000000, nullptr, generate}};
+    in.threads = 4;
+    emesh::Error e = emesh::write_file_atomic(path, in);
+    EXPECT_EQ(e.code, emesh::ErrorCode::io);
+    EXPECT_NE(e.message.find("piece failed"), std::string::npos) << e.message;
+    std::ifstream old(path);
+    std::string contents((std::istreambuf_iterator<char>(old)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(contents, "old contents");
+    EXPECT_EQ(system(("test \"$(ls -A " + dir + ")\" = out.emesh").c_str()), 0) << "a temporary was left behind";
+    unlink(path.c_str());
+    rmdir(dir.c_str());
+}
+
+TEST(RoundTrip, ASectionWithNeitherDataNorGeneratorIsRefused) {
+    const std::string path = ::testing::TempDir() + "/no_source.emesh";
+    emesh::WriteInput in{};
+    in.sections = {{emesh::kTagEvos, sizeof(emesh::Evo), 10, nullptr}};
+    emesh::Error e = emesh::write_file_atomic(path, in);
+    EXPECT_EQ(e.code, emesh::ErrorCode::io);
+    EXPECT_NE(e.message.find("neither data nor a generator"), std::string::npos) << e.message;
+    EXPECT_NE(access(path.c_str(), F_OK), 0);
+    EXPECT_THROW(emesh::serialize(in), std::invalid_argument);
 }
 
 TEST(RoundTrip, FailedAtomicWriteLeavesTheExistingFileAndNoTemporary) {

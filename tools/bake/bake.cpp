@@ -268,6 +268,7 @@ emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const s
     if (!mesh.seeds.empty())
         input.sections.push_back({emesh::kTagSeeds, sizeof(emesh::Seed), mesh.seeds.size(), mesh.seeds.data()});
     emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max, input.radius);
+    input.threads = bake_threads();  // INKFIN_THREADS holds for the write too
     return emesh::write_file_atomic(path, input);
 }
 

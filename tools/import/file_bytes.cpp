@@ -168,7 +168,13 @@ ImportError read_file_bytes(const std::string& path, FileBytes& bytes) {
     if (S_ISREG(info.st_mode) && expected >= kMapAtLeast) {
         // Every byte is parsed, so map them all at once rather than fault page by page. If the
         // map fails (a file system without mmap), fall back to reading.
-        if (!bytes.mapped_.map(path, emesh::MappedFile::Prefault::all)) return {};
+        if (!bytes.mapped_.map(path, emesh::MappedFile::Prefault::all)) {
+            // map() opened the path again: a file replaced or cut in between is not this one.
+            if (bytes.mapped_.size() == expected) return {};
+            bytes.mapped_ = emesh::MappedFile();
+            return ImportError{ImportError::io, "changed while being read: " + std::to_string(expected) +
+                                                    " bytes when opened, a different file when mapped"};
+        }
     }
     return read_up_to(fd, expected, static_cast<size_t>(-1),
                       UninitializedBuffer{bytes.data_, bytes.size_});
@@ -220,12 +226,10 @@ ImportError decode_text(std::string_view bytes, std::string& converted, std::str
 ImportError import_file(const std::string& path, PolygonSoup& out, ParseBytes parse) {
     const SoupSizes before = sizes_of(out);
     ImportError error;
+    FileBytes bytes;
     try {
-        FileBytes bytes;
         error = read_file_bytes(path, bytes);
         if (!error) error = parse(bytes.view(), out);
-        // A file changed under its map was not the file that was parsed, whatever parse() said.
-        if (ImportError changed = bytes.check_unchanged()) error = changed;
     } catch (const std::bad_alloc&) {
         error = ImportError{ImportError::io, "out of memory"};
     } catch (const std::exception& e) {
@@ -233,6 +237,9 @@ ImportError import_file(const std::string& path, PolygonSoup& out, ParseBytes pa
     } catch (...) {
         error = invalid_input("unexpected failure");
     }
+    // A file changed under its map was not the file that was parsed, whatever parse() said (or
+    // threw: zeros where text was can trip a parser).
+    if (ImportError changed = bytes.check_unchanged()) error = changed;
     if (error) restore_sizes(out, before);
     return error;
 }
