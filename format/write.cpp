@@ -13,6 +13,12 @@ uint64_t align_up(uint64_t v) { return (v + kSectionAlignment - 1) / kSectionAli
 
 }  // namespace
 
+const SectionSource* section_without_payload(const WriteInput& input) {
+    for (const SectionSource& s : input.sections)
+        if (s.count && s.stride && !s.data && !s.generate) return &s;
+    return nullptr;
+}
+
 Layout plan_layout(const WriteInput& input) {
     Layout layout;
     Header& h = layout.header;
@@ -79,6 +85,8 @@ void compute_bounds(Span<Vertex> vertices, float bbox_min[3], float bbox_max[3],
 }
 
 std::vector<uint8_t> serialize(const WriteInput& input) {
+    if (const SectionSource* s = section_without_payload(input))
+        throw std::invalid_argument("serialize: section " + tag_name(s->tag) + " has neither data nor a generator");
     Layout layout = plan_layout(input);
     std::vector<uint8_t> bytes(size_t(layout.header.file_size), 0);
     std::vector<uint64_t> hashes;
@@ -86,9 +94,8 @@ std::vector<uint8_t> serialize(const WriteInput& input) {
         const SectionSource& s = input.sections[i];
         uint8_t* payload = bytes.data() + layout.entries[i].offset;
         const size_t size = size_t(layout.entries[i].size);
-        if (s.data && size) std::memcpy(payload, s.data, size);
-        else if (s.generate && size) s.generate(0, s.count, payload);
-        else if (size) throw std::invalid_argument("serialize: section " + tag_name(s.tag) + " has neither data nor a generator");
+        if (size && s.data) std::memcpy(payload, s.data, size);
+        else if (size) s.generate(0, s.count, payload);
         hashes.push_back(xxh64(payload, size));
     }
     seal_layout(layout, hashes);

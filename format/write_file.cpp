@@ -163,9 +163,8 @@ unsigned writer_threads(const WriteInput& input, size_t pieces) {
 }  // namespace
 
 Error write_file_atomic(const std::string& path, const WriteInput& input) {
-    for (const SectionSource& s : input.sections)
-        if (s.count && s.stride && !s.data && !s.generate)
-            return {ErrorCode::io, "cannot write section " + tag_name(s.tag) + ": it has neither data nor a generator"};
+    if (const SectionSource* s = section_without_payload(input))
+        return {ErrorCode::io, "cannot write section " + tag_name(s->tag) + ": it has neither data nor a generator"};
     Layout layout = plan_layout(input);
     return write_atomically(path, [&](int fd) -> Error {
         if (ftruncate(fd, off_t(layout.header.file_size)) != 0)  // zero padding for free

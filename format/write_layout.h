@@ -13,6 +13,10 @@ struct Layout {
     std::vector<SectionEntry> entries; // offsets and sizes; hashes still 0
 };
 
+// The first non-empty section that has neither data nor a generator, or nullptr: such an input
+// cannot be written (write_file_atomic returns an error, serialize throws).
+const SectionSource* section_without_payload(const WriteInput& input);
+
 // Offsets and sizes for every section, in input order, each on a 4096-byte boundary.
 Layout plan_layout(const WriteInput& input);
 

@@ -2,13 +2,12 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "emesh.h"
 #include "polygon_soup.h"
+#include "uninitialized_allocator.h"
 
 namespace inkbake {
 
@@ -61,28 +60,7 @@ struct StageTime {
     double ms;
 };
 
-// An allocator whose elements start uninitialised (default-, not value-initialised), for big
-// arrays that are filled at once in parallel: zeroing them first would touch every page on one
-// core, and first touches are most of the cost of fresh memory.
-template <class T>
-struct UninitializedAllocator : std::allocator<T> {
-    template <class U>
-    struct rebind {
-        using other = UninitializedAllocator<U>;
-    };
-    UninitializedAllocator() = default;
-    template <class U>
-    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
-    template <class U>
-    void construct(U* p) noexcept {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
-};
-
+// Filled at once in parallel by build_edges (see uninitialized_allocator.h).
 using EdgeList = std::vector<emesh::Edge, UninitializedAllocator<emesh::Edge>>;
 
 struct BakedMesh {

@@ -49,22 +49,24 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
     bool any_needs_computed = false;
     for (size_t i = 0; i < nv && !any_needs_computed; ++i) any_needs_computed = !given_is_usable(i);
     std::vector<D3> computed_sum(any_needs_computed ? nv : 0);
-    for (size_t t = 0; t < triangles.size() && any_needs_computed; ++t) {
-        const emesh::Triangle& tri = triangles[t];
-        const float* p[3] = {vertices[tri.v[0]].position, vertices[tri.v[1]].position, vertices[tri.v[2]].position};
-        D3 n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
-        const double nl = length(n);
-        if (!(nl > 0)) continue;  // zero area: no direction to contribute
-        for (int k = 0; k < 3; ++k) {
-            D3 e1 = sub(p[(k + 1) % 3], p[k]), e2 = sub(p[(k + 2) % 3], p[k]);
-            const double l1 = length(e1), l2 = length(e2);
-            if (!(l1 > 0 && l2 > 0)) continue;
-            const double c = std::fmax(-1.0, std::fmin(1.0, dot(e1, e2) / (l1 * l2)));
-            const double w = std::acos(c) / nl;  // angle times the unit normal
-            D3& sum = computed_sum[tri.v[k]];
-            sum.x += n.x * w;
-            sum.y += n.y * w;
-            sum.z += n.z * w;
+    if (any_needs_computed) {
+        for (size_t t = 0; t < triangles.size(); ++t) {
+            const emesh::Triangle& tri = triangles[t];
+            const float* p[3] = {vertices[tri.v[0]].position, vertices[tri.v[1]].position, vertices[tri.v[2]].position};
+            D3 n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+            const double nl = length(n);
+            if (!(nl > 0)) continue;  // zero area: no direction to contribute
+            for (int k = 0; k < 3; ++k) {
+                D3 e1 = sub(p[(k + 1) % 3], p[k]), e2 = sub(p[(k + 2) % 3], p[k]);
+                const double l1 = length(e1), l2 = length(e2);
+                if (!(l1 > 0 && l2 > 0)) continue;
+                const double c = std::fmax(-1.0, std::fmin(1.0, dot(e1, e2) / (l1 * l2)));
+                const double w = std::acos(c) / nl;  // angle times the unit normal
+                D3& sum = computed_sum[tri.v[k]];
+                sum.x += n.x * w;
+                sum.y += n.y * w;
+                sum.z += n.z * w;
+            }
         }
     }
     for (size_t i = 0; i < nv; ++i) {

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "parallel.h"
+#include "uninitialized_allocator.h"
 
 namespace inkbake {
 
