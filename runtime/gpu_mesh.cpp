@@ -32,10 +32,13 @@ GlBuffer buffer_from_section(const emesh::Span<T>& section, const char* what) {
 
 // The boundary bits of each triangle (see GpuMesh::triangle_boundary_edges), from the EDGE
 // section: a pass over the edges, reading each boundary edge's one face. Empty when there are none.
-std::vector<uint32_t> boundary_bits(const emesh::View& view) {
+// The same pass notes whether any edge is INCONSISTENT (GpuMesh::inconsistent_windings).
+std::vector<uint32_t> boundary_bits(const emesh::View& view, bool& inconsistent) {
     std::vector<uint32_t> bits;
+    inconsistent = false;
     for (size_t e = 0; e < view.edges.size; ++e) {
         const emesh::Edge& edge = view.edges.data[e];
+        inconsistent = inconsistent || (edge.flags & emesh::kEdgeInconsistent);
         if (!(edge.flags & emesh::kEdgeBoundary)) continue;
         if (bits.empty()) bits.assign(view.triangles.size, 0);
         const uint32_t* v = view.triangles.data[edge.f0].v;  // f0 < triangle count: emesh::open() checked
@@ -96,7 +99,7 @@ GpuMesh upload_mesh(const LoadedMesh& mesh) {
                       "too_large: " + std::to_string(view.seeds.size) + " seeds are more than one draw call takes");
     gpu.seed_count = uint32_t(view.seeds.size);
     if (gpu.seed_count > 0) gpu.area_per_seed = float(surface_area(view) / double(gpu.seed_count));
-    const std::vector<uint32_t> boundary = boundary_bits(view);
+    const std::vector<uint32_t> boundary = boundary_bits(view, gpu.inconsistent_windings);
     if (!boundary.empty()) {
         gpu.triangle_boundary_edges = create_buffer();
         glNamedBufferStorage(gpu.triangle_boundary_edges.get(), GLsizeiptr(boundary.size() * sizeof(uint32_t)),

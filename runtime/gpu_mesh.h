@@ -30,6 +30,10 @@ struct GpuMesh {
     // uses it): where the surface strokes end freely. Derived from the EDGE section at load, and
     // only made when the mesh has boundary edges (0 otherwise).
     GlBuffer triangle_boundary_edges;
+    // Some edge is INCONSISTENT (its two triangles run it the same way: inkbake
+    // --keep-orientation, a non-orientable surface): the windings do not say which side of the
+    // surface faces out. From the EDGE section at load.
+    bool inconsistent_windings = false;
     // The bake's surface analysis (FELD, one per vertex) and mark seeds (SEED): 0 when the file
     // has none; the marks pass needs both.
     GlBuffer field;

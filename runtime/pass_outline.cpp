@@ -34,6 +34,7 @@ constexpr GLint kDepthBias = 10;
 constexpr GLint kStrokePeriod = 11;
 constexpr GLint kInk = 12;
 constexpr GLint kSoftEdges = 13;
+constexpr GLint kTwoSided = 14;
 constexpr GLint kExpandFirstEdge = 0;
 constexpr GLint kExpandEdgeCount = 1;
 
@@ -198,6 +199,9 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
     glProgramUniform1f(program, kStrokePeriod, stroke_.aspect * settings.line_width_px);
     glProgramUniform3fv(program, kInk, 1, glm::value_ptr(settings.ink));
     glProgramUniform1i(program, kSoftEdges, settings.soft_edges ? 1 : 0);
+    // Creases from both sides where the windings cannot tell the side the camera sees: an open
+    // mesh, or one whose windings disagree somewhere (fin_common.glsl, fin_is_drawn).
+    glProgramUniform1i(program, kTwoSided, mesh.triangle_boundary_edges || mesh.inconsistent_windings ? 1 : 0);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);

@@ -4,7 +4,7 @@
 // McGuire & Hughes' Edge Vertex Object holds the edge (v0, v1), the third vertices of its two
 // faces (v2, v3) and the vertex normals. The edge is drawn when exactly one of its faces looks
 // at the camera (a silhouette; boundary EVOs have v3 = v2, so always), or, with creases on, when
-// the faces meet at more than the crease angle. Brown's fin: in screen space
+// the faces meet at more than the crease angle (see fin_is_drawn for the side it is seen from). Brown's fin: in screen space
 // p = normalize(s0.y - s1.y, s1.x - s0.x) and the corners s0 + p, s1 + p, s1 - p, s0 - p; here
 // s is in pixels (after the perspective divide), p is scaled to half the line width, and the
 // quad is also extended by half the width past both ends, where fin.frag rounds it off, so
@@ -18,6 +18,7 @@ layout(location = 7) uniform vec2 u_viewport;       // pixels
 layout(location = 8) uniform float u_half_width;    // pixels
 layout(location = 9) uniform float u_crease_cos;    // below this cosine of the face angle: crease; -2 turns creases off
 layout(location = 10) uniform float u_depth_bias;   // NDC depth pulled toward the camera
+layout(location = 14) uniform int u_two_sided;      // creases from both sides (see fin_is_drawn)
 
 struct Evo {
     vec3 v0, v1, v2, v3, n0, n1;
@@ -34,6 +35,12 @@ struct FinVertex {
 // the rasterizer drops them without a fragment.
 const vec4 kNotDrawn = vec4(0.0, 0.0, 2.0, 1.0);
 
+// face0 is f0's normal by its winding. face1 is f1's normal turned to agree with face0 across the
+// edge, whichever way f1 is wound: f1 = (v1, v0, v3) when the windings agree, and when the bake
+// flags the edge INCONSISTENT (f1 runs v0 -> v1 too) this is f1's own normal reversed. So the two
+// tests below are geometric: a silhouette is where the surface, oriented consistently across
+// the edge, folds over as seen from the camera, and the crease angle is the dihedral angle;
+// neither depends on how the faces are wound.
 bool fin_is_drawn(Evo e) {
     vec3 face0 = cross(e.v1 - e.v0, e.v2 - e.v0);
     vec3 face1 = cross(e.v3 - e.v0, e.v1 - e.v0);
@@ -41,9 +48,16 @@ bool fin_is_drawn(Evo e) {
     bool front0 = dot(face0, to_viewer) > 0.0;
     bool front1 = dot(face1, to_viewer) > 0.0;
     if (front0 != front1) return true;
-    // Creases are drawn only where they can be seen: at least one face toward the camera.
     float lengths = length(face0) * length(face1);
-    return front0 && lengths > 0.0 && dot(face0, face1) < u_crease_cos * lengths;
+    if (!(lengths > 0.0 && dot(face0, face1) < u_crease_cos * lengths)) return false;
+    // Which side of a crease the camera sees is a question of orientation, which the windings
+    // answer only on a closed mesh wound consistently (outward, as inkbake makes it): there a
+    // crease whose faces look away is on the far side and is left out (its fin could otherwise
+    // reach past the silhouette, where no surface hides it). On an open mesh both sides show, and
+    // where windings disagree (inkbake --keep-orientation, a non-orientable surface) f0's winding
+    // says nothing about the side: there every crease is drawn and the depth test hides those
+    // the surface hides.
+    return front0 || u_two_sided != 0;
 }
 
 // corner 0: s0 + p, 1: s1 + p, 2: s1 - p, 3: s0 - p (Brown's order).

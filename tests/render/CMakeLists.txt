@@ -18,6 +18,7 @@ inkfin_add_gtest(test_render
     surface_strokes_test.cpp
     marks_test.cpp
     hatch_test.cpp
+    inconsistent_windings_test.cpp
   LIBS inkfin_format inkview_logic PkgConfig::INKFIN_TEST_STB)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")

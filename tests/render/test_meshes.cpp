@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
+#include <string>
 #include <stdexcept>
 #include <utility>
 
@@ -146,41 +148,137 @@ TestMesh make_cube_hiding_a_cube() {
     return mesh;
 }
 
-std::vector<uint8_t> to_emesh_bytes(const TestMesh& mesh) {
-    // Unique undirected edges in first-use order, with the faces that use them.
-    struct EdgeUse {
+TestMesh make_moebius_strip(int segments, int across, double half_width) {
+    TestMesh mesh;
+    auto point = [&](double u, double t) {
+        const double r = 1.0 + t * std::cos(u / 2);
+        return std::array<double, 3>{r * std::cos(u), t * std::sin(u / 2), r * std::sin(u)};
+    };
+    for (int i = 0; i < segments; ++i) {
+        const double u = 2.0 * kPi * i / segments;
+        for (int j = 0; j <= across; ++j) {
+            const double t = -half_width + 2.0 * half_width * j / across;
+            const auto p = point(u, t);
+            // The strip's normal, d/du x d/dt, from central differences: one of its two sides,
+            // which comes back reversed after one turn.
+            const double h = 1e-5;
+            const auto pu0 = point(u - h, t), pu1 = point(u + h, t), pt0 = point(u, t - h), pt1 = point(u, t + h);
+            const double du[3] = {pu1[0] - pu0[0], pu1[1] - pu0[1], pu1[2] - pu0[2]};
+            const double dt[3] = {pt1[0] - pt0[0], pt1[1] - pt0[1], pt1[2] - pt0[2]};
+            mesh.vertices.push_back(make_vertex(p[0], p[1], p[2], du[1] * dt[2] - du[2] * dt[1],
+                                                du[2] * dt[0] - du[0] * dt[2], du[0] * dt[1] - du[1] * dt[0]));
+        }
+    }
+    auto vertex = [&](int i, int j) { return uint32_t(i * (across + 1) + j); };
+    for (int i = 0; i < segments; ++i) {
+        for (int j = 0; j < across; ++j) {
+            // After the last segment the strip meets its start upside down: t becomes -t.
+            const bool seam = i + 1 == segments;
+            const uint32_t a = vertex(i, j), d = vertex(i, j + 1);
+            const uint32_t b = seam ? vertex(0, across - j) : vertex(i + 1, j);
+            const uint32_t c = seam ? vertex(0, across - j - 1) : vertex(i + 1, j + 1);
+            mesh.triangles.push_back({{a, b, c}});
+            mesh.triangles.push_back({{a, c, d}});
+        }
+    }
+    return mesh;
+}
+
+TestMesh make_tilted_tube(int segments, int rings, double half_length, double tilt_deg) {
+    TestMesh mesh;
+    const double tilt = tilt_deg * kPi / 180, c = std::cos(tilt), s = std::sin(tilt);
+    // The tube about +Y, then turned about +Z: (x, y) -> (c x - s y, s x + c y).
+    auto turned = [&](double x, double y, double z) { return std::array<double, 3>{c * x - s * y, s * x + c * y, z}; };
+    for (int ring = 0; ring <= rings; ++ring) {
+        const double y = -half_length + 2.0 * half_length * ring / rings;
+        for (int k = 0; k < segments; ++k) {
+            const double azimuth = 2.0 * kPi * k / segments;
+            const auto p = turned(std::sin(azimuth), y, std::cos(azimuth));
+            const auto n = turned(std::sin(azimuth), 0, std::cos(azimuth));
+            mesh.vertices.push_back(make_vertex(p[0], p[1], p[2], n[0], n[1], n[2]));
+        }
+    }
+    for (int ring = 0; ring < rings; ++ring)
+        for (int k = 0; k < segments; ++k) {
+            const uint32_t a = uint32_t(ring * segments + k), b = uint32_t(ring * segments + (k + 1) % segments);
+            const uint32_t d = a + uint32_t(segments), e = b + uint32_t(segments);
+            // Counter-clockwise seen from outside: the azimuth grows from +Z toward +X.
+            mesh.triangles.push_back({{a, b, e}});
+            mesh.triangles.push_back({{a, e, d}});
+        }
+    return mesh;
+}
+
+std::vector<uint8_t> to_emesh_bytes(const TestMesh& input_mesh, float crease_angle_deg) {
+    // Only the vertices some triangle uses, in their order (SPEC.md: one per position used).
+    TestMesh mesh;
+    {
+        std::vector<uint32_t> renumbered(input_mesh.vertices.size(), emesh::kNoIndex);
+        for (const emesh::Triangle& t : input_mesh.triangles)
+            for (uint32_t v : t.v) renumbered.at(v) = 0;
+        for (size_t v = 0; v < renumbered.size(); ++v) {
+            if (renumbered[v] == emesh::kNoIndex) continue;
+            renumbered[v] = uint32_t(mesh.vertices.size());
+            mesh.vertices.push_back(input_mesh.vertices[v]);
+        }
+        for (emesh::Triangle t : input_mesh.triangles) {
+            for (uint32_t& v : t.v) v = renumbered[v];
+            mesh.triangles.push_back(t);
+        }
+    }
+    // Every triangle side by its unordered pair of vertices: the map keeps the pairs sorted by
+    // (smaller, larger), the order SPEC.md asks of EDGE, and each pair's sides in triangle order,
+    // so the first two are f0 and f1.
+    struct Side {
         uint32_t from, to, third, face;
     };
-    std::map<std::pair<uint32_t, uint32_t>, size_t> index_of;
-    std::vector<std::vector<EdgeUse>> uses;
+    std::map<std::pair<uint32_t, uint32_t>, std::vector<Side>> sides_of;
     for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
         const uint32_t* v = mesh.triangles[t].v;
         for (int k = 0; k < 3; ++k) {
             const uint32_t a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
-            auto key = std::minmax(a, b);
-            auto [it, inserted] = index_of.emplace(std::make_pair(key.first, key.second), uses.size());
-            if (inserted) uses.emplace_back();
-            uses[it->second].push_back({a, b, c, t});
+            sides_of[std::minmax(a, b)].push_back({a, b, c, t});
         }
     }
+    auto face_normal = [&](uint32_t t) {
+        const float* p[3];
+        for (int k = 0; k < 3; ++k) p[k] = mesh.vertices[mesh.triangles[t].v[k]].position;
+        const double e1[3] = {double(p[1][0]) - p[0][0], double(p[1][1]) - p[0][1], double(p[1][2]) - p[0][2]};
+        const double e2[3] = {double(p[2][0]) - p[0][0], double(p[2][1]) - p[0][1], double(p[2][2]) - p[0][2]};
+        return std::array<double, 3>{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                     e1[0] * e2[1] - e1[1] * e2[0]};
+    };
+    const double cos_crease = std::cos(double(crease_angle_deg) * kPi / 180.0);
     std::vector<emesh::Edge> edges;
     std::vector<emesh::Evo> evos;
-    for (const auto& list : uses) {
-        const EdgeUse& first = list[0];
+    for (const auto& [pair, list] : sides_of) {
+        const Side& first = list[0];
         emesh::Edge edge{};
         edge.v0 = first.from;
         edge.v1 = first.to;
         edge.v2 = first.third;
         edge.f0 = first.face;
         edge.face_count = uint32_t(list.size());
+        edge.v3 = emesh::kNoIndex;
+        edge.f1 = emesh::kNoIndex;
         if (list.size() == 1) {
-            edge.v3 = emesh::kNoIndex;
-            edge.f1 = emesh::kNoIndex;
             edge.flags = emesh::kEdgeBoundary | emesh::kEdgeAlwaysDraw;
         } else {
-            edge.v3 = list[1].third;
-            edge.f1 = list[1].face;
-            edge.flags = list.size() > 2 ? emesh::kEdgeNonManifold | emesh::kEdgeAlwaysDraw : 0;
+            const Side& second = list[1];
+            edge.v3 = second.third;
+            edge.f1 = second.face;
+            if (second.from == first.from) edge.flags |= emesh::kEdgeInconsistent;
+            if (list.size() > 2) {
+                edge.flags |= emesh::kEdgeNonManifold | emesh::kEdgeAlwaysDraw;
+            } else {
+                // The dihedral angle of the two faces oriented alike across the edge.
+                const auto a = face_normal(first.face), b = face_normal(second.face);
+                const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+                const double lb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+                double c = la > 0 && lb > 0 ? (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (la * lb) : 1.0;
+                if (edge.flags & emesh::kEdgeInconsistent) c = -c;
+                if (c < cos_crease) edge.flags |= emesh::kEdgeCrease;
+            }
         }
         emesh::Evo evo{};
         copy3(evo.v0, mesh.vertices[edge.v0].position);
@@ -193,6 +291,11 @@ std::vector<uint8_t> to_emesh_bytes(const TestMesh& mesh) {
         edges.push_back(edge);
         evos.push_back(evo);
     }
+    char metadata[160];
+    std::snprintf(metadata, sizeof metadata,
+                  "{\"generator\":\"inkfin render tests\",\"source\":\"test_meshes.cpp\",\"options\":{\"crease_angle\":%.9g}}",
+                  double(crease_angle_deg));
+    const std::string meta = metadata;
 
     emesh::WriteInput input{};
     input.sections = {
@@ -200,10 +303,15 @@ std::vector<uint8_t> to_emesh_bytes(const TestMesh& mesh) {
         {emesh::kTagTriangles, sizeof(emesh::Triangle), mesh.triangles.size(), mesh.triangles.data()},
         {emesh::kTagEdges, sizeof(emesh::Edge), edges.size(), edges.data()},
         {emesh::kTagEvos, sizeof(emesh::Evo), evos.size(), evos.data()},
+        {emesh::kTagMetadata, 1, meta.size(), meta.data()},
     };
     emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max,
                           input.radius);
-    return emesh::serialize(input);
+    std::vector<uint8_t> bytes = emesh::serialize(input);
+    // A test file is a valid file: anything the validator finds is a mistake here.
+    const std::vector<emesh::Error> problems = emesh::validate(bytes.data(), bytes.size());
+    if (!problems.empty()) throw std::runtime_error("test mesh fails validation: " + problems.front().message);
+    return bytes;
 }
 
 void write_emesh(const std::string& path, const TestMesh& mesh) {

@@ -28,9 +28,22 @@ TestMesh make_cube();
 // behind the first, so none of its edges may show.
 TestMesh make_cube_hiding_a_cube();
 
-// The whole .emesh file: vertices, triangles, unique edges with their topology, and EVOs built
-// the way format/emesh.h describes (boundary edges get v3 = v2).
-std::vector<uint8_t> to_emesh_bytes(const TestMesh& mesh);
+// A Moebius strip about the Y axis: its center line the unit circle in the XZ plane, `segments`
+// quads around, `across` quads over its width 2 * half_width, two triangles each. Non-orientable:
+// its triangles are wound alike everywhere but at the seam, where the strip meets its own start
+// upside down, so the edges there are INCONSISTENT (both triangles run them the same way).
+TestMesh make_moebius_strip(int segments, int across, double half_width);
+// An open tube of radius 1 about the Y axis from y = -half_length to half_length (`segments`
+// around, `rings` along, no caps), then turned by tilt_deg about +Z; normals point outward.
+TestMesh make_tilted_tube(int segments, int rings, double half_length, double tilt_deg);
+
+// The whole .emesh file, valid as `emesh validate` checks it: the vertices some triangle uses
+// (the others dropped), the triangles, the unique edges sorted by (smaller endpoint, larger
+// endpoint) with f0 and f1 the two lowest triangles using them and the flags inkbake gives
+// (BOUNDARY and NONMANIFOLD with ALWAYS_DRAW, INCONSISTENT, CREASE above crease_angle_deg,
+// which META records), and EVOs built the way format/emesh.h describes (boundary and
+// non-manifold edges get v3 = v2). Throws std::runtime_error when the result does not validate.
+std::vector<uint8_t> to_emesh_bytes(const TestMesh& mesh, float crease_angle_deg = 40.0f);
 // Writes to_emesh_bytes() to `path`; throws std::runtime_error on failure.
 void write_emesh(const std::string& path, const TestMesh& mesh);
 // The meshes as one OBJ model (positions and faces; inkbake makes the normals), for tests that
