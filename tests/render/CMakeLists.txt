@@ -19,11 +19,12 @@ inkfin_add_gtest(test_render
     marks_test.cpp
     hatch_test.cpp
     inconsistent_windings_test.cpp
+    test_meshes_test.cpp
   LIBS inkfin_format inkview_logic PkgConfig::INKFIN_TEST_STB)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 # The tests run the programs, so building the tests builds them.
-add_dependencies(test_render inkview)
+add_dependencies(test_render inkview emesh)
 if(TARGET inkbake)
   add_dependencies(test_render inkbake)
 endif()
