@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "errors.h"
+#include "fin_mode_choice.h"
 #include "gl_check.h"
 #include "shader_program.h"
 
@@ -15,9 +16,7 @@ namespace inkfin {
 
 FinMode default_fin_mode() {
     const GLubyte* renderer = glGetString(GL_RENDERER);
-    const std::string name = renderer ? reinterpret_cast<const char*>(renderer) : "";
-    const bool software = name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos;
-    return software ? FinMode::geometry : FinMode::pulled;
+    return fin_mode_for_renderer(renderer ? reinterpret_cast<const char*>(renderer) : "");
 }
 
 namespace {

@@ -20,11 +20,8 @@
 
 namespace inkfin {
 
-// The fin mode used when --fins is not given, for the current context's renderer. The three give
-// the same pixels; what differs is speed. On Mesa's software renderers (llvmpipe, softpipe) the
-// geometry shader is fastest at every size the benchmark runs (1.2 to 1.9 times faster than
-// pulled fins, 5,856 to 6M triangles, docs/bench.md), so they get it; GPUs get vertex pulling,
-// the usual choice there (their geometry-shader cost varies by vendor; not measured here).
+// The fin mode used when --fins is not given, for the current context's renderer
+// (fin_mode_for_renderer() of GL_RENDERER: geometry on llvmpipe and softpipe, pulled on a GPU).
 FinMode default_fin_mode();
 
 struct OutlineSettings {

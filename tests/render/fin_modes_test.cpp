@@ -1,8 +1,15 @@
 // The three fin modes compute the same corners with the same code (fin_common.glsl) and split
-// each quad along the same diagonal, so on one GL they give the same image: compared exactly.
+// each quad along the same diagonal, so on one GL they give the same image: compared exactly,
+// and each checked on its own against the analytic outline.
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "baked_meshes.h"
+#include "fin_mode_choice.h"
+#include "outline_checks.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 
@@ -46,16 +53,71 @@ TEST(FinModes, SameImageOnSpot) {
     expect_modes_agree(baked_spot(), {"--view", "40,15", "--line-width", "2"}, "modes_spot");
 }
 
-// Without --fins the renderer picks: geometry on Mesa's software renderers, where it is fastest,
-// pulled on anything else. --profile names the renderer and the mode it used; --fins still wins.
-TEST(FinModes, TheDefaultModeFollowsTheRenderer) {
+// Each mode on its own draws the right outline, not only the same one as the others (three
+// blank pictures would agree): the ortho sphere's silhouette is the circle of radius 0.9 of the
+// half side, inked all round and nowhere else; the cube seen corner-on shows its hexagon, and with
+// creases the three edges at the near corner and none of the three at the far one.
+TEST(FinModes, EachModeDrawsTheAnalyticOutline) {
+    const double corner_on = std::atan(1.0 / std::sqrt(2.0)) * 180 / 3.14159265358979323846;
+    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, corner_on, 0.9, true, 256, 256};
+    const std::string view = "45," + std::to_string(corner_on);
+    for (const char* mode : {"paper", "pulled", "geometry"}) {
+        SCOPED_TRACE(std::string(mode) + " fins");
+        const std::vector<std::string> common = {"--passes", "outline", "--ortho", "--line-width", "3", "--fins", mode};
+        std::vector<std::string> sphere = common;
+        expect_circle_outline(render_256(sphere_file(), sphere, std::string("mode_circle_") + mode + ".png"), 0.9 * 128);
+        std::vector<std::string> cube = common;
+        cube.insert(cube.end(), {"--view", view});
+        expect_cube_silhouette(render_256(cube_file(), cube, std::string("mode_cube_") + mode + ".png"), project);
+        cube.insert(cube.end(), {"--crease-angle", "45"});
+        const Picture creases = render_256(cube_file(), cube, std::string("mode_creases_") + mode + ".png");
+        ASSERT_EQ(creases.width, 256);
+        const Pixel center = project({0, 0, 0});
+        auto spoke_ink = [&](Vec3 end) {
+            const Pixel e = project(end);
+            int found = 0;
+            for (int s = 8; s < 32; ++s) {
+                const double t = s / 40.0;
+                found += creases.is_ink(int(center.x + t * (e.x - center.x)), int(center.y + t * (e.y - center.y)));
+            }
+            return found;
+        };
+        for (Vec3 near_end : {Vec3{-1, 1, 1}, Vec3{1, -1, 1}, Vec3{1, 1, -1}}) EXPECT_GE(spoke_ink(near_end), 22);
+        for (Vec3 far_end : {Vec3{1, -1, -1}, Vec3{-1, 1, -1}, Vec3{-1, -1, 1}}) EXPECT_EQ(spoke_ink(far_end), 0);
+    }
+}
+
+// The documented choice without --fins (runtime/README.md): geometry fins on Mesa's software
+// renderers, pulled fins on a GPU, given as renderer names real drivers report.
+TEST(FinModes, TheDefaultModeForRealRendererNames) {
+    using inkfin::FinMode;
+    using inkfin::fin_mode_for_renderer;
+    EXPECT_EQ(fin_mode_for_renderer("llvmpipe (LLVM 15.0.6, 256 bits)"), FinMode::geometry);
+    EXPECT_EQ(fin_mode_for_renderer("softpipe"), FinMode::geometry);
+    EXPECT_EQ(fin_mode_for_renderer("NVIDIA H100 80GB HBM3/PCIe/SSE2"), FinMode::pulled);
+    EXPECT_EQ(fin_mode_for_renderer("NVIDIA GeForce RTX 3080/PCIe/SSE2"), FinMode::pulled);
+    EXPECT_EQ(fin_mode_for_renderer("AMD Radeon RX 6800 XT (navi21, LLVM 15.0.7, DRM 3.49, 6.1.0-18-amd64)"),
+              FinMode::pulled);
+    EXPECT_EQ(fin_mode_for_renderer("Mesa Intel(R) UHD Graphics 630 (CFL GT2)"), FinMode::pulled);
+    EXPECT_EQ(fin_mode_for_renderer("Apple M1"), FinMode::pulled);
+    EXPECT_EQ(fin_mode_for_renderer(""), FinMode::pulled);
+}
+
+// And inkview follows it: the render tests run headless on llvmpipe, where --profile must report
+// geometry fins; on a GPU it must report pulled ones. --fins still wins.
+TEST(FinModes, InkviewUsesTheDefaultModeAndFinsWins) {
     const std::string out = scratch_dir() + "default_mode.png";
     RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "64x64", "--profile"});
     ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
-    const bool software = run.stderr_text.find("llvmpipe") != std::string::npos ||
-                          run.stderr_text.find("softpipe") != std::string::npos;
-    EXPECT_NE(run.stderr_text.find(software ? "(geometry fins)" : "(pulled fins)"), std::string::npos)
-        << run.stderr_text;
+    const std::string& text = run.stderr_text;
+    if (text.find("profile: llvmpipe") != std::string::npos) {
+        EXPECT_NE(text.find("(geometry fins)"), std::string::npos) << text;
+    } else if (text.find("profile: NVIDIA") != std::string::npos || text.find("profile: AMD") != std::string::npos ||
+               text.find("profile: Mesa Intel") != std::string::npos) {
+        EXPECT_NE(text.find("(pulled fins)"), std::string::npos) << text;
+    } else {
+        ADD_FAILURE() << "a renderer this test does not know; name its expected mode here:\n" << text;
+    }
     RunResult chosen = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "64x64", "--profile", "--fins", "paper"});
     ASSERT_EQ(chosen.exit_code, 0) << chosen.stderr_text;
     EXPECT_NE(chosen.stderr_text.find("(paper fins)"), std::string::npos) << chosen.stderr_text;
