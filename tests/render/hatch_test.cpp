@@ -1,6 +1,7 @@
 // The hatch pass: strokes along the baked field (inkbake --field) in the shadow and the gray
 // band above it; the light beyond the band untouched; the same on every run; nothing (with a
 // note) for a file without the field.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "render_harness.h"
+#include "stroke_direction.h"
 #include "test_meshes.h"
 
 namespace inkfin_test {
@@ -76,6 +78,42 @@ TEST(Hatch, StrokesInTheShadowAndTheBandOnlyAndTheSameEveryRun) {
     const Counts band_fill = count_where(fill, fill, [](double x, double) { return x > 0.37 && x < 0.45; });
     EXPECT_EQ(band_fill.ink, 0);
     EXPECT_GT(band.ink, 0.1 * band.pixels);
+}
+
+// The stripes run along the baked field. On the tube the bake's line field follows the larger
+// curvature, the circumference (checked here from FELD: at every vertex across the axis): so seen
+// from the side the stripes cross the tube's image at right angles to its axis, tilted 30
+// degrees; the axis direction, the other principal direction, is 90 degrees off. The direction of
+// the ink in each 24-pixel patch (structure tensor) is compared with the field's projection
+// there, read from the file.
+TEST(Hatch, StripesFollowTheBakedField) {
+    const std::string tube = bake_tube("hatch_tube", 0);
+    if (tube.empty()) GTEST_SKIP() << "inkbake is not built";
+    const ProjectedField field(tube);
+    ASSERT_TRUE(field.ok());
+    const double t = kTubeTiltDeg * 3.14159265358979323846 / 180;
+    for (size_t v = 0; v < field.view().field.size; ++v) {
+        const float* d = field.view().field.data[v].direction;
+        ASSERT_LT(std::abs(-d[0] * std::sin(t) + d[1] * std::cos(t)), 0.05) << "vertex " << v << ": not around the tube";
+    }
+    // The light from the viewer and the whole front in the band, where stripes are ink on paper.
+    const Picture p = render_256(tube, {"--passes", "fill,hatch", "--ortho", "--view", "0,0", "--light", "0,0,1",
+                                        "--alpha", "-0.2", "--hatch-band", "1.5", "--hatch-spacing", "0.08"},
+                                 "hatch_tube.png");
+    ASSERT_EQ(p.width, 256);
+    std::vector<double> deviations;
+    for (int y0 = 0; y0 + 24 <= 256; y0 += 24)
+        for (int x0 = 0; x0 + 24 <= 256; x0 += 24) {
+            double expected;
+            if (!field.angle_at(x0 + 12, y0 + 12, expected)) continue;
+            const PatchDirection drawn = stroke_direction(p, x0, y0, 24);
+            if (drawn.energy < 2 || drawn.coherence < 0.5) continue;  // too little ink, or no one direction
+            deviations.push_back(line_difference_deg(drawn.angle, expected));
+        }
+    ASSERT_GE(deviations.size(), 20u) << "patches with stripes";
+    std::sort(deviations.begin(), deviations.end());
+    EXPECT_LT(deviations[deviations.size() / 2], 6.0) << "median angle between the stripes and the field";
+    EXPECT_LT(deviations[deviations.size() * 9 / 10], 10.0) << "90th percentile";
 }
 
 TEST(Hatch, FileWithoutFieldDrawsNothingAndSaysSo) {

@@ -1,6 +1,7 @@
 // The marks pass: ink marks at the baked seeds (inkbake --field --marks), drawn only on visible
 // surface, the same on every run, fixed to the surface as the camera moves, and nothing (with a
 // note, not an error) for a file baked without them.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "render_harness.h"
+#include "stroke_direction.h"
 #include "test_meshes.h"
 #include "view_math.h"  // Pixel
 
@@ -167,6 +169,74 @@ TEST(Marks, ScreenDensityIsTheSameAtAnyZoom) {
     EXPECT_GT(near_share, 0.01);
     EXPECT_GT(far_share, 0.6 * near_share);
     EXPECT_LT(far_share, 1.6 * near_share);
+}
+
+// The ink's 8-connected blobs with their centroid, pixel count and second moments.
+struct Blob {
+    double x = 0, y = 0, xx = 0, xy = 0, yy = 0;
+    long pixels = 0;
+};
+std::vector<Blob> blobs(const Picture& p) {
+    std::vector<int> seen(size_t(p.width) * p.height, 0);
+    std::vector<Blob> out;
+    for (int y0 = 0; y0 < p.height; ++y0)
+        for (int x0 = 0; x0 < p.width; ++x0) {
+            if (!p.is_ink(x0, y0) || seen[size_t(y0) * p.width + x0]) continue;
+            std::vector<std::pair<int, int>> stack = {{x0, y0}}, members;
+            seen[size_t(y0) * p.width + x0] = 1;
+            while (!stack.empty()) {
+                const auto [x, y] = stack.back();
+                stack.pop_back();
+                members.push_back({x, y});
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        if (!p.is_ink(nx, ny) || seen[size_t(ny) * p.width + nx]) continue;
+                        seen[size_t(ny) * p.width + nx] = 1;
+                        stack.push_back({nx, ny});
+                    }
+            }
+            Blob b;
+            b.pixels = long(members.size());
+            for (const auto& [x, y] : members) b.x += x + 0.5, b.y += y + 0.5;
+            b.x /= b.pixels, b.y /= b.pixels;
+            for (const auto& [x, y] : members) {
+                const double dx = x + 0.5 - b.x, dy = y + 0.5 - b.y;
+                b.xx += dx * dx, b.xy += dx * dy, b.yy += dy * dy;
+            }
+            out.push_back(b);
+        }
+    return out;
+}
+
+// Marks lie along the baked field. On the tube seen from the side the field (the circumference,
+// as the hatch test checks) crosses the tube's image at right angles to its axis; each mark's
+// long axis (its blob's second moments) is compared with the field's projection at the mark,
+// read from the file. The pen shapes are a stroke and an arc along the field and a tick about 30
+// degrees off it (mirrored for half the marks), so most marks, not all, lie within a few degrees.
+TEST(Marks, MarksFollowTheBakedField) {
+    const std::string tube = bake_tube("marks_tube", 1500);
+    if (tube.empty()) GTEST_SKIP() << "inkbake is not built";
+    const ProjectedField field(tube);
+    ASSERT_TRUE(field.ok());
+    const Picture p = render_256(tube, {"--passes", "marks", "--ortho", "--view", "0,0", "--light", "0,0,1",
+                                        "--mark-size", "14", "--mark-band", "1", "--mark-curvature", "0.5"},
+                                 "marks_tube.png");
+    ASSERT_EQ(p.width, kSide);
+    std::vector<double> deviations;
+    for (const Blob& b : blobs(p)) {
+        if (b.pixels < 12 || b.pixels > 200) continue;  // a speck, or marks that touch
+        const double trace = b.xx + b.yy, gap = std::sqrt((b.xx - b.yy) * (b.xx - b.yy) + 4 * b.xy * b.xy);
+        if (trace - gap <= 0 || (trace + gap) / (trace - gap) < 4) continue;  // not elongated: no direction
+        double expected;
+        if (!field.angle_at(b.x, b.y, expected)) continue;
+        const double major = 0.5 * std::atan2(2 * b.xy, b.xx - b.yy);
+        deviations.push_back(line_difference_deg(line_angle_deg(std::cos(major), std::sin(major)), expected));
+    }
+    ASSERT_GE(deviations.size(), 15u) << "elongated marks on the tube's front";
+    std::sort(deviations.begin(), deviations.end());
+    EXPECT_LT(deviations[deviations.size() / 2], 15.0) << "median angle between the marks and the field";
+    EXPECT_LT(deviations[deviations.size() * 7 / 10], 25.0) << "70th percentile";
 }
 
 TEST(Marks, FileWithoutSeedsDrawsNothingAndSaysSo) {
