@@ -213,7 +213,8 @@ std::vector<Blob> blobs(const Picture& p) {
 // as the hatch test checks) crosses the tube's image at right angles to its axis; each mark's
 // long axis (its blob's second moments) is compared with the field's projection at the mark,
 // read from the file. The pen shapes are a stroke and an arc along the field and a tick about 30
-// degrees off it (mirrored for half the marks), so most marks, not all, lie within a few degrees.
+// degrees off it (mirrored for half the marks); the strokes and arcs are the clearly elongated
+// blobs, and lie within a few degrees (1.6 degrees median when written).
 TEST(Marks, MarksFollowTheBakedField) {
     const std::string tube = bake_tube("marks_tube", 1500);
     if (tube.empty()) GTEST_SKIP() << "inkbake is not built";
@@ -235,8 +236,8 @@ TEST(Marks, MarksFollowTheBakedField) {
     }
     ASSERT_GE(deviations.size(), 15u) << "elongated marks on the tube's front";
     std::sort(deviations.begin(), deviations.end());
-    EXPECT_LT(deviations[deviations.size() / 2], 15.0) << "median angle between the marks and the field";
-    EXPECT_LT(deviations[deviations.size() * 7 / 10], 25.0) << "70th percentile";
+    EXPECT_LT(deviations[deviations.size() / 2], 5.0) << "median angle between the marks and the field";
+    EXPECT_LT(deviations[deviations.size() * 7 / 10], 10.0) << "70th percentile";
 }
 
 TEST(Marks, FileWithoutSeedsDrawsNothingAndSaysSo) {
