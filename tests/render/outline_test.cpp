@@ -1,12 +1,14 @@
 // The outline pass alone (with its depth-only pre-pass) draws exactly the visible outline.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "outline_checks.h"
 #include "render_harness.h"
+#include "test_meshes.h"
 #include "view_math.h"
 
 namespace inkfin_test {
@@ -102,6 +104,44 @@ TEST(OutlineAlone, CreasesShowOnlyWhereVisible) {
     };
     for (Vec3 near_end : {Vec3{-1, 1, 1}, Vec3{1, -1, 1}, Vec3{1, 1, -1}}) EXPECT_GE(spoke_ink(near_end), 22);
     for (Vec3 far_end : {Vec3{1, -1, -1}, Vec3{-1, 1, -1}, Vec3{-1, -1, 1}}) EXPECT_EQ(spoke_ink(far_end), 0);
+}
+
+// An open mesh shows both its sides, and so its creases from both: a sheet folded by 60 degrees
+// along x = 0, seen from the front and from behind (where both faces look away from the camera,
+// and the fold is in plain view all the same).
+TEST(OutlineAlone, CreasesOfAnOpenMeshShowFromBothSides) {
+    TestMesh sheet;
+    const float points[6][3] = {{-1, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-1, 1, 0}, {0.5f, -1, -0.8660254f}, {0.5f, 1, -0.8660254f}};
+    for (const auto& p : points) sheet.vertices.push_back({{p[0], p[1], p[2]}, {0, 0, 1}});
+    sheet.triangles = {{{0, 1, 2}}, {{0, 2, 3}}, {{1, 4, 5}}, {{1, 5, 2}}};
+    const std::string file = scratch_dir() + "folded_sheet.emesh";
+    write_emesh(file, sheet);
+    // Bounds (-1, -1, -0.866) .. (0.5, 1, 0): center (-0.25, 0, -0.433).
+    const Vec3 center{-0.25, 0, -0.4330127};
+    double radius = 0;
+    for (const auto& p : points) {
+        const Vec3 d = Vec3{p[0], p[1], p[2]} - center;
+        radius = std::max(radius, std::sqrt(dot(d, d)));
+    }
+    for (const char* view : {"0,0", "180,0"}) {
+        SCOPED_TRACE(std::string("view ") + view);
+        const double azimuth = std::string(view) == "0,0" ? 0 : 180;
+        const ViewProjector project{center, radius, azimuth, 0, 0.9, true, 256, 256};
+        const Picture p = render(file, {"--ortho", "--view", view, "--crease-angle", "30"},
+                                 std::string("folded_sheet_") + (azimuth == 0 ? "front" : "back") + ".png");
+        ASSERT_EQ(p.width, 256);
+        const Pixel a = project({0, -1, 0}), b = project({0, 1, 0});
+        int missing = 0;
+        for (int s = 8; s <= 32; ++s) {  // the fold's middle, away from the boundary at its ends
+            const double t = s / 40.0;
+            const Pixel q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+            bool found = false;
+            for (int dy = -1; dy <= 1 && !found; ++dy)
+                for (int dx = -1; dx <= 1 && !found; ++dx) found = p.is_ink(int(q.x) + dx, int(q.y) + dy);
+            missing += !found;
+        }
+        EXPECT_EQ(missing, 0) << "gaps along the fold";
+    }
 }
 
 // A small cube wholly behind a big one: its front face's edges are silhouettes, and only the
