@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -45,12 +46,40 @@ std::vector<std::string> list_dir(const std::string& dir) {
 
 std::string program(const std::string& name) { return std::string(INKFIN_BIN_DIR) + "/" + name; }
 
+namespace {
+
+// The temporary folder, as TMPDIR names it (the POSIX rule), else /tmp.
+std::string temp_root() {
+    const char* tmpdir = getenv("TMPDIR");
+    return tmpdir && *tmpdir ? tmpdir : "/tmp";
+}
+
+// This process's folder under the temp root, removed with everything in it when the process
+// ends: a test run leaves nothing behind. Children made by fork() inherit the object but not
+// the ownership, so a child's exit never removes what its parent is still using.
+class ProcessScratch {
+public:
+    ProcessScratch() : owner_(getpid()), path_(temp_root() + "/inkfin-test-" + std::to_string(owner_)) {
+        mkdir(path_.c_str(), 0755);
+    }
+    ~ProcessScratch() {
+        if (getpid() != owner_) return;
+        std::error_code ignored;
+        std::filesystem::remove_all(path_, ignored);
+    }
+    const std::string& path() const { return path_; }
+
+private:
+    pid_t owner_;
+    std::string path_;
+};
+
+}  // namespace
+
 std::string fresh_dir(const std::string& hint) {
     static std::atomic<int> counter{0};
-    std::string base = std::string(getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp") + "/inkfin-test-" +
-                       std::to_string(getpid());
-    mkdir(base.c_str(), 0755);
-    std::string dir = base + "/" + hint + "-" + std::to_string(counter++);
+    static const ProcessScratch scratch;
+    std::string dir = scratch.path() + "/" + hint + "-" + std::to_string(counter++);
     mkdir(dir.c_str(), 0755);
     return dir;
 }

@@ -19,7 +19,8 @@ inkfin_add_gtest(test_format SOURCES ${FORMAT_TEST_SOURCES} LIBS inkfin_format P
 
 get_target_property(FORMAT_SOURCES inkfin_format SOURCES)
 list(TRANSFORM FORMAT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/../../format/)
-inkfin_add_gtest(test_format_asan SOURCES ${FORMAT_TEST_SOURCES} ${FORMAT_SOURCES} LIBS PkgConfig::XXHASH)
+inkfin_add_gtest(test_format_asan SOURCES ${FORMAT_TEST_SOURCES} ${FORMAT_SOURCES} LIBS PkgConfig::XXHASH
+                 TEST_PREFIX "asan.")
 target_include_directories(test_format_asan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../format)
 if(NOT INKFIN_SANITIZE)
   target_compile_options(test_format_asan PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -37,7 +38,10 @@ constexpr unsigned kChildSeconds = 30;
 
 std::string scratch_folder() {
     static const std::string folder = [] {
-        std::string base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : ::testing::TempDir();
+        // TMPDIR when the run names one (the suite's own folder under ctest), else memory:
+        // 1530 small files are written and read back.
+        const char* tmpdir = getenv("TMPDIR");
+        std::string base = tmpdir && *tmpdir ? tmpdir : access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
         std::string path = base + "/inkfin_malformed_" + std::to_string(getpid());
         mkdir(path.c_str(), 0700);
         return path;

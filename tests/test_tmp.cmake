@@ -1,0 +1,15 @@
+# The suite's temporary folder (tests/CMakeLists.txt): MODE=prepare empties it before the first
+# test, MODE=check fails, naming what is there, when a test left anything in it.
+if(MODE STREQUAL "prepare")
+  file(REMOVE_RECURSE "${DIR}")
+  file(MAKE_DIRECTORY "${DIR}")
+elseif(MODE STREQUAL "check")
+  file(GLOB left LIST_DIRECTORIES true RELATIVE "${DIR}" "${DIR}/*" "${DIR}/.*")
+  if(left)
+    list(JOIN left ", " names)
+    message(FATAL_ERROR "tests left these in ${DIR}: ${names}")
+  endif()
+  message(STATUS "${DIR} is empty: no test left anything behind")
+else()
+  message(FATAL_ERROR "test_tmp.cmake: MODE must be prepare or check")
+endif()
