@@ -207,7 +207,8 @@ def paired_ratio(row, key, peer_key):
     return ratio(row["inkbake_ms"], row.get(peer_key))
 
 
-def tables(rows, fixed_ms, machine):
+def tables(rows, fixed_ms, machine, peer_missing=None):
+    """The report's five tables. `peer_missing` says why the peer was not measured, if it was not."""
     lines = ["Machine: %s. Medians; ratios are between figures of this run." % machine, ""]
     lines += ["**Bake** (whole `inkbake` process, OBJ in, .emesh written and synced; the three tools run in "
               "turns, and each ratio is the median of the rounds' ratios)", "",
@@ -248,6 +249,9 @@ def tables(rows, fixed_ms, machine):
         lines.append("| {:,} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
             r["triangles"], fmt(r["fill"]), fmt(r["outline_paper"]), fmt(r["outline_pulled"]),
             fmt(r["outline_geometry"]), fmt(r["smooth_silhouette"]), fmt(r["shadow"]), fmt(r["fill_marks"]), memory))
+    if peer_missing:
+        lines += ["", "**Peer**: Blender Freestyle against inkview: not measured (%s)" % peer_missing]
+        return "\n".join(lines) + "\n"
     lines += ["", "**Peer**: Blender %s Freestyle (silhouette, border, crease; Cycles 1 sample underneath) against "
               "inkview, 1024×1024" % (rows[0].get("blender_version") or ""), "",
               "| triangles | Blender render with lines ms | without ms | Freestyle lines ms | inkview outline ms (%s fins, its default here, + depth pre-pass) | Freestyle ÷ inkview |" % default_fins(machine),
@@ -313,6 +317,24 @@ def plot(rows, fixed_ms, path, machine, draw_reused=False):
     return True
 
 
+def this_run(machine):
+    """What names this run when a later one reuses its figures: when, at which revision, where."""
+    try:
+        revision = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
+                                  text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        revision = "unknown"
+    return {"date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "revision": revision, "machine": machine}
+
+
+def describe_run(saved, path):
+    run_info = saved.get("run")
+    if not run_info:
+        return "%s (saved before runs were named: date and revision unknown)" % path.name
+    return "the run of %s at revision %s on %s (%s)" % (run_info["date"], run_info["revision"], run_info["machine"],
+                                                       path.name)
+
+
 def machine_name(tools, work):
     cpu = "unknown CPU"
     try:
@@ -324,7 +346,7 @@ def machine_name(tools, work):
         pass
     renderer = "?"
     try:
-        probe = Path("/tmp/inkfin_bench_probe_%d.png" % os.getpid())
+        probe = work / "probe.png"
         out = run([tools.inkview, ROOT / "tests" / "format" / "golden" / "cube_v1.emesh", "--headless", "-o",
                    probe, "--size", "8x8", "--profile"])[1]
         probe.unlink()
@@ -358,7 +380,8 @@ def main():
     if args.from_json:
         saved = json.loads(args.from_json.read_text())
         args.out.mkdir(parents=True, exist_ok=True)
-        report = "## inkfin benchmark\n\n" + tables(saved["rows"], saved["fixed_context_ms"], saved.get("machine", "?"))
+        report = "## inkfin benchmark\n\n" + tables(saved["rows"], saved["fixed_context_ms"], saved.get("machine", "?"),
+                                                     saved.get("peer_missing"))
         report += saved.get("notes", "")
         (args.out / "bench.md").write_text(report)
         plot(saved["rows"], saved["fixed_context_ms"], args.out / "bench.png", saved.get("machine", "?"),
@@ -366,9 +389,11 @@ def main():
         print(report)
         return
 
-    reused = {}
+    reused, reused_run = {}, None
     if args.reuse_draw:
-        for saved_row in json.loads(args.reuse_draw.read_text())["rows"]:
+        saved = json.loads(args.reuse_draw.read_text())
+        reused_run = saved
+        for saved_row in saved["rows"]:
             reused[saved_row["triangles"]] = {k: v for k, v in saved_row.items() if k in DRAW_AND_PEER_KEYS}
     tools = Tools(args.bin)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -376,11 +401,17 @@ def main():
     work.mkdir(exist_ok=True)
     levels = [0] if args.small else list(range(args.max_level + 1))
     blender_version = None
+    peer_missing = None if tools.blender else "Blender not installed"
     if tools.blender:
         try:
             blender_version = run([tools.blender, "--version"])[1].split("\n")[0].replace("Blender ", "")
         except RuntimeError:
             tools.blender = None
+            peer_missing = "blender --version failed"
+    if reused_run is not None:
+        # The peer's figures come from the saved run, and with them its reason for having none.
+        peer_missing = reused_run.get("peer_missing") if "peer_missing" in reused_run else (
+            None if any(r.get("lines_ms") is not None for r in reused_run["rows"]) else "not in the saved run")
 
     # The fixed cost of showing anything: start -> first frame of a 12-triangle cube (context,
     # programs, Mesa's shader compile at the first draw, a 1024x1024 clear).
@@ -422,19 +453,21 @@ def main():
     notes = ""
     if not tools.gltfpack:
         notes += "\ngltfpack is not installed (Debian: gltfpack): its columns are empty.\n"
-    if not tools.blender:
-        notes += "\nBlender is not installed (Debian: blender): the peer table is empty.\n"
+    if peer_missing == "Blender not installed" and not args.reuse_draw:
+        notes += "\nBlender is not installed (Debian: blender; `scripts/install-deps.sh --bench` installs it): the peer was not measured.\n"
     if not tools.has_tinyobj:
         notes += "\nbench_floor was built without tinyobjloader (Debian: libtinyobjloader-dev).\n"
     if args.reuse_draw:
-        notes += ("\nThe Draw and Peer tables (and the plot's lower half) are from an earlier run (%s), reused "
+        notes += ("\nThe Draw and Peer tables (and the plot's lower half) are from an earlier run, %s, reused "
                   "(--reuse-draw) because the passes' drawing code had not changed since; the Bake, Size and "
-                  "Load tables are this run's.\n" % args.reuse_draw.name)
-    notes += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
-              "inkview --headless --bench runs there unchanged).\n")
-    report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine) + notes
+                  "Load tables are this run's.\n" % describe_run(reused_run, args.reuse_draw))
+    if "NVIDIA" not in machine:
+        notes += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
+                  "inkview --headless --bench runs there unchanged).\n")
+    report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine, peer_missing) + notes
     (args.out / "bench.md").write_text(report)
     (args.out / "bench.json").write_text(json.dumps({"fixed_context_ms": fixed_ms, "machine": machine, "notes": notes,
+                                                     "run": this_run(machine), "peer_missing": peer_missing,
                                                      "rows": rows}, indent=1))
     plotted = plot(rows, fixed_ms, args.out / "bench.png", machine, bool(args.reuse_draw))
     print(report)

@@ -27,14 +27,24 @@ if(TARGET inkbake)
   add_dependencies(test_render inkbake)
 endif()
 
-# Every shader as the program compiles it (includes resolved), checked by the reference compiler.
-find_program(INKFIN_GLSLANG_VALIDATOR glslangValidator)
-get_property(INKFIN_EXPANDED_SHADERS GLOBAL PROPERTY INKFIN_EXPANDED_SHADERS)
-if(INKFIN_GLSLANG_VALIDATOR)
-  foreach(shader IN LISTS INKFIN_EXPANDED_SHADERS)
-    get_filename_component(name ${shader} NAME)
-    add_test(NAME glslang.${name} COMMAND ${INKFIN_GLSLANG_VALIDATOR} ${shader})
-  endforeach()
-else()
-  message(WARNING "glslangValidator not found (Debian: glslang-tools): shader checks are not registered")
+# The window tests run inkview under Xvfb (window_test.cpp): a test build without it fails to
+# configure, so they are never skipped on a machine that followed the README.
+find_program(INKFIN_XVFB_RUN xvfb-run)
+if(NOT INKFIN_XVFB_RUN)
+  message(FATAL_ERROR "xvfb-run not found (Debian: xvfb, xauth): the window tests need it; "
+                      "scripts/install-deps.sh --tests installs it")
 endif()
+
+# Every shader as the program compiles it (includes resolved), checked by the reference compiler.
+# A test build without it fails to configure: the checks are never silently left out.
+find_program(INKFIN_GLSLANG_VALIDATOR glslangValidator)
+if(NOT INKFIN_GLSLANG_VALIDATOR)
+  message(FATAL_ERROR "glslangValidator not found (Debian: glslang-tools): the test build checks every shader "
+                      "with it; scripts/install-deps.sh --tests installs it")
+endif()
+get_property(INKFIN_EXPANDED_SHADERS GLOBAL PROPERTY INKFIN_EXPANDED_SHADERS)
+foreach(shader IN LISTS INKFIN_EXPANDED_SHADERS)
+  get_filename_component(name ${shader} NAME)
+  add_test(NAME glslang.${name} COMMAND ${INKFIN_GLSLANG_VALIDATOR} ${shader})
+  set_tests_properties(glslang.${name} PROPERTIES ${INKFIN_TEST_TMP_PROPERTIES})
+endforeach()
