@@ -9,6 +9,7 @@ add_library(inkfin_format STATIC
   atomic_file.cpp
   huge_pages.cpp
   mapped_file.cpp
+  verify_hashes.cpp
 )
 target_include_directories(inkfin_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "errors.h"
@@ -33,6 +34,14 @@ void buffer_storage_checked(unsigned buffer, size_t bytes, const void* data, uns
     if (bytes > kMaxBufferBytes)
         throw InternalError(std::string("too_large: ") + what + " needs " + std::to_string(bytes) +
                             " bytes in one buffer, above the 2 GiB a GL buffer is given here");
+    // Test seam: INKFIN_TEST_BUFFER_LIMIT=BYTES lowers that cap, so the window tests can make a
+    // small mesh's paper fins fail as a huge mesh's do.
+    if (const char* forced = std::getenv("INKFIN_TEST_BUFFER_LIMIT"); forced && *forced) {
+        const unsigned long long limit = std::strtoull(forced, nullptr, 10);
+        if (bytes > limit)
+            throw InternalError(std::string("too_large: ") + what + " needs " + std::to_string(bytes) +
+                                " bytes in one buffer, above the test limit of " + std::to_string(limit));
+    }
     check_gl("before allocating a buffer");  // an earlier error must not be blamed on this one
     glNamedBufferStorage(buffer, GLsizeiptr(bytes), data, flags);
     const GLenum error = glGetError();

@@ -2,6 +2,7 @@
 
 #include <climits>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,7 @@ double surface_area(const emesh::View& view) {
 
 }  // namespace
 
-GpuMesh upload_mesh(const LoadedMesh& mesh) {
+GpuMesh upload_mesh(LoadedMesh& mesh) {
     const emesh::View& view = mesh.view;
     // Draw calls take GLsizei (int) counts: 3 indices per triangle, 6 fin corners per edge.
     if (view.triangles.size > size_t(INT_MAX / 3) || view.evos.size > size_t(INT_MAX / 6) ||
@@ -108,9 +109,17 @@ GpuMesh upload_mesh(const LoadedMesh& mesh) {
         failure.set_subject_if_empty(mesh.path);
         throw;
     }
-    // Checked after the last read of the mapping: a file truncated or rewritten while it was
-    // checked and copied (the truncation guard turned any fault into zeros) is not drawn.
+    // Checked after the last read of the mapping, the hash threads' included: a file truncated
+    // or rewritten while it was checked and copied (the truncation guard turned any fault into
+    // zeros) is not drawn, and is reported as changed rather than as damaged.
+    std::optional<Failure> hash_failure;
+    try {
+        finish_hash_check(mesh);
+    } catch (const Failure& failure) {
+        hash_failure = failure;
+    }
     if (emesh::Error error = mesh.file.check_unchanged()) throw Failure(kExitIo, mesh.path, error.message);
+    if (hash_failure) throw *hash_failure;
     return gpu;
 }
 

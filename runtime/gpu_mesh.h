@@ -51,10 +51,13 @@ struct GpuMesh {
     }
 };
 
-// Hands the mapped sections to glNamedBufferStorage (no copy on our side). The counts were
-// checked by emesh::open(); this adds the limits of GL's signed draw counts. Throws Failure:
-// kExitIo when the file was truncated or rewritten while it was being read.
-GpuMesh upload_mesh(const LoadedMesh& mesh);
+// Hands the mapped sections to glNamedBufferStorage (no copy on our side) while load_mesh()'s
+// threads check the hashes, then waits for them: nothing is returned, so nothing is drawn, from a
+// file whose hashes fail. The counts were checked by emesh::open(); this adds the limits of GL's
+// signed draw counts. Throws Failure: kExitIo when the file was truncated or rewritten while it
+// was being read (that comes first: such a file's hashes fail too), kExitInvalidFile when a hash
+// differs, kExitInternal when GL cannot hold it (the buffers made so far are freed).
+GpuMesh upload_mesh(LoadedMesh& mesh);
 
 // A vertex array over the mesh's triangles with VERT's position at attribute 0 and its normal at
 // attribute 1 (binding 0): what every pass that rasterizes the surface starts from. Empty (no

@@ -111,9 +111,10 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
 
 int run_headless(const Options& options, Clock::time_point start) {
     RenderSettings settings = options.render;
-    // The file is checked before there is a context: a bad file never meets GL.
+    // The file's structure is checked before there is a context: a malformed file never meets GL.
+    // Its hashes are checked on other threads meanwhile; a mismatch stops the run before a draw.
     auto step = Clock::now();
-    LoadedMesh mesh = load_mesh(options.input);
+    LoadedMesh mesh = load_mesh(options.input, !options.ignore_hashes);  // hashes checked beside what follows
     const double map_ms = milliseconds_since(step);
 
     step = Clock::now();
@@ -131,6 +132,7 @@ int run_headless(const Options& options, Clock::time_point start) {
 
     step = Clock::now();
     renderer.set_mesh(upload_mesh(mesh));
+    const double hash_wait_ms = mesh.hash_wait_ms;
     mesh = LoadedMesh();  // the GPU has the bytes: unmap, so nothing done to the file can fault us
     glFinish();
     const double upload_ms = milliseconds_since(step);
@@ -172,6 +174,10 @@ int run_headless(const Options& options, Clock::time_point start) {
                      map_ms, context_ms, programs_ms, upload_ms, prepare_ms, fin_mode_name(settings.fins), draw_ms,
                      first_frame_ms, write_ms);
     }
+    if (options.profile && options.ignore_hashes) std::fprintf(stderr, "profile: hashes not checked (--ignore-hashes)\n");
+    if (options.profile && !options.ignore_hashes)
+        std::fprintf(stderr, "profile: hashes checked beside the context and the upload, which then waited %.2f ms for them\n",
+                     hash_wait_ms);
     if (options.bench_frames > 0) run_bench(renderer, settings, options.bench_frames);
     return kExitOk;
 }

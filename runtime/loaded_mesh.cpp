@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <thread>
 
 #include "errors.h"
 
@@ -20,9 +23,43 @@ void truncate_for_test(const LoadedMesh& mesh) {
         throw Failure(kExitIo, mesh.path, "test truncation failed");
 }
 
+// The hash threads: INKFIN_THREADS when set (as for the bake; 1 checks on one thread), else one
+// per core. The upload runs beside them, so the check costs a load only its longest section.
+unsigned hash_threads() {
+    if (const char* forced = std::getenv("INKFIN_THREADS")) {
+        const long n = std::strtol(forced, nullptr, 10);
+        if (n >= 1) return unsigned(std::min(n, 64L));
+    }
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
 }  // namespace
 
-LoadedMesh load_mesh(const std::string& path) {
+LoadedMesh& LoadedMesh::operator=(LoadedMesh&& other) noexcept {
+    hashes.reset();  // joins, while this mesh's bytes are still mapped
+    path = std::move(other.path);
+    file = std::move(other.file);
+    view = other.view;
+    bbox_center = other.bbox_center;
+    radius = other.radius;
+    hashes = std::move(other.hashes);
+    hash_wait_ms = other.hash_wait_ms;
+    return *this;
+}
+
+void finish_hash_check(LoadedMesh& mesh) {
+    if (!mesh.hashes) return;
+    const auto start = std::chrono::steady_clock::now();
+    const emesh::Error error = mesh.hashes->wait();
+    mesh.hashes.reset();
+    mesh.hash_wait_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (error)
+        throw Failure(kExitInvalidFile, mesh.path,
+                      std::string(emesh::error_code_name(error.code)) + ": " + error.message +
+                          " (the file is damaged or was edited; --ignore-hashes draws it anyway)");
+}
+
+LoadedMesh load_mesh(const std::string& path, bool check_hashes) {
     LoadedMesh mesh;
     mesh.path = path;
     if (emesh::Error error = mesh.file.map(path, emesh::MappedFile::Prefault::all)) throw Failure(kExitIo, path, error.message);
@@ -49,6 +86,8 @@ LoadedMesh load_mesh(const std::string& path) {
     // A single point (or an empty mesh) still gets a camera.
     mesh.radius = header.radius > 0.0f ? header.radius : 1.0f;
     truncate_for_test(mesh);
+    // Last, once nothing here can throw: the threads read the mapping until they are joined.
+    if (check_hashes) mesh.hashes = std::make_unique<emesh::HashCheck>(mesh.view, hash_threads());
     return mesh;
 }
 

@@ -153,6 +153,9 @@ ParseResult parse_options(int argc, char** argv) {
     std::optional<float> crease;
 
     app.add_option("file", options.input, "A .emesh file (made by inkbake)")->required();
+    app.add_flag("--ignore-hashes", options.ignore_hashes,
+                 "Draw the file even when its hashes say it is damaged (exit 3 otherwise); its structure "
+                 "and indices are still checked");
 
     auto* output_group = "Output";
     app.add_flag("--headless", options.headless,

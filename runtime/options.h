@@ -61,6 +61,9 @@ struct RenderSettings {
 
 struct Options {
     std::string input;
+    // --ignore-hashes: draw a file whose section or table hashes do not match (its structure and
+    // every index are still checked, so it is safe to draw, only maybe not what was baked).
+    bool ignore_hashes = false;
     bool headless = false;
     std::string output;            // headless PNG
     std::string screenshot;        // window: save the last frame here, then quit

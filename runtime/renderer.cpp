@@ -9,13 +9,15 @@ namespace inkfin {
 
 Renderer::Renderer() = default;
 
-void Renderer::set_mesh(GpuMesh mesh) {
+GpuMesh Renderer::set_mesh(GpuMesh mesh) {
+    GpuMesh previous = std::move(mesh_);
     mesh_ = std::move(mesh);
     fill_.attach(mesh_);
     outline_.attach(mesh_);
     shadow_.attach(mesh_);
     silhouette_.attach(mesh_);
     hatch_.attach(mesh_);
+    return previous;
 }
 
 void Renderer::prepare(const RenderSettings& settings) {

@@ -16,7 +16,9 @@ namespace inkfin {
 class Renderer {
 public:
     Renderer();  // compiles the fill program, loads the stroke texture; needs a current context
-    void set_mesh(GpuMesh mesh);
+    // Draws `mesh` from now on and hands back the one it replaces (empty the first time), so a
+    // caller can put it back if the new one cannot be drawn.
+    GpuMesh set_mesh(GpuMesh mesh);
     const GpuMesh& mesh() const { return mesh_; }
 
     // Compiles and builds what drawing `settings` needs, so the first draw is only drawing.

@@ -1,11 +1,22 @@
 // `inkview FILE`: the interactive window. GLFW's mouse and key events go to window_controls
-// (listed by kWindowKeysHelp); the title shows the frame time.
+// (listed by kWindowKeysHelp); the title shows the frame time and the status line.
+//
+// Nothing the user can do from the window ends it with an error: a frame that fails (a fin mode
+// or pass beyond this GL, an allocation the driver refuses) goes back to the last settings that
+// drew, a reload that fails (a broken, damaged or vanished file) keeps the mesh that is shown, a
+// screenshot that cannot be written is skipped; each says so in one line on stderr and in the
+// title. Only the start (nothing drawn yet to go back to) exits as the headless path does.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <new>
+#include <optional>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -25,6 +36,9 @@ namespace inkfin {
 
 namespace {
 
+// How long the title shows a status before it goes back to the frame time alone.
+constexpr auto kStatusShown = std::chrono::seconds(15);
+
 struct WindowState {
     const Options* options = nullptr;
     ViewControls controls;
@@ -33,6 +47,9 @@ struct WindowState {
     // The window draws only when something changed: llvmpipe would otherwise keep the CPU busy
     // redrawing the same picture.
     bool needs_redraw = true;
+    std::string status;        // in the title until kStatusShown has passed (see report())
+    Clock::time_point status_since;
+    bool title_stale = true;   // the title must be set again (status came or went)
 };
 
 WindowState& state_of(GLFWwindow* window) {
@@ -51,41 +68,38 @@ void print_settings(const RenderSettings& s) {
     std::fflush(stdout);
 }
 
-bool control_key_for(int glfw_key, ControlKey& key) {
+// GLFW's code for a key, by the name window_controls knows it by (printable keys are their
+// ASCII character in GLFW).
+std::optional<ControlKey> control_key_for(int glfw_key) {
     switch (glfw_key) {
-    case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q: key = ControlKey::quit; return true;
-    case GLFW_KEY_1: key = ControlKey::toggle_fill; return true;
-    case GLFW_KEY_2: key = ControlKey::toggle_outline; return true;
-    case GLFW_KEY_3: key = ControlKey::toggle_shadow; return true;
-    case GLFW_KEY_4: key = ControlKey::toggle_smooth_silhouette; return true;
-    case GLFW_KEY_5: key = ControlKey::toggle_marks; return true;
-    case GLFW_KEY_6: key = ControlKey::toggle_hatch; return true;
-    case GLFW_KEY_G: key = ControlKey::toggle_ragged; return true;
-    case GLFW_KEY_LEFT_BRACKET: key = ControlKey::alpha_down; return true;
-    case GLFW_KEY_RIGHT_BRACKET: key = ControlKey::alpha_up; return true;
-    case GLFW_KEY_MINUS: key = ControlKey::line_thinner; return true;
-    case GLFW_KEY_EQUAL: key = ControlKey::line_wider; return true;
-    case GLFW_KEY_LEFT: key = ControlKey::light_left; return true;
-    case GLFW_KEY_RIGHT: key = ControlKey::light_right; return true;
-    case GLFW_KEY_UP: key = ControlKey::light_up; return true;
-    case GLFW_KEY_DOWN: key = ControlKey::light_down; return true;
-    case GLFW_KEY_F: key = ControlKey::next_fin_mode; return true;
-    case GLFW_KEY_C: key = ControlKey::toggle_creases; return true;
-    case GLFW_KEY_O: key = ControlKey::toggle_ortho; return true;
-    case GLFW_KEY_HOME: key = ControlKey::reset_view; return true;
-    case GLFW_KEY_S: key = ControlKey::screenshot; return true;
-    case GLFW_KEY_R: key = ControlKey::reload; return true;
-    case GLFW_KEY_H: key = ControlKey::help; return true;
-    default: return false;
+    case GLFW_KEY_ESCAPE: return control_key_named("Esc");
+    case GLFW_KEY_HOME: return control_key_named("Home");
+    case GLFW_KEY_LEFT: return control_key_named("Left");
+    case GLFW_KEY_RIGHT: return control_key_named("Right");
+    case GLFW_KEY_UP: return control_key_named("Up");
+    case GLFW_KEY_DOWN: return control_key_named("Down");
+    default: break;
     }
+    if (glfw_key < 32 || glfw_key > 126) return std::nullopt;
+    return control_key_named(std::string(1, char(glfw_key)));
 }
 
-void on_key(GLFWwindow* window, int glfw_key, int, int action, int) {
-    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-    WindowState& st = state_of(window);
-    ControlKey key;
-    if (!control_key_for(glfw_key, key)) return;
+// One line on stderr, `inkview: error: FILE: WHAT (NOTE)`, and the same in the title: what the
+// window says instead of dying.
+void report(WindowState& st, const std::string& subject, const std::string& what, const std::string& note) {
+    const std::string line = what + (note.empty() ? "" : " (" + note + ")");
+    std::fprintf(stderr, "inkview: error: %s: %s\n", subject.c_str(), line.c_str());
+    std::fflush(stderr);
+    st.status = "error: " + line;
+    st.status_since = Clock::now();
+    st.title_stale = true;
+}
+
+void report(WindowState& st, const Failure& failure, const std::string& note) {
+    report(st, failure.subject().empty() ? st.options->input : failure.subject(), failure.what(), note);
+}
+
+void press(GLFWwindow* window, WindowState& st, ControlKey key) {
     if (apply_key(st.controls, key, st.options->render)) print_settings(st.controls.settings);
     st.needs_redraw = true;
     if (st.controls.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -94,6 +108,11 @@ void on_key(GLFWwindow* window, int glfw_key, int, int action, int) {
         std::printf("%s", kWindowKeysHelp);
         std::fflush(stdout);
     }
+}
+
+void on_key(GLFWwindow* window, int glfw_key, int, int action, int) {
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    if (const std::optional<ControlKey> key = control_key_for(glfw_key)) press(window, state_of(window), *key);
 }
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
@@ -139,12 +158,133 @@ void save_frame(const std::string& path, int width, int height) {
     write_png_atomic(path, read_pixels(width, height));
 }
 
+// Test seam: INKFIN_TEST_KEYS="F F R" presses these keys (names as control_key_named() takes
+// them), one after each drawn frame, and the frame after the last one is the window's last (it
+// is saved with --screenshot; give --frames a high count, since --screenshot alone means one
+// frame). Two more words let a test change the file at a known moment: `touch:PATH` creates
+// PATH, `wait:PATH` waits (up to 60 s) until PATH exists. The window tests drive the viewer so.
+class TestKeys {
+public:
+    TestKeys() {
+        const char* script = std::getenv("INKFIN_TEST_KEYS");
+        if (!script) return;
+        active_ = true;
+        std::istringstream words(script);
+        for (std::string word; words >> word;) {
+            if (word.rfind("touch:", 0) != 0 && word.rfind("wait:", 0) != 0 && !control_key_named(word))
+                throw Failure(kExitUsage, "", "INKFIN_TEST_KEYS: unknown key '" + word + "'");
+            words_.push_back(word);
+        }
+    }
+    bool active() const { return active_; }
+    bool finished() const { return active_ && next_ == words_.size(); }
+
+    // After a drawn frame: the file steps up to the next key, and that key.
+    void after_frame(GLFWwindow* window, WindowState& st) {
+        while (next_ < words_.size()) {
+            const std::string& word = words_[next_++];
+            if (word.rfind("touch:", 0) == 0) {
+                std::FILE* file = std::fopen(word.c_str() + 6, "w");
+                if (!file) throw Failure(kExitIo, word.substr(6), "INKFIN_TEST_KEYS: cannot create it");
+                std::fclose(file);
+            } else if (word.rfind("wait:", 0) == 0) {
+                const auto until = Clock::now() + std::chrono::seconds(60);
+                while (!std::filesystem::exists(word.substr(5))) {
+                    if (Clock::now() > until) throw Failure(kExitInternal, word.substr(5), "INKFIN_TEST_KEYS: waited 60 s");
+                    glfwPollEvents();
+                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                }
+            } else {
+                press(window, st, *control_key_named(word));
+                return;
+            }
+        }
+    }
+
+private:
+    bool active_ = false;
+    std::vector<std::string> words_;
+    size_t next_ = 0;
+};
+
+// The frame's state the window can go back to when a frame fails.
+struct LastGood {
+    bool drawn = false;              // no frame drawn yet: a failure then ends the program
+    RenderSettings settings;         // of the last frame that drew
+    std::optional<GpuMesh> replaced; // the mesh a reload replaced, until the new one has drawn
+    int failures_in_a_row = 0;
+};
+
+// Draws a frame; on a Failure (GL beyond its limits, out of memory) goes back one step, says so
+// and returns false, so that the caller draws again: first to the mesh a reload replaced, then
+// to the last settings that drew. A failure with nothing left to go back to is thrown.
+bool draw_or_go_back(Renderer& renderer, WindowState& st, LastGood& good, int width, int height) {
+    ViewControls& controls = st.controls;
+    std::optional<Failure> failed;
+    try {
+        renderer.draw(controls.settings, width, height, controls.pan);
+        glFinish();  // so the title shows the frame's real cost (llvmpipe draws here)
+        check_gl("drawing a frame");
+    } catch (const Failure& failure) {
+        failed = failure;
+    } catch (const std::bad_alloc&) {
+        failed = Failure(kExitInternal, "", "out of memory");
+    }
+    if (failed) {
+        if (!good.drawn || good.failures_in_a_row >= 2) throw *failed;
+        ++good.failures_in_a_row;
+        if (good.replaced) {
+            renderer.set_mesh(std::move(*good.replaced));  // the reloaded mesh that failed goes
+            good.replaced.reset();
+            report(st, *failed, "kept the previous mesh");
+        } else {
+            report(st, *failed, kept_settings_note(controls.settings, good.settings));
+            controls.settings = good.settings;
+            print_settings(controls.settings);
+        }
+        st.needs_redraw = true;
+        return false;
+    }
+    good.drawn = true;
+    good.settings = controls.settings;
+    good.replaced.reset();  // the reloaded mesh drew: the old one's GPU memory goes
+    good.failures_in_a_row = 0;
+    return true;
+}
+
+// R: the file again, checked as at the start (hashes too). The previous mesh stays until the
+// new one has drawn a frame; a file that cannot be loaded leaves everything as it was.
+void reload(Renderer& renderer, WindowState& st, LastGood& good) {
+    const Options& options = *st.options;
+    try {
+        // Mapped only for the upload; the mesh shown is replaced only when it worked.
+        LoadedMesh loaded = load_mesh(options.input, !options.ignore_hashes);
+        GpuMesh fresh = upload_mesh(loaded);
+        loaded = LoadedMesh();
+        GpuMesh previous = renderer.set_mesh(std::move(fresh));
+        if (!good.replaced) good.replaced = std::move(previous);  // the one that drew, not one in between
+        std::printf("inkview: reloaded %s\n", options.input.c_str());
+        std::fflush(stdout);
+        st.status = "reloaded";
+        st.status_since = Clock::now();
+        st.title_stale = true;
+    } catch (const Failure& failure) {
+        // Keep showing the last good mesh; the file may be half written by a bake, or damaged.
+        report(st, failure, "kept the previous mesh");
+    } catch (const std::bad_alloc&) {
+        report(st, options.input, "out of memory", "kept the previous mesh");
+    }
+}
+
 }  // namespace
 
 int run_window(const Options& options, Clock::time_point start) {
-    LoadedMesh mesh = load_mesh(options.input);  // checked before there is a window
-    const std::string title_base = "inkview - " + std::filesystem::path(options.input).filename().string();
-    GlfwWindow window(options.render.width, options.render.height, title_base, options.render.msaa);
+    // Checked before there is a window; the hashes are checked meanwhile, and by the end of the
+    // upload (a damaged file then exits 3 before anything is drawn).
+    LoadedMesh mesh = load_mesh(options.input, !options.ignore_hashes);
+    TestKeys test_keys;
+    const std::string file_name = std::filesystem::path(options.input).filename().string();
+    GlfwWindow window(options.render.width, options.render.height, "inkview - " + file_name, options.render.msaa);
     require_gl_45();
     glfwSwapInterval(options.frames > 0 ? 0 : 1);  // --frames runs as fast as it can
 
@@ -164,71 +304,74 @@ int run_window(const Options& options, Clock::time_point start) {
     glfwSetScrollCallback(window.get(), on_scroll);
     glfwSetFramebufferSizeCallback(window.get(), on_framebuffer_size);
     glfwSetWindowRefreshCallback(window.get(), on_resize_or_expose);
-    if (options.frames == 0) {
+    if (options.frames == 0 && !test_keys.active()) {
         std::printf("%s", kWindowKeysHelp);
         print_settings(state.controls.settings);
     }
 
+    LastGood good;
     int frame = 0;
     double smoothed_ms = 0.0;
     auto last_title = Clock::now();
     const bool run_free = options.frames > 0;  // --frames: draw every iteration, then quit
     while (!glfwWindowShouldClose(window.get())) {
         if (run_free || state.needs_redraw) glfwPollEvents();
+        else if (!state.status.empty())  // wake when the status is due to go
+            glfwWaitEventsTimeout(std::max(0.01, std::chrono::duration<double>(kStatusShown - (Clock::now() - state.status_since)).count()));
         else glfwWaitEvents();
+        if (!state.status.empty() && Clock::now() - state.status_since >= kStatusShown) {
+            state.status.clear();
+            state.title_stale = true;
+        }
         ViewControls& controls = state.controls;
         if (controls.screenshot || controls.reload) state.needs_redraw = true;
-        if (!run_free && !state.needs_redraw) continue;
-        state.needs_redraw = false;
-        if (controls.reload) {
-            controls.reload = false;
-            try {
-                // Mapped only for the upload; the previous mesh is replaced only when it worked.
-                renderer.set_mesh(upload_mesh(load_mesh(options.input)));
-                std::printf("inkview: reloaded %s\n", options.input.c_str());
-            } catch (const Failure& failure) {
-                // Keep showing the last good mesh; the file may be half written by a bake.
-                std::fprintf(stderr, "inkview: error: %s: %s (kept the previous mesh)\n",
-                             failure.subject().empty() ? options.input.c_str() : failure.subject().c_str(),
-                             failure.what());
+        if (!run_free && !state.needs_redraw && !state.title_stale) continue;
+        if (run_free || state.needs_redraw) {
+            state.needs_redraw = false;
+            if (controls.reload) {
+                controls.reload = false;
+                reload(renderer, state, good);
             }
-        }
-        int width = 0, height = 0;
-        glfwGetFramebufferSize(window.get(), &width, &height);
-        if (width <= 0 || height <= 0) {  // minimized
-            glfwWaitEvents();
-            continue;
-        }
-        const auto frame_start = Clock::now();
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        renderer.draw(controls.settings, width, height, controls.pan);
-        glFinish();  // so the title shows the frame's real cost (llvmpipe draws here)
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
-        smoothed_ms = frame == 0 ? ms : 0.9 * smoothed_ms + 0.1 * ms;
-        if (frame == 0 && options.profile)
-            std::fprintf(stderr, "profile: first frame drawn at %.2f ms after start\n",
-                         std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-        check_gl("drawing a frame");
-        ++frame;
+            int width = 0, height = 0;
+            glfwGetFramebufferSize(window.get(), &width, &height);
+            if (width <= 0 || height <= 0) {  // minimized
+                glfwWaitEvents();
+                continue;
+            }
+            const auto frame_start = Clock::now();
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            if (!draw_or_go_back(renderer, state, good, width, height)) continue;  // drawn again next turn
+            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
+            smoothed_ms = frame == 0 ? ms : 0.9 * smoothed_ms + 0.1 * ms;
+            if (frame == 0 && options.profile)
+                std::fprintf(stderr, "profile: first frame drawn at %.2f ms after start\n",
+                             std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+            ++frame;
 
-        if (controls.screenshot) {
-            controls.screenshot = false;
-            const std::string name = next_screenshot_name();
-            save_frame(name, width, height);
-            std::printf("inkview: saved %s\n", name.c_str());
+            if (controls.screenshot) {
+                controls.screenshot = false;
+                const std::string name = next_screenshot_name();
+                try {
+                    save_frame(name, width, height);
+                    std::printf("inkview: saved %s\n", name.c_str());
+                } catch (const Failure& failure) {
+                    report(state, failure, "no screenshot saved");
+                }
+            }
+            const bool last_frame = (options.frames > 0 && frame >= options.frames) || test_keys.finished();
+            if (last_frame && !options.screenshot.empty()) save_frame(options.screenshot, width, height);
+            glfwSwapBuffers(window.get());
+            if (last_frame) break;
+            test_keys.after_frame(window.get(), state);
         }
-        const bool last_frame = options.frames > 0 && frame >= options.frames;
-        if (last_frame && !options.screenshot.empty()) save_frame(options.screenshot, width, height);
-        glfwSwapBuffers(window.get());
-        if (last_frame) break;
 
-        // At most twice a second, and always after a lone redraw, so the title stays current.
-        if (Clock::now() - last_title > std::chrono::milliseconds(500) || !state.needs_redraw) {
+        // At most twice a second, and always after a lone redraw or a status change, so the
+        // title stays current.
+        if (Clock::now() - last_title > std::chrono::milliseconds(500) || !state.needs_redraw || state.title_stale) {
             last_title = Clock::now();
-            char title[256];
-            std::snprintf(title, sizeof title, "%s - %.1f ms/frame (%.0f fps) - %s fins", title_base.c_str(),
-                          smoothed_ms, smoothed_ms > 0 ? 1000.0 / smoothed_ms : 0.0, fin_mode_name(controls.settings.fins));
-            glfwSetWindowTitle(window.get(), title);
+            state.title_stale = false;
+            glfwSetWindowTitle(window.get(),
+                               window_title(file_name, smoothed_ms, controls.settings.fins, state.status).c_str());
         }
     }
     return kExitOk;

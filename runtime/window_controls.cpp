@@ -1,7 +1,9 @@
 #include "window_controls.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -24,6 +26,44 @@ FinMode next(FinMode mode) {
 }
 
 }  // namespace
+
+std::optional<ControlKey> control_key_named(const std::string& name) {
+    struct Named {
+        const char* name;
+        ControlKey key;
+    };
+    static const Named kKeys[] = {
+        {"Esc", ControlKey::quit}, {"Q", ControlKey::quit},
+        {"1", ControlKey::toggle_fill}, {"2", ControlKey::toggle_outline},
+        {"3", ControlKey::toggle_shadow}, {"4", ControlKey::toggle_smooth_silhouette},
+        {"5", ControlKey::toggle_marks}, {"6", ControlKey::toggle_hatch},
+        {"G", ControlKey::toggle_ragged}, {"[", ControlKey::alpha_down}, {"]", ControlKey::alpha_up},
+        {"-", ControlKey::line_thinner}, {"=", ControlKey::line_wider},
+        {"Left", ControlKey::light_left}, {"Right", ControlKey::light_right},
+        {"Up", ControlKey::light_up}, {"Down", ControlKey::light_down},
+        {"F", ControlKey::next_fin_mode}, {"C", ControlKey::toggle_creases}, {"O", ControlKey::toggle_ortho},
+        {"Home", ControlKey::reset_view}, {"S", ControlKey::screenshot}, {"R", ControlKey::reload},
+        {"H", ControlKey::help},
+    };
+    std::string wanted = name;
+    if (wanted.size() == 1) wanted[0] = char(std::toupper(static_cast<unsigned char>(wanted[0])));
+    for (const Named& k : kKeys)
+        if (wanted == k.name) return k.key;
+    return std::nullopt;
+}
+
+std::string window_title(const std::string& file_name, double frame_ms, FinMode fins, const std::string& status) {
+    char timing[64];
+    std::snprintf(timing, sizeof timing, "%.1f ms/frame (%.0f fps)", frame_ms, frame_ms > 0 ? 1000.0 / frame_ms : 0.0);
+    std::string title = "inkview - " + file_name + " - " + timing + " - " + fin_mode_name(fins) + " fins";
+    if (!status.empty()) title += " - " + status;
+    return title;
+}
+
+std::string kept_settings_note(const RenderSettings& failed, const RenderSettings& kept) {
+    if (failed.fins != kept.fins) return std::string("kept ") + fin_mode_name(kept.fins) + " fins";
+    return "kept the previous settings";
+}
 
 bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     RenderSettings& s = c.settings;

@@ -3,6 +3,9 @@
 // GLFW's events here.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include <glm/vec2.hpp>
 
 #include "options.h"
@@ -29,6 +32,19 @@ constexpr float kAlphaStep = 0.05f;
 constexpr float kLineWidthStep = 0.5f;
 constexpr float kDefaultCreaseDeg = 60.0f;
 constexpr float kDefaultRaggedAmount = 0.25f;  // G when the command line left --ragged off
+
+// The key a name stands for, as kWindowKeysHelp writes it: a printable key's character ("F" or
+// "f", "1", "[", "-", "="), or "Esc", "Home", "Left", "Right", "Up", "Down". GLFW's key codes
+// (printable ones are their ASCII character) and the test-only key script both map through it.
+std::optional<ControlKey> control_key_named(const std::string& name);
+
+// The window's title: the file, the frame time, the fin mode and, while there is one, the status
+// (the last error or event, e.g. a failed fin switch), which is the window's one status line.
+std::string window_title(const std::string& file_name, double frame_ms, FinMode fins, const std::string& status);
+
+// What a frame that failed with `failed` went back to, for the error line: "kept pulled fins"
+// when the fin mode is what changed, else "kept the previous settings".
+std::string kept_settings_note(const RenderSettings& failed, const RenderSettings& kept);
 
 // `start` is the command line's settings: Home returns to its view, C uses its crease angle.
 // Returns whether the picture's settings changed.
