@@ -84,10 +84,10 @@ std::optional<ControlKey> control_key_for(int glfw_key) {
     return control_key_named(std::string(1, char(glfw_key)));
 }
 
-// One line on stderr, `inkview: error: FILE: WHAT (NOTE)`, and the same in the title: what the
+// One line on stderr, `inkview: error: FILE: WHAT; NOTE`, and the same in the title: what the
 // window says instead of dying.
 void report(WindowState& st, const std::string& subject, const std::string& what, const std::string& note) {
-    const std::string line = what + (note.empty() ? "" : " (" + note + ")");
+    const std::string line = what + (note.empty() ? "" : "; " + note);
     std::fprintf(stderr, "inkview: error: %s: %s\n", subject.c_str(), line.c_str());
     std::fflush(stderr);
     st.status = "error: " + line;

@@ -12,6 +12,8 @@ inkfin_add_gtest(test_render
     fin_modes_test.cpp
     reference_test.cpp
     window_test.cpp
+    window_status_test.cpp
+    hash_check_test.cpp
     bad_input_test.cpp
     logic_test.cpp
     edge_case_test.cpp

@@ -131,6 +131,104 @@ TEST(InkviewBadInput, FlippedHeaderAndTableBytesNeverCrash) {
     }
 }
 
+// --- Hashes: a damaged file is refused (exit 3, naming what differs), --ignore-hashes draws it.
+
+// The table index of the section with `tag`, and where its payload starts.
+struct Located {
+    size_t index = 0, offset = 0, size = 0;
+};
+Located locate(const std::vector<uint8_t>& bytes, uint32_t tag) {
+    emesh::View view;
+    EXPECT_FALSE(emesh::open(bytes.data(), bytes.size(), view));
+    for (size_t i = 0; i < view.sections.size; ++i)
+        if (view.sections[i].tag == tag) return {i, size_t(view.sections[i].offset), size_t(view.sections[i].size)};
+    ADD_FAILURE() << "no section " << emesh::tag_name(tag);
+    return {};
+}
+
+std::string hex16(uint64_t value) {
+    char text[24];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+    return text;
+}
+
+// Draws `input` with --ignore-hashes: exit 0 and a picture with ink in it.
+void expect_drawn_anyway(const std::string& input) {
+    const std::string out = scratch_dir() + "anyway.png";
+    std::remove(out.c_str());
+    RunResult run = run_inkview({input, "--headless", "-o", out, "--size", "64x64", "--ignore-hashes"});
+    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+    const Picture picture = read_png(out);
+    ASSERT_EQ(picture.width, 64);
+    long ink = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) ink += picture.is_ink(x, y);
+    EXPECT_GT(ink, 0);
+}
+
+// One bit of one payload byte changed, in every required section (a change open() cannot see:
+// a float's lowest bit, a triangle index swapped for another in range, an edge flag): refused,
+// and the line names that section and both hashes; the flag draws it.
+TEST(InkviewHashes, AFlippedPayloadByteIsRefusedNamingItsSection) {
+    const std::vector<uint8_t> clean = sphere_bytes();
+    struct Case {
+        uint32_t tag;
+        size_t at;  // byte within the payload
+        uint8_t mask;
+    };
+    const Case cases[] = {
+        {emesh::kTagVertices, 24 * 5 + 0, 0x01},  // VERT[5].position.x, lowest mantissa bit
+        {emesh::kTagTriangles, 12 * 3 + 0, 0x01}, // TRIS[3].v[0] to a neighbouring vertex
+        {emesh::kTagEdges, 32 * 7 + 24, emesh::kEdgeCrease},  // EDGE[7] flags
+        {emesh::kTagEvos, 72 * 11 + 4, 0x01},     // EVOS[11].v0.y, lowest mantissa bit
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(emesh::tag_name(c.tag));
+        std::vector<uint8_t> bytes = clean;
+        const Located section = locate(bytes, c.tag);
+        bytes[section.offset + c.at] ^= c.mask;
+        const uint64_t now = emesh::xxh64(bytes.data() + section.offset, section.size);
+        const uint64_t was = emesh::xxh64(clean.data() + section.offset, section.size);
+        const std::string input = write_bytes("flipped.emesh", bytes);
+        expect_clean_failure(input, 3,
+                             "hash_mismatch: section " + std::to_string(section.index) + " (" + emesh::tag_name(c.tag) +
+                                 "): payload hash " + hex16(now) + ", the table says " + hex16(was));
+        expect_drawn_anyway(input);
+    }
+}
+
+// The header and the table are covered by the header's table_hash: a section entry's own hash
+// changed, or a header field, is refused as the table (the entries are then not to be trusted).
+TEST(InkviewHashes, AChangedTableOrHeaderIsRefusedAsTheTable) {
+    const std::vector<uint8_t> clean = sphere_bytes();
+    emesh::Header header;
+    std::memcpy(&header, clean.data(), sizeof header);
+    const size_t entry_hash = size_t(header.table_offset) + locate(clean, emesh::kTagEvos).index * header.entry_size +
+                              offsetof(emesh::SectionEntry, hash);
+    for (const size_t at : {entry_hash, offsetof(emesh::Header, bbox_max)}) {
+        SCOPED_TRACE("byte " + std::to_string(at));
+        std::vector<uint8_t> bytes = clean;
+        bytes[at] ^= 0x01;
+        const std::string input = write_bytes("table.emesh", bytes);
+        expect_clean_failure(input, 3,
+                             "hash_mismatch: the header and section table hash to " +
+                                 hex16(emesh::header_table_hash(bytes.data())) + ", header.table_hash says " +
+                                 hex16(header.table_hash));
+        expect_drawn_anyway(input);
+    }
+}
+
+// A valid file draws as before: the same pixels with and without the check, and --profile says
+// it was made.
+TEST(InkviewHashes, AValidFileDrawsTheSameWithOrWithoutTheCheck) {
+    std::string checked_log;
+    const Picture checked = render_256(sphere_file(), {"--profile"}, "hash_checked.png", &checked_log);
+    const Picture unchecked = render_256(sphere_file(), {"--ignore-hashes"}, "hash_unchecked.png");
+    ASSERT_EQ(checked.width, 256);
+    EXPECT_EQ(count_differing(checked, unchecked, 0), 0);
+    EXPECT_NE(checked_log.find("profile: hashes checked"), std::string::npos) << checked_log;
+}
+
 TEST(InkviewBadInput, UnwritableOutputIsAnIoError) {
     const std::string out = scratch_dir() + "no_such_dir/out.png";
     RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "32x32"});
