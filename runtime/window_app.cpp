@@ -179,7 +179,7 @@ public:
     bool active() const { return active_; }
     bool finished() const { return active_ && next_ == words_.size(); }
 
-    // After a drawn frame: the file steps up to the next key, and that key.
+    // After a drawn frame: the script up to and including its next key.
     void after_frame(GLFWwindow* window, WindowState& st) {
         while (next_ < words_.size()) {
             const std::string& word = words_[next_++];
