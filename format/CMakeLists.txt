@@ -7,6 +7,7 @@ add_library(inkfin_format STATIC
   write.cpp
   write_file.cpp
   atomic_file.cpp
+  output_path.cpp
   huge_pages.cpp
   mapped_file.cpp
 )

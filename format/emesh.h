@@ -313,6 +313,9 @@ Error write_file_atomic(const std::string& path, const WriteInput& input);
 // The replacement write_file_atomic() is built on, for any file: `write_contents` fills the
 // temporary (open for writing, empty); then fsync, rename over `path`, fsync of the directory.
 // When `write_contents` or any step fails, the temporary is removed and `path` is untouched.
+// A symlink at `path` is written through (its final target is replaced, the link stays); an
+// existing target that is not a regular file is refused; a replaced file keeps its permission
+// bits. The checks a program runs on its output name before working: output_path.h.
 Error write_atomically(const std::string& path, const std::function<Error(int fd)>& write_contents);
 // pwrite() until done (EINTR retried); io error with the system's reason otherwise.
 Error write_all(int fd, const void* data, size_t size, uint64_t offset);
