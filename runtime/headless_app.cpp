@@ -111,6 +111,9 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
 
 int run_headless(const Options& options, Clock::time_point start) {
     RenderSettings settings = options.render;
+    // The output first: a name that would destroy the input, or could never be written, is
+    // refused before the mesh is mapped or a context exists.
+    check_image_output(options.output, {options.input});
     // The file is checked before there is a context: a bad file never meets GL.
     auto step = Clock::now();
     LoadedMesh mesh = load_mesh(options.input);

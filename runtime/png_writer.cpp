@@ -1,5 +1,7 @@
 #include "png_writer.h"
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -7,6 +9,7 @@
 
 #include "emesh.h"
 #include "errors.h"
+#include "output_path.h"
 
 namespace inkfin {
 
@@ -19,14 +22,29 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
+const std::vector<std::string>& image_extensions() {
+    static const std::vector<std::string> extensions{".png"};
+    return extensions;
+}
+
+void check_image_output(const std::string& path, const std::vector<std::string>& inputs) {
+    // PNG bytes on a terminal are garbage on the screen, never what was meant.
+    if (emesh::is_standard_output(path) && isatty(STDOUT_FILENO))
+        throw Failure(kExitUsage, path, "standard output is a terminal; redirect it to a file or a pipe");
+    const emesh::OutputRefusal refusal = emesh::check_output(path, inputs, image_extensions());
+    if (refusal)
+        throw Failure(refusal.kind == emesh::OutputRefusal::usage ? kExitUsage : kExitIo, path, refusal.message);
+}
+
 void write_png_atomic(const std::string& path, const Image& image) {
     std::vector<uint8_t> png;
     if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 4, image.rgba.data(),
                                 image.width * 4))
         throw Failure(kExitIo, path, "cannot encode the PNG");
-    // The same replacement the .emesh writer uses: temporary beside it, fsync, rename.
-    const emesh::Error error = emesh::write_atomically(
-        path, [&](int fd) { return emesh::write_all(fd, png.data(), png.size(), 0); });
+    // The same replacement the .emesh writer uses (temporary beside it, fsync, rename; a symlink
+    // written through), or standard output for "-": the bytes go out only once they all exist.
+    const emesh::Error error = emesh::write_output(
+        path, [&](int fd) { return emesh::write_stream(fd, png.data(), png.size()); });
     if (error) throw Failure(kExitIo, path, error.message);
 }
 

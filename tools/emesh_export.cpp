@@ -1,16 +1,18 @@
 // emesh_export.cpp — `emesh export FILE OUT.obj`: the baked mesh back out as a Wavefront OBJ
 // (positions, the baked normals, triangles), e.g. to hand a subdivided and cleaned mesh to
-// another tool. Written atomically, in 1 MiB chunks, floats in their shortest exact form.
+// another tool. Written atomically, in 1 MiB chunks, floats in their shortest exact form; "-"
+// writes it to standard output. The output name is checked before the file is mapped.
 #include <charconv>
 #include <cstdio>
 #include <string>
 
 #include "emesh_commands.h"
+#include "output_path.h"
 
 namespace emesh_tool {
 namespace {
 
-// Text accumulated in a fixed buffer and flushed to the file at a running offset.
+// Text accumulated in a fixed buffer and flushed in order (a pipe has no offsets).
 class ChunkedWriter {
 public:
     explicit ChunkedWriter(int fd) : fd_(fd) { buffer_.reserve(kChunk + 256); }
@@ -37,8 +39,7 @@ public:
     // Writes out the buffer once it holds a chunk (or always, when `force`).
     emesh::Error flush(bool force = false) {
         if (error_ || (!force && buffer_.size() < kChunk)) return error_;
-        error_ = emesh::write_all(fd_, buffer_.data(), buffer_.size(), offset_);
-        offset_ += buffer_.size();
+        error_ = emesh::write_stream(fd_, buffer_.data(), buffer_.size());
         buffer_.clear();
         return error_;
     }
@@ -46,15 +47,20 @@ public:
 private:
     static constexpr size_t kChunk = size_t(1) << 20;
     int fd_;
-    uint64_t offset_ = 0;
     std::string buffer_;
     emesh::Error error_;
 };
 
 }  // namespace
 
+int check_export_output(const std::string& path, const std::string& output) {
+    const emesh::OutputRefusal refusal = emesh::check_output(output, {path}, {".obj"});
+    if (!refusal) return kOk;
+    return fail(refusal.kind == emesh::OutputRefusal::usage ? kUsage : kIo, output, refusal.message);
+}
+
 int run_export(const std::string& path, const emesh::View& view, const std::string& output) {
-    const emesh::Error error = emesh::write_atomically(output, [&](int fd) -> emesh::Error {
+    const emesh::Error error = emesh::write_output(output, [&](int fd) -> emesh::Error {
         ChunkedWriter out(fd);
         out.text("# exported by emesh from ");
         out.text(path.c_str());

@@ -4,7 +4,8 @@
 //   emesh validate FILE [--json]    exit 0 when valid, 3 otherwise, naming every problem
 //   emesh dump FILE KIND --json     a section's contents (vertices, triangles, edges, metadata,
 //                                   field, marks)
-//   emesh export FILE OUT.obj       the mesh as a Wavefront OBJ (positions, normals, triangles)
+//   emesh export FILE OUT.obj       the mesh as a Wavefront OBJ (positions, normals, triangles);
+//                                   OUT "-" is standard output
 //
 // Exit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file.
 #include <CLI/CLI.hpp>
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
     std::string export_path;
     CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");
     exporter->add_option("file", path, "The .emesh file")->required();
-    exporter->add_option("output", export_path, "The .obj to write (replaced atomically)")->required();
+    exporter->add_option("output", export_path, "The .obj to write (replaced atomically; a symlink is written through), or - for standard output")->required();
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -75,6 +76,8 @@ int main(int argc, char** argv) {
     // check after the command turns that into an I/O error (what was printed is then not to be
     // trusted, and the exit code says so).
     emesh::install_truncation_guard();
+    if (*exporter)
+        if (const int refused = check_export_output(path, export_path)) return refused;
     emesh::MappedFile file;
     if (emesh::Error e = file.map(path)) return fail(kIo, path, e.message);
     const int status = run_command(path, file, bool(*validate), bool(*info), kind, json, export_path);

@@ -3,19 +3,20 @@
 // Exit codes (the command-line contract): 0 ok, 1 usage, 2 I/O, 3 invalid input, 4 internal.
 // Errors go to stderr as "inkbake: error: <file>: <what>". On failure the output file is not
 // created and an existing one is left untouched (the writer replaces it atomically).
-#include <sys/stat.h>
-
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <exception>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "bake.h"
+#include "gltf_buffer_inputs.h"
 #include "importers.h"
 #include "progress.h"
 #include "huge_pages.h"
+#include "output_path.h"
 
 namespace {
 
@@ -139,8 +140,15 @@ int run(int argc, char** argv) {
                      : scheme == "bilinear" ? inkbake::SubdivisionScheme::bilinear
                                             : inkbake::SubdivisionScheme::catmark;
 
-    struct stat st;
-    if (stat(output.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) return fail(kIo, output, "is a directory");
+    // The output is checked before anything is read or baked (output_path.h): never an input,
+    // never a device, FIFO or folder, always a .emesh; a symlink is written through.
+    if (emesh::is_standard_output(output))
+        return fail(kUsage, output, "a .emesh file cannot be written to standard output (it is meant to be mapped); "
+                                    "name a file with -o");
+    std::vector<std::string> inputs = inkbake::gltf_buffer_inputs(input);  // a glTF's .bin files
+    inputs.insert(inputs.begin(), input);
+    if (const emesh::OutputRefusal refusal = emesh::check_output(output, inputs, {".emesh"}))
+        return fail(refusal.kind == emesh::OutputRefusal::usage ? kUsage : kIo, output, refusal.message);
 
     inkbake::Progress progress(!quiet);
     auto t0 = std::chrono::steady_clock::now();

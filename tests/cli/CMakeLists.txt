@@ -14,3 +14,15 @@ inkfin_add_gtest(test_cli
     kill_during_write_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli inkbake emesh)
+
+# What the three programs may write to: never an input, a device, a FIFO, a socket or a folder;
+# symlinks written through; modes kept; "-" as standard output.
+inkfin_add_gtest(test_output_safety SOURCES output_safety_test.cpp)
+add_dependencies(test_output_safety inkbake emesh)
+if(TARGET inkview)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(INKFIN_OUTPUT_TEST_STB REQUIRED IMPORTED_TARGET stb)
+  target_link_libraries(test_output_safety PRIVATE PkgConfig::INKFIN_OUTPUT_TEST_STB)
+  target_compile_definitions(test_output_safety PRIVATE INKFIN_TEST_HAVE_INKVIEW=1)
+  add_dependencies(test_output_safety inkview)
+endif()

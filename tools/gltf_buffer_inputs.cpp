@@ -1,0 +1,96 @@
+// gltf_buffer_inputs.cpp — a glTF's buffer URIs, read before the import (see the header).
+#include "gltf_buffer_inputs.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include <nlohmann/json.hpp>
+
+namespace inkbake {
+namespace {
+
+std::string folder_of(const std::string& path) {
+    const size_t slash = path.find_last_of('/');
+    if (slash == std::string::npos) return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+int hex_digit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+// Percent escapes and '+' as tinygltf 2.7 decodes a buffer URI before it opens the file.
+std::string decode_uri(const std::string& uri) {
+    std::string decoded;
+    for (size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '+') {
+            decoded += ' ';
+        } else if (uri[i] == '%' && i + 2 < uri.size()) {
+            const int high = hex_digit(uri[i + 1]), low = hex_digit(uri[i + 2]);
+            decoded += char(((high < 0 ? 0 : high) << 4) | (low < 0 ? 0 : low));
+            i += 2;
+        } else {
+            decoded += uri[i];
+        }
+    }
+    return decoded;
+}
+
+uint32_t little_endian_u32(const std::string& bytes, size_t at) {
+    uint32_t value = 0;
+    for (size_t i = 4; i-- > 0;) value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
+    return value;
+}
+
+// The JSON text of a glTF: a GLB's first chunk, or the whole file when it starts with '{'
+// (after a BOM and blanks); "" for anything else.
+std::string gltf_json(const std::string& path) {
+    // Regular files only (a FIFO would block the open, /dev/zero never end); the size bounds
+    // what a GLB's chunk length may ask for.
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return "";
+    const uint64_t file_size = uint64_t(info.st_size);
+    std::ifstream in(path, std::ios::binary);
+    std::string head(20, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(size_t(in.gcount()));
+    if (head.size() == 20 && head.compare(0, 4, "glTF") == 0 && head.compare(16, 4, "JSON") == 0) {
+        const uint64_t length = std::min<uint64_t>(little_endian_u32(head, 12), file_size - 20);
+        std::string json(size_t(length), '\0');
+        in.read(json.data(), std::streamsize(json.size()));
+        json.resize(size_t(in.gcount()));
+        return json;
+    }
+    size_t start = head.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    while (start < head.size() && std::strchr(" \t\r\n", head[start]) != nullptr) ++start;
+    if (start >= head.size() || head[start] != '{') return "";
+    in.clear();
+    in.seekg(0);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+std::vector<std::string> gltf_buffer_inputs(const std::string& path) {
+    const nlohmann::json gltf = nlohmann::json::parse(gltf_json(path), nullptr, false);
+    std::vector<std::string> files;
+    if (!gltf.is_object() || !gltf.contains("buffers") || !gltf["buffers"].is_array()) return files;
+    const std::string folder = folder_of(path);
+    for (const nlohmann::json& buffer : gltf["buffers"]) {
+        if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string()) continue;
+        const std::string uri = buffer["uri"].get<std::string>();
+        if (uri.compare(0, 5, "data:") == 0) continue;
+        files.push_back((folder == "/" ? "" : folder) + "/" + decode_uri(uri));
+    }
+    return files;
+}
+
+}  // namespace inkbake
