@@ -5,7 +5,7 @@
 // cannot write is refused with the list of what it writes. Inputs are compared byte for byte.
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <grp.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -45,29 +45,36 @@ struct Outcome {
 };
 
 // Runs argv in `cwd` (so a stray file named "-" would land there), stdin from /dev/null, stdout
-// to a file (or appended to `stdout_append` when given), with a deadline: a program blocked on
-// a FIFO fails the test instead of hanging it.
+// to a file (or appended to `stdout_append` when given), as the user `as_uid` when root asks for
+// one, with a deadline: a program blocked on a FIFO fails the test instead of hanging it.
 Outcome run_in(const std::string& cwd, const std::vector<std::string>& argv, int seconds = 60,
-           const std::string& stdout_append = "") {
+               const std::string& stdout_append = "", uid_t as_uid = uid_t(-1)) {
     const std::string dir = fresh_dir("run");
     const std::string out_path = stdout_append.empty() ? dir + "/stdout" : stdout_append;
     const std::string err_path = dir + "/stderr";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(),
-                                     stdout_append.empty() ? O_WRONLY | O_CREAT | O_TRUNC : O_WRONLY | O_APPEND, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+    // Opened here, so that a child running as another user need not be allowed to create them.
+    const int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
+    const int out = open(out_path.c_str(),
+                         O_CLOEXEC | (stdout_append.empty() ? O_WRONLY | O_CREAT | O_TRUNC : O_WRONLY | O_APPEND), 0644);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
-    pid_t pid = 0;
     Outcome run;
-    const int started = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (started != 0) {
-        ADD_FAILURE() << "cannot start " << argv[0] << ": " << std::strerror(started);
+    const pid_t pid = fork();
+    if (pid == 0) {  // only async-signal-safe calls until exec
+        if (dup2(in, 0) < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(126);
+        if (as_uid != uid_t(-1) && (setgroups(0, nullptr) != 0 || setresgid(as_uid, as_uid, as_uid) != 0 ||
+                                    setresuid(as_uid, as_uid, as_uid) != 0))
+            _exit(126);
+        execve(args[0], args.data(), environ);
+        _exit(127);
+    }
+    close(in);
+    close(out);
+    close(err);
+    if (pid < 0) {
+        ADD_FAILURE() << "cannot start " << argv[0] << ": " << std::strerror(errno);
         return run;
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
@@ -317,6 +324,31 @@ TEST(CliOutputSafety, AReplacedFileKeepsItsMode) {
             EXPECT_EQ(read_file(read_only), "old");
         }
         EXPECT_EQ(mode_of(read_only) & 07777, 0444u);
+    }
+    expect_no_temporaries(dir);
+}
+
+// Someone who may not write a file does not get it replaced either (the folder would allow the
+// rename). Run as that someone: `nobody` when the tests run as root, else the tests' own user.
+TEST(CliOutputSafety, AReadOnlyFileIsNotReplacedForAUserWhoMayNotWriteIt) {
+    const std::string dir = fresh_dir("read_only");
+    ASSERT_EQ(chmod(dir.c_str(), 0777), 0);  // anyone may create and rename here
+    const uid_t user = geteuid() == 0 ? uid_t(65534) : uid_t(-1);
+    for (const Tool& tool : tools_in(dir)) {
+        SCOPED_TRACE(tool.name);
+        const std::string read_only = dir + "/read_only_" + tool.name + tool.extension;
+        write_file(read_only, "old");
+        ASSERT_EQ(chmod(read_only.c_str(), 0444), 0);
+        const std::string input_before = read_file(tool.input);
+        const Outcome run = run_in(dir, tool.command(read_only), 20, "", user);
+        if (run.exit_code == 126 || run.exit_code == 127)
+            GTEST_SKIP() << "cannot run the programs as user " << user << " here";
+        EXPECT_EQ(run.exit_code, 2) << run.err;
+        EXPECT_EQ(run.err.rfind(tool.name + ": error: " + read_only + ": is not writable", 0), 0u) << run.err;
+        EXPECT_NE(run.err.find("read-only"), std::string::npos) << run.err;
+        EXPECT_EQ(read_file(read_only), "old");
+        EXPECT_EQ(mode_of(read_only) & 07777, 0444u);
+        EXPECT_EQ(read_file(tool.input), input_before);
     }
     expect_no_temporaries(dir);
 }
