@@ -17,7 +17,7 @@ add_dependencies(test_cli inkbake emesh)
 
 # What the three programs may write to: never an input, a device, a FIFO, a socket or a folder;
 # symlinks written through; modes kept; "-" as standard output.
-inkfin_add_gtest(test_output_safety SOURCES output_safety_test.cpp)
+inkfin_add_gtest(test_output_safety SOURCES output_safety_test.cpp LIBS inkfin_format)
 add_dependencies(test_output_safety inkbake emesh)
 if(TARGET inkview)
   find_package(PkgConfig REQUIRED)

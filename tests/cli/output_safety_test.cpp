@@ -22,6 +22,8 @@
 #include <sstream>
 #include <thread>
 
+#include "emesh.h"
+#include "output_path.h"
 #include "run_command.h"
 #include "test_meshes_obj.h"
 
@@ -496,6 +498,47 @@ TEST(CliOutputSafety, TheOutputIsCheckedBeforeTheInputIsRead) {
         EXPECT_EQ(run.exit_code, 1) << run.err;
         EXPECT_EQ(run.err.rfind(tool.name + ": error: " + output + ": cannot write '.jpg' files", 0), 0u) << run.err;
     }
+}
+
+// The library call under all three programs (and the window's screenshot, which runs no check
+// first): it never renames over anything but a regular file, and follows a chain of symlinks.
+TEST(CliOutputSafety, WriteAtomicallyReplacesOnlyRegularFilesAndFollowsLinks) {
+    const std::string dir = fresh_dir("write_atomically");
+    auto write_hello = [](const std::string& path) {
+        return emesh::write_atomically(path, [](int fd) { return emesh::write_stream(fd, "hello", 5); });
+    };
+    const std::string fifo = dir + "/fifo", folder = dir + "/folder";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+    ASSERT_EQ(mkdir(folder.c_str(), 0755), 0);
+    for (const std::string& special : {fifo, folder}) {
+        const mode_t before = mode_of(special);
+        const emesh::Error error = write_hello(special);
+        EXPECT_EQ(error.code, emesh::ErrorCode::io) << special;
+        EXPECT_NE(error.message.find("not a regular file"), std::string::npos) << error.message;
+        EXPECT_EQ(mode_of(special), before) << special;
+    }
+    // link_a -> sub/link_b -> ../target: the target is replaced, both links stay.
+    ASSERT_EQ(mkdir((dir + "/sub").c_str(), 0755), 0);
+    write_file(dir + "/target", "old");
+    ASSERT_EQ(chmod((dir + "/target").c_str(), 0640), 0);
+    ASSERT_EQ(symlink("../target", (dir + "/sub/link_b").c_str()), 0);
+    ASSERT_EQ(symlink("sub/link_b", (dir + "/link_a").c_str()), 0);
+    EXPECT_FALSE(write_hello(dir + "/link_a"));
+    EXPECT_EQ(read_file(dir + "/target"), "hello");
+    EXPECT_EQ(mode_of(dir + "/target") & 07777, 0640u);
+    EXPECT_EQ(link_text(dir + "/link_a"), "sub/link_b");
+    EXPECT_EQ(link_text(dir + "/sub/link_b"), "../target");
+    // A loop is an error, not a hang, and its links stay.
+    ASSERT_EQ(symlink("loop_b", (dir + "/loop_a").c_str()), 0);
+    ASSERT_EQ(symlink("loop_a", (dir + "/loop_b").c_str()), 0);
+    EXPECT_EQ(write_hello(dir + "/loop_a").code, emesh::ErrorCode::io);
+    ASSERT_EQ(symlink("loop.png", (dir + "/loop.png").c_str()), 0);
+    const emesh::OutputRefusal refusal = emesh::check_output(dir + "/loop.png", {}, {".png"});
+    EXPECT_EQ(refusal.kind, emesh::OutputRefusal::io);
+    EXPECT_NE(refusal.message.find("too many levels of symlinks"), std::string::npos) << refusal.message;
+    EXPECT_TRUE(S_ISLNK(mode_of(dir + "/loop_a")));
+    expect_no_temporaries(dir);
+    expect_no_temporaries(dir + "/sub");
 }
 
 }  // namespace
