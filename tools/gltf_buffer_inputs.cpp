@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -74,20 +73,65 @@ std::string gltf_json(const std::string& path) {
     if (start >= head.size() || head[start] != '{') return "";
     in.clear();
     in.seekg(0);
-    return std::string(std::istreambuf_iterator<char>(in), {});
+    std::string json(size_t(file_size), '\0');
+    in.read(json.data(), std::streamsize(json.size()));
+    json.resize(size_t(in.gcount()));
+    return json;
+}
+
+// The data: URIs tinygltf 2.7 decodes (IsDataURI); any other URI, "data:x" included, is a file.
+bool is_data_uri(const char* text, size_t size) {
+    static const char* const kPrefixes[] = {
+        "data:application/octet-stream;base64,", "data:application/gltf-buffer;base64,",
+        "data:image/jpeg;base64,", "data:image/png;base64,", "data:image/bmp;base64,",
+        "data:image/gif;base64,", "data:text/plain;base64,"};
+    for (const char* prefix : kPrefixes)
+        if (size >= std::strlen(prefix) && std::memcmp(text, prefix, std::strlen(prefix)) == 0) return true;
+    return false;
+}
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// True when the JSON cannot name an external file: every "uri" key holds a data: URI and no key
+// could be spelled with \u escapes. A large .gltf is large because of its data: URIs, so this
+// spares it a second full parse (about a quarter of its import); one that names files has them
+// outside and its JSON is small.
+bool names_no_files(const std::string& json) {
+    if (json.find("\\u") != std::string::npos) return false;
+    for (size_t at = json.find("\"uri\""); at != std::string::npos; at = json.find("\"uri\"", at + 1)) {
+        size_t i = at + 5;
+        while (i < json.size() && is_blank(json[i])) ++i;
+        if (i >= json.size() || json[i] != ':') continue;  // a string "uri", not the key
+        ++i;
+        while (i < json.size() && is_blank(json[i])) ++i;
+        if (i >= json.size() || json[i] != '"' || !is_data_uri(json.data() + i + 1, json.size() - i - 1))
+            return false;
+    }
+    return true;
 }
 
 }  // namespace
 
 std::vector<std::string> gltf_buffer_inputs(const std::string& path) {
-    const nlohmann::json gltf = nlohmann::json::parse(gltf_json(path), nullptr, false);
+    const std::string json = gltf_json(path);
+    if (names_no_files(json)) return {};
+    // Only "buffers" and their "uri" are kept while parsing: meshes, accessors and extras are
+    // dropped as they are read, so the pre-pass holds little beyond the URIs.
+    const nlohmann::json::parser_callback_t keep = [](int depth, nlohmann::json::parse_event_t event,
+                                                      nlohmann::json& parsed) {
+        if (event != nlohmann::json::parse_event_t::key) return true;
+        if (depth == 1) return parsed == "buffers";
+        if (depth == 3) return parsed == "uri";
+        return true;
+    };
+    const nlohmann::json gltf = nlohmann::json::parse(json, keep, false);
     std::vector<std::string> files;
     if (!gltf.is_object() || !gltf.contains("buffers") || !gltf["buffers"].is_array()) return files;
     const std::string folder = folder_of(path);
     for (const nlohmann::json& buffer : gltf["buffers"]) {
         if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string()) continue;
         const std::string uri = buffer["uri"].get<std::string>();
-        if (uri.compare(0, 5, "data:") == 0) continue;
+        if (is_data_uri(uri.data(), uri.size())) continue;
         files.push_back((folder == "/" ? "" : folder) + "/" + decode_uri(uri));
     }
     return files;

@@ -482,6 +482,18 @@ TEST(CliOutputSafety, InkbakeRefusesToReplaceAGltfBuffer) {
     const std::string link = dir + "/out.emesh";
     ASSERT_EQ(symlink("weights data.emesh", link.c_str()), 0);
     expect_refused(inkbake, dir, link, 1, "is the same file as the input '" + buffer_path + "'");
+    // The key spelled with a JSON escape is still "uri" to tinygltf, and to the check.
+    std::string escaped = read_file(dir + "/tri.gltf");
+    escaped.replace(escaped.find("\"uri\""), 5, "\"\\u0075ri\"");
+    write_file(dir + "/escaped.gltf", escaped);
+    Tool escaped_tool = inkbake;
+    escaped_tool.input = dir + "/escaped.gltf";
+    escaped_tool.command = [dir](const std::string& out) {
+        return std::vector<std::string>{inkfin_test::program("inkbake"), dir + "/escaped.gltf", "-o", out, "--quiet"};
+    };
+    const Outcome escaped_plain = run_in(dir, escaped_tool.command(dir + "/escaped.emesh"));
+    ASSERT_EQ(escaped_plain.exit_code, 0) << escaped_plain.err;
+    expect_refused(escaped_tool, dir, buffer_path, 1, "is the same file as the input '" + buffer_path + "'");
     EXPECT_EQ(read_file(buffer_path), buffer);
 }
 
