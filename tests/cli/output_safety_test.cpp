@@ -336,7 +336,12 @@ TEST(CliOutputSafety, AReadOnlyFileIsNotReplacedForAUserWhoMayNotWriteIt) {
     const std::string dir = fresh_dir("read_only");
     ASSERT_EQ(chmod(dir.c_str(), 0777), 0);  // anyone may create and rename here
     const uid_t user = geteuid() == 0 ? uid_t(65534) : uid_t(-1);
-    for (const Tool& tool : tools_in(dir)) {
+    const std::vector<Tool> tools = tools_in(dir);
+    if (user != uid_t(-1)) {  // a private TMPDIR (0700) keeps that user out: nothing to learn then
+        const Outcome probe = run_in(dir, {inkfin_test::program("emesh"), "info", tools.back().input}, 20, "", user);
+        if (probe.exit_code != 0) GTEST_SKIP() << "user " << user << " cannot read the test folder: " << probe.err;
+    }
+    for (const Tool& tool : tools) {
         SCOPED_TRACE(tool.name);
         const std::string read_only = dir + "/read_only_" + tool.name + tool.extension;
         write_file(read_only, "old");
