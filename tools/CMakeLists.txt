@@ -6,6 +6,7 @@ find_package(nlohmann_json REQUIRED)  # the glTF pre-pass reads the JSON before 
 add_library(inkbake_import STATIC
   import/polygon_soup.cpp
   import/import_any.cpp
+  import/format_sniff.cpp
   import/obj.cpp
   import/ply.cpp
   import/off.cpp

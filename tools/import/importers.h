@@ -1,4 +1,4 @@
-// importers.h — one function per input format, and the dispatcher that picks one by extension.
+// importers.h — one function per input format, and the dispatcher that picks one.
 //
 // Each importer appends to `out` and returns an ImportError on failure. Bad data is an error
 // value, never a crash, an abort or an unbounded allocation: counts read from a file are checked
@@ -23,8 +23,10 @@ ImportError import_gltf(const std::string& path, PolygonSoup& out);  // .gltf an
 // result never depends on the count (the tests hold it to that).
 ImportError parse_obj_text(std::string_view text, PolygonSoup& out, size_t chunks);
 
-// Picks the importer by the file's extension (case-insensitive), falling back to sniffing the
-// first bytes ("ply", "OFF", "solid", "glTF") when the extension is unknown.
+// Picks the importer by the file's content; the extension only breaks a tie, when the content
+// carries no format's signature (format_sniff.h has the rule). A pipe or device is taken for
+// what its name says. An empty file, and a file of no format, are refused naming what was
+// looked for.
 ImportError import_any(const std::string& path, PolygonSoup& out);
 
 }  // namespace inkbake
