@@ -37,6 +37,21 @@ if(INKFIN_SANITIZE)
 endif()
 
 add_subdirectory(format)
+
+# What the three command lines share (cli/): the --version text and the number checks. The revision comes from a
+# source generated at every build and rewritten only when `git describe` changes: a commit
+# recompiles one file, not the project (a compile definition would rebuild everything).
+find_package(Git QUIET)
+set(INKFIN_REVISION_SOURCE ${CMAKE_BINARY_DIR}/generated/revision.cpp)
+add_custom_target(inkfin_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${INKFIN_REVISION_SOURCE}
+          "-DGIT=${GIT_EXECUTABLE}" -P ${CMAKE_SOURCE_DIR}/cli/write_revision.cmake
+  BYPRODUCTS ${INKFIN_REVISION_SOURCE}
+  VERBATIM)
+add_library(inkfin_cli STATIC cli/version.cpp ${INKFIN_REVISION_SOURCE})
+add_dependencies(inkfin_cli inkfin_revision)
+target_include_directories(inkfin_cli PUBLIC ${CMAKE_SOURCE_DIR}/cli)
+target_link_libraries(inkfin_cli PRIVATE inkfin_format)
 if(INKFIN_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

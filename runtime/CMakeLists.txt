@@ -70,7 +70,7 @@ add_library(inkview_logic STATIC
   window_controls.cpp
 )
 target_include_directories(inkview_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(inkview_logic PUBLIC glm::glm PRIVATE CLI11::CLI11)
+target_link_libraries(inkview_logic PUBLIC glm::glm PRIVATE inkfin_cli CLI11::CLI11)
 
 add_executable(inkview
   main.cpp
@@ -81,6 +81,7 @@ add_executable(inkview
   shader_program.cpp
   gpu_mesh.cpp
   framebuffer.cpp
+  msaa_limit.cpp
   stroke_texture.cpp
   pass_fill.cpp
   pass_outline.cpp

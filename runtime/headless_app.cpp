@@ -12,6 +12,7 @@
 #include "gl_check.h"
 #include "gpu_mesh.h"
 #include "loaded_mesh.h"
+#include "msaa_limit.h"
 #include "pass_outline.h"
 #include "png_writer.h"
 #include "renderer.h"
@@ -119,6 +120,7 @@ int run_headless(const Options& options, Clock::time_point start) {
     step = Clock::now();
     EglContext context;
     require_gl_45();
+    require_msaa_supported(settings.msaa);
     if (!options.fins_given) settings.fins = default_fin_mode();
     OffscreenFramebuffer framebuffer(settings.width, settings.height, settings.msaa);
     glFinish();

@@ -9,6 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "number_check.h"
+#include "version.h"
+
 namespace inkfin {
 
 const char* fin_mode_name(FinMode mode) {
@@ -58,7 +61,7 @@ float parse_float(const std::string& text, const std::string& option) {
     errno = 0;
     float value = std::strtof(text.c_str(), &end);
     if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-        throw UsageError{option + ": '" + text + "' is not a finite number"};
+        throw UsageError{option + ": expected a number, got '" + text + "'"};
     return value;
 }
 
@@ -135,7 +138,20 @@ PassSelection parse_passes(const std::string& text) {
     return passes;
 }
 
+std::string shortest(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(value));
+    return text;
+}
+
 }  // namespace
+
+std::string msaa_problem(int requested, int max_samples) {
+    if (requested <= 1 || requested <= max_samples) return {};
+    return "this GL has at most " + std::to_string(max_samples) + " samples per pixel, got " +
+           std::to_string(requested) + " (use --msaa " +
+           std::to_string(max_samples >= 2 ? max_samples : 0) + ")";
+}
 
 ParseResult parse_options(int argc, char** argv) {
     ParseResult result;
@@ -148,6 +164,9 @@ ParseResult parse_options(int argc, char** argv) {
     app.footer(std::string("\n") + kWindowKeysHelp +
                "\nExit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file, 4 GL or internal error.");
     app.get_formatter()->column_width(30);
+    app.set_version_flag("--version", version_text("inkview", EmeshUse::reads),
+                         "Print the version, the .emesh versions read and the build's revision");
+    using cli::number_check;
 
     std::string size_text, view_text, light_text, passes_text, background_text, fins_text, ragged_text;
     std::optional<float> crease;
@@ -173,6 +192,7 @@ ParseResult parse_options(int argc, char** argv) {
         ->group(view_group);
     app.add_option("--fit", render.fit,
                    "The model's radius spans F of half the shorter side (default: 0.9; F > 0)")
+        ->check(cli::number_above(0))
         ->group(view_group);
 
     auto* look_group = "Look";
@@ -181,7 +201,8 @@ ParseResult parse_options(int argc, char** argv) {
                    "(default: -1,1,1)")
         ->group(look_group);
     app.add_option("--alpha", render.alpha,
-                   "Shadow cutoff: black where n.l < A (default: 0.35)")
+                   "Shadow cutoff: black where n.l < A, from -1 (no black) to 1 (all black) (default: 0.35)")
+        ->check(cli::number_from(-1, 1))
         ->group(look_group);
     app.add_option("--passes", passes_text,
                    "Comma-separated passes: fill, outline, shadow (the stroke on the shadow's edge), "
@@ -191,6 +212,7 @@ ParseResult parse_options(int argc, char** argv) {
         ->group(look_group);
     app.add_option("--line-width", render.line_width_px,
                    "Outline width in pixels, any distance or size (default: 4; 0 < PX <= 256)")
+        ->check(number_check(false, 0, 256, true))
         ->group(look_group);
     app.add_option("--fins", fins_text,
                    "How outline fins reach the GPU: paper (each edge 4 times, the paper's "
@@ -201,6 +223,7 @@ ParseResult parse_options(int argc, char** argv) {
     app.add_option("--crease-angle", crease,
                    "Also draw edges whose two face normals differ by more than DEG degrees (default: off; "
                    "0..180)")
+        ->check(cli::number_from(0, 180))
         ->group(look_group);
 
     app.add_option("--ragged", ragged_text,
@@ -210,30 +233,38 @@ ParseResult parse_options(int argc, char** argv) {
         ->group(look_group);
     app.add_option("--mark-size", render.mark_size_px,
                    "Marks: a mark's size in pixels, at any zoom (default: 10; 1 <= PX <= 256)")
+        ->check(cli::number_from(1, 256))
         ->group(look_group);
     app.add_option("--mark-band", render.mark_band,
                    "Marks: shown where 0 < n.l - alpha < BAND, the light next to the terminator "
                    "(default: 0.3; 0..2)")
+        ->check(cli::number_from(0, 2))
         ->group(look_group);
     app.add_option("--mark-curvature", render.mark_curvature,
                    "Marks: also shown where |k1| x model radius > K, curved regions (default: 4; 0 "
                    "marks every lit seed)")
+        ->check(cli::number_at_least(0))
         ->group(look_group);
     app.add_option("--hatch-band", render.hatch_band,
                    "Hatch: also hatched where 0 <= n.l - alpha < BAND, thinning out toward its top "
                    "(default: 0.15; 0..2)")
+        ->check(cli::number_from(0, 2))
         ->group(look_group);
     app.add_option("--hatch-spacing", render.hatch_spacing,
-                   "Hatch: stripes this many model radii apart on the surface (default: 0.025; above 0)")
+                   "Hatch: stripes this many model radii apart on the surface (default: 0.025; above 0.0001, "
+                   "at most 10)")
+        ->check(number_check(false, 1e-4, 10, true))
         ->group(look_group);
     app.add_option("--line-taper", render.line_taper,
                    "How much the shadow and silhouette strokes' width varies along them, 0..1 "
                    "(default: 0)")
+        ->check(cli::number_from(0, 1))
         ->group(look_group);
 
     app.add_option("--msaa", render.msaa,
                    "Antialiasing samples per pixel: 0 (off: hard-edged, exactly repeatable), 2, 4 "
-                   "or 8 where the GL has them (llvmpipe: up to 4) (default: 0)")
+                   "or 8 where the GL has them (llvmpipe: up to 4; more is refused) (default: 0)")
+        ->check(cli::whole_one_of({0, 2, 4, 8}))
         ->group(output_group);
 
     auto* window_group = "Window";
@@ -241,6 +272,7 @@ ParseResult parse_options(int argc, char** argv) {
                    "Save the window's last frame to this PNG, then quit (with --frames)")
         ->group(window_group);
     app.add_option("--frames", options.frames, "Quit after N frames (default: run until closed)")
+        ->check(cli::whole_from(0, 1e9))
         ->group(window_group);
 
     auto* measure_group = "Measuring";
@@ -248,7 +280,9 @@ ParseResult parse_options(int argc, char** argv) {
                  "Print the time of each step (map, context, upload, first draw, write) to stderr")
         ->group(measure_group);
     app.add_option("--bench", options.bench_frames,
-                   "Headless: also time N frames of each pass and fin mode; prints median and fastest")
+                   "Headless: also time N frames of each pass and fin mode; prints median and fastest "
+                   "(0 to 100000)")
+        ->check(cli::whole_from(0, 100000))
         ->group(measure_group);
     app.add_option("--dump-segments", options.dump_segments,
                    "Headless: write the shadow / smooth-silhouette segments the GPU extracted to this "
@@ -260,6 +294,10 @@ ParseResult parse_options(int argc, char** argv) {
         if (!size_text.empty()) parse_size(size_text, render);
         if (!view_text.empty()) {
             std::vector<float> view = parse_floats(view_text, 2, "--view", "AZ,EL");
+            // Beyond +-90 the camera would be upside down, over the top: refused rather than
+            // drawn or clamped without a word (the window's orbit stops at +-90 too).
+            if (!(view[1] >= -90.0f && view[1] <= 90.0f))
+                throw UsageError{"--view: EL must be from -90 to 90 degrees, got " + shortest(view[1])};
             render.azimuth_deg = view[0];
             render.elevation_deg = view[1];
         }
@@ -280,11 +318,6 @@ ParseResult parse_options(int argc, char** argv) {
                 throw UsageError{"--fins: unknown mode '" + fins_text +
                                  "' (paper, pulled or geometry)"};
         }
-        if (!(render.fit > 0.0f) || !std::isfinite(render.fit))
-            throw UsageError{"--fit: must be a number above 0"};
-        if (!std::isfinite(render.alpha)) throw UsageError{"--alpha: must be a finite number"};
-        if (!(render.line_width_px > 0.0f && render.line_width_px <= 256.0f))
-            throw UsageError{"--line-width: must be above 0 and at most 256 pixels"};
         if (!ragged_text.empty()) {
             std::vector<std::string> parts = split(ragged_text, ',');
             if (parts.size() < 1 || parts.size() > 2)
@@ -292,48 +325,26 @@ ParseResult parse_options(int argc, char** argv) {
             render.ragged_amount = parse_float(parts[0], "--ragged");
             if (parts.size() == 2) render.ragged_scale = parse_float(parts[1], "--ragged");
             if (!(render.ragged_amount >= 0.0f && render.ragged_amount <= 4.0f))
-                throw UsageError{"--ragged: AMOUNT must be from 0 to 4"};
+                throw UsageError{"--ragged: AMOUNT must be from 0 to 4, got " + shortest(render.ragged_amount)};
             if (!(render.ragged_scale > 0.0f))
-                throw UsageError{"--ragged: SCALE must be above 0"};
+                throw UsageError{"--ragged: SCALE must be > 0, got " + shortest(render.ragged_scale)};
         }
-        if (!(render.line_taper >= 0.0f && render.line_taper <= 1.0f))
-            throw UsageError{"--line-taper: must be from 0 to 1"};
-        if (!(render.mark_size_px >= 1.0f && render.mark_size_px <= 256.0f))
-            throw UsageError{"--mark-size: must be from 1 to 256 pixels"};
-        if (!(render.mark_band >= 0.0f && render.mark_band <= 2.0f))
-            throw UsageError{"--mark-band: must be from 0 to 2"};
-        if (!(render.mark_curvature >= 0.0f) || !std::isfinite(render.mark_curvature))
-            throw UsageError{"--mark-curvature: must be a finite number, 0 or above"};
-        if (!(render.hatch_band >= 0.0f && render.hatch_band <= 2.0f))
-            throw UsageError{"--hatch-band: must be from 0 to 2"};
-        if (!(render.hatch_spacing > 1e-4f && render.hatch_spacing <= 10.0f))
-            throw UsageError{"--hatch-spacing: must be above 0.0001 and at most 10 model radii"};
         if (!options.dump_segments.empty() && !options.headless)
             throw UsageError{"--dump-segments is for --headless"};
-        if (crease) {
-            if (!(*crease >= 0.0f && *crease <= 180.0f))
-                throw UsageError{"--crease-angle: must be from 0 to 180 degrees"};
-            render.crease_angle_deg = crease;
-        }
+        render.crease_angle_deg = crease;
         if (options.headless && options.output.empty())
             throw UsageError{"--headless needs -o OUT.png"};
         if (!options.headless && !options.output.empty())
             throw UsageError{"-o is for --headless; in the window use --screenshot or the S key"};
         if (options.headless && (!options.screenshot.empty() || options.frames != 0))
             throw UsageError{"--screenshot and --frames are for the window, not --headless"};
-        if (render.msaa != 0 && render.msaa != 2 && render.msaa != 4 && render.msaa != 8)
-            throw UsageError{"--msaa: must be 0, 2, 4 or 8"};
-        if (options.frames < 0) throw UsageError{"--frames: must be 0 or more"};
         if (!options.screenshot.empty() && options.frames == 0) options.frames = 1;
-        if (options.bench_frames < 0 || options.bench_frames > 100000)
-            throw UsageError{"--bench: must be from 0 to 100000"};
         if (options.bench_frames > 0 && !options.headless)
             throw UsageError{"--bench is for --headless"};
-    } catch (const CLI::CallForHelp&) {
-        std::cout << app.help();
-        result.exit_code = 0;
+    } catch (const CLI::Success& done) {  // --help, --version
+        result.exit_code = app.exit(done);
     } catch (const CLI::ParseError& error) {
-        std::cerr << "inkview: error: " << error.what() << "\nRun with --help for more information.\n";
+        std::cerr << "inkview: error: " << error.what() << " (see --help)\n";
         result.exit_code = 1;
     } catch (const UsageError& error) {
         std::cerr << "inkview: error: " << error.message << "\n";

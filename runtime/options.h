@@ -84,4 +84,9 @@ struct ParseResult {
 };
 ParseResult parse_options(int argc, char** argv);
 
+// Why --msaa REQUESTED cannot be drawn on a GL whose GL_MAX_SAMPLES is `max_samples` (empty
+// when it can). Checked right after the context is made, before anything is uploaded: the
+// answer is a usage error (exit 1) naming the maximum, not a clamp (msaa_limit.h).
+std::string msaa_problem(int requested, int max_samples);
+
 }  // namespace inkfin

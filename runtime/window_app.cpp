@@ -16,6 +16,7 @@
 #include "gl_check.h"
 #include "gpu_mesh.h"
 #include "loaded_mesh.h"
+#include "msaa_limit.h"
 #include "pass_outline.h"
 #include "png_writer.h"
 #include "renderer.h"
@@ -146,6 +147,7 @@ int run_window(const Options& options, Clock::time_point start) {
     const std::string title_base = "inkview - " + std::filesystem::path(options.input).filename().string();
     GlfwWindow window(options.render.width, options.render.height, title_base, options.render.msaa);
     require_gl_45();
+    require_msaa_supported(options.render.msaa);
     glfwSwapInterval(options.frames > 0 ? 0 : 1);  // --frames runs as fast as it can
 
     // GL objects live in this scope, inside the window's lifetime.

@@ -68,7 +68,7 @@ target_link_libraries(inkbake_core PRIVATE ${INKFIN_OSD_CPU_LIBRARY} ${INKFIN_CH
 find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(inkbake inkbake_main.cpp progress.cpp)
-target_link_libraries(inkbake PRIVATE inkbake_core CLI11::CLI11)
+target_link_libraries(inkbake PRIVATE inkbake_core inkfin_cli CLI11::CLI11)
 
 add_executable(emesh emesh_main.cpp emesh_info.cpp emesh_dump.cpp emesh_export.cpp)
-target_link_libraries(emesh PRIVATE inkfin_format CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(emesh PRIVATE inkfin_format inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -9,8 +9,10 @@
 // Exit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstring>
 
 #include "emesh_commands.h"
+#include "version.h"
 
 namespace emesh_tool {
 
@@ -24,6 +26,23 @@ int fail(int code, const std::string& file, const std::string& what) {
 namespace {
 
 using namespace emesh_tool;
+
+const char* const kCommands[] = {"info", "validate", "dump", "export"};
+const char* const kCommandList = "info, validate, dump, export";
+
+// The top level takes no option with a value, so its first word that is not an option is the
+// command. CLI11 would call an unknown one "The following argument was not expected".
+int check_command(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (argv[i][0] == '-') continue;
+        for (const char* command : kCommands) {
+            if (std::strcmp(argv[i], command) == 0) return kOk;
+        }
+        fprintf(stderr, "emesh: error: unknown command '%s' (commands: %s)\n", argv[i], kCommandList);
+        return kUsage;
+    }
+    return kOk;
+}
 
 // The subcommand on an already mapped file.
 int run_command(const std::string& path, const emesh::MappedFile& file, bool validate, bool info,
@@ -43,7 +62,8 @@ int main(int argc, char** argv) {
     using namespace emesh_tool;
     CLI::App app{"emesh: inspect and validate .emesh edge-mesh files", "emesh"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "emesh " INKFIN_VERSION);
+    app.set_version_flag("--version", inkfin::version_text("emesh", inkfin::EmeshUse::reads),
+                         "Print the version, the .emesh versions read and the build's revision");
     std::string path, kind;
     bool json = false;
     CLI::App* info = app.add_subcommand("info", "Print counts, bounds and the section table");
@@ -62,12 +82,21 @@ int main(int argc, char** argv) {
     CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");
     exporter->add_option("file", path, "The .emesh file")->required();
     exporter->add_option("output", export_path, "The .obj to write (replaced atomically)")->required();
+    if (check_command(argc, argv) != kOk) return kUsage;
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
         return app.exit(e);
+    } catch (const CLI::RequiredError& e) {
+        if (app.get_subcommands().empty()) {
+            fprintf(stderr, "emesh: error: name a command: %s (see --help)\n", kCommandList);
+        } else {
+            fprintf(stderr, "emesh: error: %s (see emesh %s --help)\n", e.what(),
+                    app.get_subcommands().front()->get_name().c_str());
+        }
+        return kUsage;
     } catch (const CLI::ParseError& e) {
-        fprintf(stderr, "emesh: error: %s\nRun 'emesh --help' for the commands.\n", e.what());
+        fprintf(stderr, "emesh: error: %s (see --help)\n", e.what());
         return kUsage;
     }
 

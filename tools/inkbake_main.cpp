@@ -14,8 +14,10 @@
 
 #include "bake.h"
 #include "importers.h"
+#include "number_check.h"
 #include "progress.h"
 #include "huge_pages.h"
+#include "version.h"
 
 namespace {
 
@@ -79,10 +81,11 @@ int run(int argc, char** argv) {
     app.add_option("-o,--output", output, "The .emesh file to write (replaced atomically)")->required()->group("Basics");
     app.add_flag("-v,--verbose", verbose, "Print statistics and timings to stdout")->group("Basics");
     app.add_flag("-q,--quiet", quiet, "No warnings, no progress bar")->group("Basics");
-    app.set_version_flag("--version", "inkbake " INKFIN_VERSION);
+    app.set_version_flag("--version", inkfin::version_text("inkbake", inkfin::EmeshUse::writes),
+                         "Print the version, the .emesh versions written and read, and the build's revision");
     app.add_option("--weld", options.weld_epsilon,
                    "Weld positions closer than EPS (default: 0, bit-identical positions only)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(inkfin::cli::number_at_least(0))
         ->type_name("EPS")
         ->group("Geometry");
     app.add_option("--up", up, "Up axis of the input; z turns a Z-up model to inkfin's Y-up (default: y)")
@@ -90,7 +93,7 @@ int run(int argc, char** argv) {
         ->group("Geometry");
     app.add_option("--crease-angle", options.crease_angle_deg,
                    "Flag edges with a dihedral angle above DEG as creases (default: 40, range 0 to 180)")
-        ->check(CLI::Range(0.0f, 180.0f))
+        ->check(inkfin::cli::number_from(0, 180))
         ->type_name("DEG")
         ->group("Geometry");
     app.add_flag("--keep-orientation", keep_orientation,
@@ -100,7 +103,7 @@ int run(int argc, char** argv) {
     app.add_option("--subdivide", options.subdivide_levels,
                    "Subdivide the mesh N times with OpenSubdiv before building edges (default: 0, range 0 to 8; "
                    "creases above --crease-angle and boundaries stay sharp)")
-        ->check(CLI::Range(0, 8))
+        ->check(inkfin::cli::whole_from(0, 8))
         ->type_name("N")
         ->group("Subdivision");
     app.add_option("--scheme", scheme, "Subdivision scheme: catmark (Catmull-Clark), loop (triangles) or bilinear "
@@ -112,17 +115,17 @@ int run(int argc, char** argv) {
         ->group("Surface analysis");
     app.add_option("--field-symmetry", options.field_symmetry,
                    "2: a line field (for strokes), 4: a cross field (for hatching) (default: 2)")
-        ->check(CLI::IsMember({2, 4}))
+        ->check(inkfin::cli::whole_one_of({2, 4}))
         ->type_name("N")
         ->group("Surface analysis");
     app.add_option("--field-smoothing", options.field_smoothing,
                    "Smoothing length of the field as a fraction of sqrt(surface area) (default: 0.1, range 0.001 to 10)")
-        ->check(CLI::Range(0.001f, 10.0f))
+        ->check(inkfin::cli::number_from(0.001, 10))
         ->type_name("F")
         ->group("Surface analysis");
     app.add_option("--marks", options.marks,
                    "Bake COUNT blue-noise seed points for marks (SEED section) (default: 0, range 0 to 1000000)")
-        ->check(CLI::Range(0u, 1000000u))
+        ->check(inkfin::cli::whole_from(0, 1000000))
         ->type_name("COUNT")
         ->group("Surface analysis");
     try {
@@ -130,7 +133,7 @@ int run(int argc, char** argv) {
     } catch (const CLI::Success& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        fprintf(stderr, "inkbake: error: %s\nRun 'inkbake --help' for the options.\n", e.what());
+        fprintf(stderr, "inkbake: error: %s (see --help)\n", e.what());
         return kUsage;
     }
     options.up = up == "z" ? inkbake::UpAxis::z : inkbake::UpAxis::y;

@@ -12,5 +12,6 @@ inkfin_add_gtest(test_cli
     testdata_gltf_test.cpp
     surface_cli_test.cpp
     kill_during_write_test.cpp
+    usage_messages_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli inkbake emesh)

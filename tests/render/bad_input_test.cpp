@@ -7,6 +7,7 @@
 #include <limits>
 #include <fstream>
 #include <iterator>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -163,6 +164,27 @@ TEST(InkviewBadCommandLine, BadValuesAreUsageErrors) {
         EXPECT_EQ(run.stderr_text.rfind("inkview: error: ", 0), 0u) << run.stderr_text;
     }
     EXPECT_FALSE(file_exists(out));
+}
+
+// --msaa above what the GL has is a usage error naming the limit, said before anything is
+// uploaded or drawn (today's llvmpipe has 4); a GL with 8 or more samples draws it.
+TEST(InkviewBadCommandLine, MsaaAboveTheGlsLimitIsAUsageError) {
+    const std::string out = scratch_dir() + "msaa16.png";
+    RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "32x32", "--msaa", "8"});
+    if (run.exit_code == 0) GTEST_SKIP() << "this GL has 8 samples per pixel";
+    EXPECT_EQ(run.exit_code, 1) << run.stderr_text;
+    EXPECT_TRUE(std::regex_match(run.stderr_text,
+                                 std::regex("inkview: error: --msaa: this GL has at most [0-9]+ samples per "
+                                            "pixel, got 8 \\(use --msaa [0-9]+\\)\n")))
+        << run.stderr_text;
+    EXPECT_FALSE(file_exists(out));
+}
+
+TEST(InkviewBadCommandLine, VersionNeedsNoFile) {
+    // (What it prints is checked in-process: logic_test.cpp, VersionSaysProgramFormatAndRevision.)
+    RunResult run = run_inkview({"--version"});
+    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+    EXPECT_EQ(run.stderr_text, "");
 }
 
 }  // namespace

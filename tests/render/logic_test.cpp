@@ -1,6 +1,9 @@
 // The runtime's GL-free parts, without a context: the view conventions of make_camera()
 // against the tests' own arithmetic, the window's controls, and command-line parsing.
 #include <cmath>
+#include <optional>
+#include <regex>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -225,6 +228,73 @@ TEST(InkviewCommandLine, HeadlessNeedsAnOutputAndWindowOptionsStayInTheWindow) {
     ASSERT_FALSE(shot.exit_code);
     EXPECT_EQ(shot.options.frames, 1) << "a screenshot alone draws one frame and quits";
     EXPECT_EQ(parse({"--help"}).exit_code, 0);
+}
+
+// What parse_options() prints to stderr for `args`, with its exit code.
+std::pair<std::optional<int>, std::string> parse_and_capture(const std::vector<std::string>& args) {
+    ::testing::internal::CaptureStderr();
+    const inkfin::ParseResult r = parse(args);
+    return {r.exit_code, ::testing::internal::GetCapturedStderr()};
+}
+
+// Values that cannot make a sensible picture are usage errors with one short line, and the
+// numbers' messages say what was wanted and what came.
+TEST(InkviewCommandLine, ValuesThatCannotMakeAPictureAreRefusedInOneLine) {
+    const std::pair<std::vector<std::string>, const char*> cases[] = {
+        {{"--alpha", "1.5"}, "--alpha: must be from -1 to 1, got 1.5 (see --help)"},
+        {{"--alpha", "-1.01"}, "--alpha: must be from -1 to 1, got -1.01 (see --help)"},
+        {{"--alpha", "nan"}, "--alpha: expected a number, got 'nan' (see --help)"},
+        {{"--view", "0,91"}, "--view: EL must be from -90 to 90 degrees, got 91"},
+        {{"--view", "10,-90.5"}, "--view: EL must be from -90 to 90 degrees, got -90.5"},
+        {{"--view", "a,0"}, "--view: expected a number, got 'a'"},
+        {{"--crease-angle", "abc"}, "--crease-angle: expected a number, got 'abc' (see --help)"},
+        {{"--crease-angle", "200"}, "--crease-angle: must be from 0 to 180, got 200 (see --help)"},
+        {{"--fit", "0"}, "--fit: must be > 0, got 0 (see --help)"},
+        {{"--line-width", "0"}, "--line-width: must be > 0 and <= 256, got 0 (see --help)"},
+        {{"--msaa", "3"}, "--msaa: must be 0, 2, 4 or 8, got 3 (see --help)"},
+        {{"--msaa", "four"}, "--msaa: expected a whole number, got 'four' (see --help)"},
+        {{"--bench", "-1"}, "--bench: must be from 0 to 100000, got -1 (see --help)"},
+        {{"--line-taper", "2"}, "--line-taper: must be from 0 to 1, got 2 (see --help)"},
+        {{"--mark-curvature", "inf"}, "--mark-curvature: expected a number, got 'inf' (see --help)"},
+        {{"--hatch-spacing", "0"}, "--hatch-spacing: must be > 0.0001 and <= 10, got 0 (see --help)"},
+        {{"--ragged", "5"}, "--ragged: AMOUNT must be from 0 to 4, got 5"},
+        {{"--ragged", "1,0"}, "--ragged: SCALE must be > 0, got 0"},
+    };
+    for (const auto& [extra, message] : cases) {
+        std::vector<std::string> args = {"m.emesh", "--headless", "-o", "o.png"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto [code, err] = parse_and_capture(args);
+        EXPECT_EQ(code, 1) << extra[0] << " " << extra[1];
+        EXPECT_EQ(err, std::string("inkview: error: ") + message + "\n");
+    }
+    // The limits themselves make pictures.
+    for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
+             {"--alpha", "-1"}, {"--alpha", "1"}, {"--view", "0,90"}, {"--view", "-720,-90"}, {"--msaa", "8"}}) {
+        std::vector<std::string> args = {"m.emesh", "--headless", "-o", "o.png"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto [code, err] = parse_and_capture(args);
+        EXPECT_FALSE(code) << extra[0] << " " << extra[1] << ": " << err;
+    }
+}
+
+// The GL's sample limit is checked right after the context exists (msaa_limit.cpp); this is
+// its rule and message.
+TEST(InkviewCommandLine, MsaaAboveTheGlsLimitIsNamedWithTheLimit) {
+    EXPECT_EQ(inkfin::msaa_problem(8, 4), "this GL has at most 4 samples per pixel, got 8 (use --msaa 4)");
+    EXPECT_EQ(inkfin::msaa_problem(2, 1), "this GL has at most 1 samples per pixel, got 2 (use --msaa 0)");
+    EXPECT_EQ(inkfin::msaa_problem(4, 4), "");
+    EXPECT_EQ(inkfin::msaa_problem(8, 16), "");
+    EXPECT_EQ(inkfin::msaa_problem(0, 0), "");  // 0: no multisampling at all, always possible
+}
+
+TEST(InkviewCommandLine, VersionSaysProgramFormatAndRevision) {
+    ::testing::internal::CaptureStdout();
+    const inkfin::ParseResult r = parse({"--version"});
+    const std::string out = ::testing::internal::GetCapturedStdout();
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_TRUE(std::regex_match(out, std::regex(R"(inkview [0-9]+\.[0-9]+\.[0-9]+ \(revision [^ ()]+\)\n)"
+                                                 R"(\.emesh format: reads 1\.x \(1\.1 and older in full\)\n)")))
+        << out;
 }
 
 }  // namespace
