@@ -13,7 +13,10 @@ if(GIT)
     file(REAL_PATH "${top}" top)
     file(REAL_PATH "${SOURCE_DIR}" source)
     if(top STREQUAL source)
-      execute_process(COMMAND "${GIT}" -C "${SOURCE_DIR}" describe --always --dirty --tags
+      # --dirty refreshes the index; without optional locks it never holds index.lock, so a
+      # build never makes a `git commit` beside it fail.
+      execute_process(COMMAND "${CMAKE_COMMAND}" -E env GIT_OPTIONAL_LOCKS=0
+                              "${GIT}" -C "${SOURCE_DIR}" describe --always --dirty --tags
                       OUTPUT_VARIABLE described RESULT_VARIABLE status
                       OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
       if(status EQUAL 0 AND NOT described STREQUAL "")
