@@ -29,7 +29,9 @@ inline std::string shortest(double value) {
     return text;
 }
 
-// The whole text as a finite number (a whole one when `whole`), else false.
+// The whole text as a finite number (a whole one when `whole`), else false. The programs hold
+// their numbers as float, so a fraction is judged as the float it becomes: 1e39 is no number
+// (infinite as a float) and 1e-50 is 0.
 inline bool parse_number(const std::string& text, bool whole, double& value) {
     if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
     char* end = nullptr;
@@ -38,7 +40,8 @@ inline bool parse_number(const std::string& text, bool whole, double& value) {
         const long long n = std::strtoll(text.c_str(), &end, 10);
         value = double(n);
     } else {
-        value = std::strtod(text.c_str(), &end);
+        value = double(std::strtof(text.c_str(), &end));
+        if (errno == ERANGE && std::isfinite(value)) errno = 0;  // underflow: rounds to 0
     }
     return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
 }

@@ -186,7 +186,7 @@ ParseResult parse_options(int argc, char** argv) {
     auto* view_group = "View";
     app.add_option("--view", view_text,
                    "AZ,EL in degrees. 0,0 looks from +Z toward -Z; AZ turns toward +X, EL "
-                   "raises toward +Y (default: 0,0)")
+                   "raises toward +Y, from -90 to 90 (default: 0,0)")
         ->group(view_group);
     app.add_flag("--ortho", render.ortho, "Orthographic projection (default: perspective)")
         ->group(view_group);

@@ -27,7 +27,7 @@ inkfin_test::CommandResult bake_with(const std::string& option, const std::strin
 TEST(InkbakeUsage, BadNumbersGetShortOneLineMessages) {
     const std::tuple<const char*, const char*, const char*> cases[] = {
         {"--weld", "-1", "--weld: must be >= 0, got -1"},
-        {"--weld", "1e400", "--weld: expected a number, got '1e400'"},
+        {"--weld", "1e39", "--weld: expected a number, got '1e39'"},  // infinite as a float
         {"--crease-angle", "abc", "--crease-angle: expected a number, got 'abc'"},
         {"--crease-angle", "181", "--crease-angle: must be from 0 to 180, got 181"},
         {"--crease-angle", "nan", "--crease-angle: expected a number, got 'nan'"},

@@ -250,6 +250,7 @@ TEST(InkviewCommandLine, ValuesThatCannotMakeAPictureAreRefusedInOneLine) {
         {{"--crease-angle", "abc"}, "--crease-angle: expected a number, got 'abc' (see --help)"},
         {{"--crease-angle", "200"}, "--crease-angle: must be from 0 to 180, got 200 (see --help)"},
         {{"--fit", "0"}, "--fit: must be > 0, got 0 (see --help)"},
+        {{"--fit", "1e-50"}, "--fit: must be > 0, got 1e-50 (see --help)"},  // 0 as a float
         {{"--line-width", "0"}, "--line-width: must be > 0 and <= 256, got 0 (see --help)"},
         {{"--msaa", "3"}, "--msaa: must be 0, 2, 4 or 8, got 3 (see --help)"},
         {{"--msaa", "four"}, "--msaa: expected a whole number, got 'four' (see --help)"},

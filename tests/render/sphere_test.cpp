@@ -104,7 +104,8 @@ TEST(SphereFill, DiskRadiusBlackBelowAlphaAndGrayFollowsFormula) {
 
 // The radius is set by the shorter side; a wide image keeps the disk round and centered.
 TEST(SphereFill, ShorterSideSetsTheRadius) {
-    const DiskRender disk = render_disk(320, 200, "-2", "sphere_wide.png");
+    // Alpha -1: no black anywhere (n.l is never below -1; -2 is refused as a usage error now).
+    const DiskRender disk = render_disk(320, 200, "-1", "sphere_wide.png");
     ASSERT_EQ(disk.picture.width, 320);
     EXPECT_DOUBLE_EQ(disk.radius_px, 90.0);
     expect_disk_radius(disk, 1.5);
