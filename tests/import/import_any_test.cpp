@@ -180,6 +180,16 @@ TEST(ImportAny, TheExtensionBreaksATie) {
     // An OBJ whose only statements are ones the sniffer does not know is still read as an OBJ.
     r = import(dir, "curves.obj", "curv 0 1 1 2\n");
     ASSERT_FALSE(r.error) << r.error.message;
+
+    // A small OBJ from an old DOS editor ends with 0x1A: still text, still an OBJ.
+    r = import(dir, "dos", std::string(kObj) + "\x1A");
+    ASSERT_FALSE(r.error) << r.error.message;
+    EXPECT_EQ(r.soup.polygon_count(), 1u);
+    // Control bytes without a NUL are no text signature, but named .obj the OBJ reader is asked
+    // (it refuses only NUL bytes itself).
+    r = import(dir, "odd.obj", std::string(kObj) + "\x01\n");
+    EXPECT_EQ(r.error.message.find("not an OBJ"), std::string::npos) << r.error.message;
+    EXPECT_EQ(r.soup.polygon_count(), 1u);
 }
 
 TEST(ImportAny, ABadGlbMagicSaysSo) {

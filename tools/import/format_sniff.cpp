@@ -13,30 +13,37 @@ namespace {
 constexpr uint64_t kStlHeader = 84;    // 80 free bytes and a uint32 triangle count
 constexpr uint64_t kStlTriangle = 50;  // normal, three corners, a uint16
 
+// Control bytes other than tabs, line breaks, form feeds and the DOS end-of-file mark (0x1A,
+// which old editors leave at the end of text files).
 bool has_control_bytes(std::string_view bytes) {
     for (char c : bytes) {
         const auto byte = static_cast<unsigned char>(c);
         if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r' && byte != '\f' &&
-            byte != '\v') {
+            byte != '\v' && byte != 0x1A) {
             return true;
         }
     }
     return false;
 }
 
-// The head as UTF-8 text without a BOM, or false when it is binary. A UTF-16 head is converted;
-// the cut at kSniffBytes may split a character, so up to one unit is dropped from its end.
-bool head_as_text(std::string_view head, std::string& converted, std::string_view& text) {
+// The head as the text parsers would see it (UTF-8 without a BOM; UTF-16 converted, up to one
+// unit dropped from its end where the cut at kSniffBytes split a character), or false where
+// they would refuse it as binary (a NUL byte, broken UTF-16).
+bool decode_head(std::string_view head, std::string& converted, std::string_view& text) {
     const bool utf16 = head.substr(0, 2) == "\xFF\xFE" || head.substr(0, 2) == "\xFE\xFF";
     if (utf16) {
         head = head.substr(0, head.size() / 2 * 2);
         for (int drop = 0; drop < 2 && head.size() >= 2; ++drop, head.remove_suffix(2)) {
-            if (!decode_text(head, converted, text)) return !has_control_bytes(text);
+            if (!decode_text(head, converted, text)) return true;
         }
         return false;
     }
-    if (decode_text(head, converted, text)) return false;  // a NUL byte
-    return !has_control_bytes(text);
+    return !decode_text(head, converted, text);
+}
+
+// Text for a signature: decodable, and no control bytes either (binary data without a NUL).
+bool head_as_text(std::string_view head, std::string& converted, std::string_view& text) {
+    return decode_head(head, converted, text) && !has_control_bytes(text);
 }
 
 // The first word of the first line that is neither blank nor a '#' comment.
@@ -166,17 +173,20 @@ InputFormat format_from_content(std::string_view head, uint64_t file_size) {
 bool content_could_be(InputFormat format, std::string_view head, std::string& why) {
     std::string converted;
     std::string_view text;
-    const bool is_text = head_as_text(head, converted, text);
+    // Without a signature a text format's own reader decides, unless it would refuse the bytes
+    // outright; binary STL needs only what is not text.
+    const bool decodable = decode_head(head, converted, text);
+    const bool is_text = decodable && !has_control_bytes(text);
     switch (format) {
     case InputFormat::obj:
         why = "not an OBJ: binary data (an OBJ is text of v, f, ... lines)";
-        return is_text;
+        return decodable;
     case InputFormat::off:
         why = "not an OFF: binary data (an OFF is text starting with OFF)";
-        return is_text;
+        return decodable;
     case InputFormat::gltf_json:
         why = "not a glTF: binary data without the GLB magic \"glTF\" (a .gltf is JSON text)";
-        return is_text;
+        return decodable;
     case InputFormat::ply:
         why = "not a PLY: it starts with \"" + printable(head) +
               "\" (a PLY starts with \"ply\" and a line break)";

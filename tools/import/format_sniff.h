@@ -31,13 +31,13 @@ InputFormat format_from_extension(const std::string& path);
 //   OFF          text whose first word (after blank and '#' lines) is [ST][C][N][4][n]OFF
 //   OBJ          text whose first word (after blank and '#' lines) is an OBJ statement
 //                (v, vt, vn, vp, f, l, p, o, g, s, mg, usemtl, mtllib, cstype, deg)
-// "Text": no control byte but tab, line breaks, form feed and vertical tab (UTF-8 and UTF-16
-// with a BOM count as text).
+// "Text": no NUL and no control byte but tab, line breaks, form feed, vertical tab and the DOS
+// end-of-file mark 0x1A (UTF-8 and UTF-16 with a BOM count as text).
 InputFormat format_from_content(std::string_view head, uint64_t file_size);
 
-// Without a signature, whether the content could still be `format` (it is text for the text
-// formats, starts with "ply" for PLY, is binary or starts with "solid" for STL; a GLB needs its
-// magic). When it cannot, `why` says what the format would need, e.g. `not a GLB: bad magic
+// Without a signature, whether the content could still be `format` (for OBJ, OFF and glTF JSON
+// it has no NUL byte, which their readers refuse; it starts with "ply" for PLY; it is not text
+// or starts with "solid" for STL; a GLB needs its magic). When it cannot, `why` says what the format would need, e.g. `not a GLB: bad magic
 // "v 0 " (a GLB starts with "glTF")`.
 bool content_could_be(InputFormat format, std::string_view head, std::string& why);
 
