@@ -15,3 +15,9 @@ inkfin_add_gtest(test_cli
     usage_messages_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli inkbake emesh)
+# The git the build's revision came from (empty when there was none), to check --version against.
+if(GIT_FOUND)
+  target_compile_definitions(test_cli PRIVATE INKFIN_GIT="${GIT_EXECUTABLE}")
+else()
+  target_compile_definitions(test_cli PRIVATE INKFIN_GIT="")
+endif()

@@ -75,12 +75,18 @@ void expect_version_shape(const std::string& program, const std::string& out, bo
     // The revision is the checkout's when the sources are a git checkout of their own (a
     // tarball unpacked inside another repository is not), else "unknown".
     const std::string root = std::filesystem::canonical(std::string(INKFIN_TESTS_DIR) + "/..").string();
-    auto top = inkfin_test::run_command({"/usr/bin/git", "-C", root, "rev-parse", "--show-toplevel"});
+    const std::string git = INKFIN_GIT;  // the build's git, if it had one
+    auto top = git.empty() ? inkfin_test::CommandResult{}
+                           : inkfin_test::run_command({git, "-C", root, "rev-parse", "--show-toplevel"});
     if (top.exit_code == 0 && top.out == root + "\n") {
-        auto head = inkfin_test::run_command({"/usr/bin/git", "-C", root, "rev-parse", "--short=7", "HEAD"});
-        ASSERT_EQ(head.exit_code, 0);
-        EXPECT_NE(match[1].str().find(head.out.substr(0, 7)), std::string::npos)
-            << "revision " << match[1] << " is not HEAD " << head.out;
+        // A commit of this repository, as git itself reads describe's output (not necessarily
+        // HEAD: the programs may have been built before the last commit).
+        std::string revision = match[1].str();
+        if (revision.size() > 6 && revision.compare(revision.size() - 6, 6, "-dirty") == 0)
+            revision.resize(revision.size() - 6);
+        auto commit = inkfin_test::run_command(
+            {git, "-C", root, "rev-parse", "--verify", "--quiet", revision + "^{commit}"});
+        EXPECT_EQ(commit.exit_code, 0) << "revision " << match[1] << " is no commit of " << root;
     } else {
         EXPECT_EQ(match[1].str(), "unknown");
     }
