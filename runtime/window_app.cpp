@@ -27,6 +27,7 @@
 #include "gl_check.h"
 #include "gpu_mesh.h"
 #include "loaded_mesh.h"
+#include "msaa_limit.h"
 #include "pass_outline.h"
 #include "png_writer.h"
 #include "renderer.h"
@@ -286,6 +287,7 @@ int run_window(const Options& options, Clock::time_point start) {
     const std::string file_name = std::filesystem::path(options.input).filename().string();
     GlfwWindow window(options.render.width, options.render.height, "inkview - " + file_name, options.render.msaa);
     require_gl_45();
+    require_msaa_supported(options.render.msaa);
     glfwSwapInterval(options.frames > 0 ? 0 : 1);  // --frames runs as fast as it can
 
     // GL objects live in this scope, inside the window's lifetime.

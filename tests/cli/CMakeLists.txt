@@ -12,8 +12,15 @@ inkfin_add_gtest(test_cli
     testdata_gltf_test.cpp
     surface_cli_test.cpp
     kill_during_write_test.cpp
+    usage_messages_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli inkbake emesh)
+# The git the build's revision came from (empty when there was none), to check --version against.
+if(GIT_FOUND)
+  target_compile_definitions(test_cli PRIVATE INKFIN_GIT="${GIT_EXECUTABLE}")
+else()
+  target_compile_definitions(test_cli PRIVATE INKFIN_GIT="")
+endif()
 
 # What the three programs may write to: never an input, a device, a FIFO, a socket or a folder;
 # symlinks written through; modes kept; "-" as standard output.
