@@ -4,6 +4,12 @@ add_library(inkfin_format STATIC
   xxh64.cpp
   read.cpp
   validate.cpp
+  validate_layout.cpp
+  validate_vertices.cpp
+  validate_topology.cpp
+  validate_metadata.cpp
+  validate_surface.cpp
+  json_text.cpp
   write.cpp
   write_file.cpp
   atomic_file.cpp

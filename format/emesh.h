@@ -178,8 +178,35 @@ enum class ErrorCode : uint16_t {
     index_out_of_range = 14,
     hash_mismatch = 15,
     non_finite = 16,           // NaN or infinity in a float field
-    bad_value = 17,            // a field holds a value the spec forbids (flags, padding, bbox)
+    bad_value = 17,            // a forbidden value no finer code names (an unaligned buffer)
     too_large = 18,            // a count the writer or reader refuses to handle
+    // Finer codes of the validator (SPEC.md's table): one per rule, so a tool can tell them apart.
+    reserved_not_zero = 19,    // a flag or reserved field (header, table entry, or bytes of a longer header or entry) is not zero in a 1.0 or 1.1 file
+    padding_not_zero = 20,     // a byte outside the header, the table and the payloads is not zero
+    wrong_minor = 21,          // the minor version is not the lowest that the file's sections need
+    file_size_unaligned = 22,  // file_size is not a multiple of 4096
+    bad_tag = 23,              // a section tag that is not four printable ASCII characters
+    bad_bounds = 24,           // the header's bounds or radius differ from what the vertices give
+    bad_normal = 25,           // a vertex normal that is not unit length
+    unused_vertex = 26,        // a vertex that no triangle uses
+    degenerate_triangle = 27,  // a triangle that names one vertex twice
+    degenerate_edge = 28,      // an edge whose endpoints are the same vertex
+    edges_unsorted = 29,       // edges not sorted by (smaller endpoint, larger endpoint)
+    duplicate_edge = 30,       // two edge records for one pair of vertices
+    missing_edge = 31,         // a triangle side without an edge record
+    unused_edge = 32,          // an edge record that is no triangle's side
+    edge_faces_mismatch = 33,  // f0, f1 or face_count differ from the triangles that use the edge
+    edge_vertices_mismatch = 34, // v0 -> v1 is not f0's direction, or v2, v3 are not f0's, f1's third vertices
+    bad_edge_flags = 35,       // edge flags unknown or disagreeing with face_count or the windings
+    evo_mismatch = 36,         // an EVO differs from the vertices its edge names
+    bad_metadata = 37,         // META is not valid UTF-8 holding exactly one JSON object
+    metadata_type = 38,        // a META key that SPEC.md defines holds another type
+    field_not_unit = 39,       // a FELD direction that is not unit length
+    field_not_tangent = 40,    // a FELD direction not tangent to the vertex normal
+    curvature_unordered = 41,  // a FELD sample with k1 < k2
+    seed_bad_barycentric = 42, // seed barycentrics not finite, non-negative and summing to 1
+    seed_bad_phase = 43,       // a seed phase outside [0, 1)
+    seed_bad_id = 44,          // seed ids that are not a permutation of 0 .. count - 1
 };
 const char* error_code_name(ErrorCode code);  // "truncated", ...
 

@@ -26,6 +26,32 @@ const char* error_code_name(ErrorCode code) {
         case ErrorCode::non_finite: return "non_finite";
         case ErrorCode::bad_value: return "bad_value";
         case ErrorCode::too_large: return "too_large";
+        case ErrorCode::reserved_not_zero: return "reserved_not_zero";
+        case ErrorCode::padding_not_zero: return "padding_not_zero";
+        case ErrorCode::wrong_minor: return "wrong_minor";
+        case ErrorCode::file_size_unaligned: return "file_size_unaligned";
+        case ErrorCode::bad_tag: return "bad_tag";
+        case ErrorCode::bad_bounds: return "bad_bounds";
+        case ErrorCode::bad_normal: return "bad_normal";
+        case ErrorCode::unused_vertex: return "unused_vertex";
+        case ErrorCode::degenerate_triangle: return "degenerate_triangle";
+        case ErrorCode::degenerate_edge: return "degenerate_edge";
+        case ErrorCode::edges_unsorted: return "edges_unsorted";
+        case ErrorCode::duplicate_edge: return "duplicate_edge";
+        case ErrorCode::missing_edge: return "missing_edge";
+        case ErrorCode::unused_edge: return "unused_edge";
+        case ErrorCode::edge_faces_mismatch: return "edge_faces_mismatch";
+        case ErrorCode::edge_vertices_mismatch: return "edge_vertices_mismatch";
+        case ErrorCode::bad_edge_flags: return "bad_edge_flags";
+        case ErrorCode::evo_mismatch: return "evo_mismatch";
+        case ErrorCode::bad_metadata: return "bad_metadata";
+        case ErrorCode::metadata_type: return "metadata_type";
+        case ErrorCode::field_not_unit: return "field_not_unit";
+        case ErrorCode::field_not_tangent: return "field_not_tangent";
+        case ErrorCode::curvature_unordered: return "curvature_unordered";
+        case ErrorCode::seed_bad_barycentric: return "seed_bad_barycentric";
+        case ErrorCode::seed_bad_phase: return "seed_bad_phase";
+        case ErrorCode::seed_bad_id: return "seed_bad_id";
     }
     return "unknown";
 }

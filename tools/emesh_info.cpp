@@ -3,11 +3,34 @@
 #include <nlohmann/json.hpp>
 
 #include "emesh_commands.h"
+#include "json_text.h"
 
 namespace emesh_tool {
 namespace {
 
 using nlohmann::json;
+
+// JSON text for stdout. A file name need not be UTF-8: its invalid bytes become U+FFFD rather
+// than an exception from the JSON library.
+std::string dump(const json& value) { return value.dump(2, ' ', false, json::error_handler_t::replace); }
+
+// META as the strict reader of the format library sees it: any shape is read without a crash,
+// and only text that reader accepts (valid UTF-8, one value, bounded nesting) reaches the JSON
+// library, so what `emesh validate` accepts `emesh info` prints.
+struct Metadata {
+    bool present = false;
+    bool valid = false;
+    std::string error;   // why it is not valid JSON
+    emesh::JsonValue value;
+};
+
+Metadata read_metadata(const emesh::View& view) {
+    Metadata m;
+    if (!view.metadata.data) return m;
+    m.present = true;
+    m.valid = emesh::parse_json(view.metadata.data, view.metadata.size, m.value, m.error);
+    return m;
+}
 
 std::string hex64(uint64_t v) {
     char buf[24];
@@ -49,8 +72,9 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
     const emesh::Header& h = *view.header;
     const EdgeCounts c = count_edges(view);
     const std::string version = std::to_string(h.major) + "." + std::to_string(h.minor);
+    const Metadata meta = read_metadata(view);
     json metadata = nullptr;
-    if (!view.metadata.empty()) metadata = json::parse(view.metadata.begin(), view.metadata.end(), nullptr, false);
+    if (meta.valid) metadata = json::parse(view.metadata.begin(), view.metadata.end(), nullptr, false);
     if (metadata.is_discarded()) metadata = nullptr;
     if (as_json) {
         json out = {
@@ -71,7 +95,7 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
             {"sections", section_table(view)},
             {"metadata", metadata},
         };
-        printf("%s\n", out.dump(2).c_str());
+        printf("%s\n", dump(out).c_str());
         return kOk;
     }
     printf("%s: emesh %s, %llu bytes\n", path.c_str(), version.c_str(), (unsigned long long)h.file_size);
@@ -81,8 +105,12 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
            (unsigned long long)c.crease, (unsigned long long)c.diagonal, (unsigned long long)c.inconsistent);
     printf("  bounds     [%g, %g, %g] .. [%g, %g, %g], radius %g\n", h.bbox_min[0], h.bbox_min[1], h.bbox_min[2],
            h.bbox_max[0], h.bbox_max[1], h.bbox_max[2], h.radius);
-    if (metadata.is_object() && metadata.contains("source"))
-        printf("  source     %s\n", metadata["source"].get<std::string>().c_str());
+    const emesh::JsonValue* source = meta.value.find("source");
+    if (source && source->type == emesh::JsonValue::Type::string)
+        printf("  source     %s\n", source->string.c_str());
+    else if (source)
+        printf("  source     (a JSON %s, not a file name)\n", emesh::json_type_name(source->type));
+    if (meta.present && !meta.valid) printf("  metadata   not valid JSON: %s\n", meta.error.c_str());
     printf("  sections   %-6s %10s %12s %10s %6s  %s\n", "tag", "offset", "size", "count", "stride", "hash");
     for (const json& s : section_table(view))
         printf("             %-6s %10llu %12llu %10llu %6u  %s\n", s["tag"].get<std::string>().c_str(),
@@ -98,7 +126,7 @@ int run_validate(const std::string& path, const emesh::MappedFile& file, bool as
         json list = json::array();
         for (const emesh::Error& e : problems)
             list.push_back({{"code", int(e.code)}, {"name", emesh::error_code_name(e.code)}, {"message", e.message}});
-        printf("%s\n", json{{"file", path}, {"valid", problems.empty()}, {"problems", list}}.dump(2).c_str());
+        printf("%s\n", dump(json{{"file", path}, {"valid", problems.empty()}, {"problems", list}}).c_str());
     } else if (problems.empty()) {
         printf("%s: valid\n", path.c_str());
     } else {

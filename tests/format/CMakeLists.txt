@@ -14,6 +14,9 @@ set(FORMAT_TEST_SOURCES
   surface_sections_test.cpp
   mapped_file_test.cpp
   large_file_test.cpp
+  rule_mesh.cpp
+  validator_rules_test.cpp
+  json_text_test.cpp
 )
 inkfin_add_gtest(test_format SOURCES ${FORMAT_TEST_SOURCES} LIBS inkfin_format PkgConfig::XXHASH)
 

@@ -1,6 +1,7 @@
 // sample_files.cpp — a cube built by hand, so format tests do not depend on the converter.
 #include "sample_files.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -54,6 +55,12 @@ CubeData make_cube() {
                 e.flags = 0;
             }
         }
+    // SPEC.md: edges sorted by (smaller endpoint, larger endpoint). (The golden file, written
+    // from this sample before the validator checked the order, keeps them in first-seen order.)
+    std::sort(c.edges.begin(), c.edges.end(), [](const emesh::Edge& a, const emesh::Edge& b) {
+        return std::make_pair(std::min(a.v0, a.v1), std::max(a.v0, a.v1)) <
+               std::make_pair(std::min(b.v0, b.v1), std::max(b.v0, b.v1));
+    });
     for (const emesh::Edge& e : c.edges) {
         emesh::Evo o;
         std::memcpy(o.v0, c.vertices[e.v0].position, 12);

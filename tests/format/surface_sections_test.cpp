@@ -119,10 +119,10 @@ TEST(SurfaceSections, ValidatorNamesBadFieldValues) {
     field[3].k1 = NAN;
     field[4].k2 = 2.0f;  // above k1
     const std::vector<emesh::Error> problems = validate_bytes(cube_with(field, {}));
-    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::bad_value, "not unit length (first FELD[1])"));
-    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::bad_value, "not tangent to the vertex normal (first FELD[1])"));
+    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::field_not_unit, "not unit length (first FELD[1])"));
+    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::field_not_tangent, "not tangent to the vertex normal (first FELD[1])"));
     EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::non_finite, "1 field samples hold NaN or infinity (first FELD[3])"));
-    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::bad_value, "k1 < k2 (first FELD[4])"));
+    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::curvature_unordered, "k1 < k2 (first FELD[4])"));
     EXPECT_FALSE(open_bytes(cube_with(field, {})));  // values are the validator's job, not the load path's
 }
 
@@ -133,7 +133,7 @@ TEST(SurfaceSections, ValidatorNamesBadSeeds) {
     seeds[1].phase = 1.0f;            // [0, 1) excludes 1
     seeds[2].id = 2;                  // repeats seed 0's id
     const std::vector<emesh::Error> problems = validate_bytes(cube_with({}, seeds));
-    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::bad_value, "2 seeds have barycentric coordinates"));
-    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::bad_value, "phase outside [0, 1) (first SEED[1])"));
-    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::bad_value, "id that repeats or is not below the seed count 3 (first SEED[2])"));
+    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::seed_bad_barycentric, "2 seeds have barycentric coordinates"));
+    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::seed_bad_phase, "phase outside [0, 1) (first SEED[1])"));
+    EXPECT_TRUE(has_problem(problems, emesh::ErrorCode::seed_bad_id, "id that repeats or is not below the seed count 3 (first SEED[2])"));
 }
