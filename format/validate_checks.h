@@ -22,6 +22,11 @@ public:
         if (count_++ == 0) first_ = describe();
     }
     uint64_t count() const { return count_; }
+    // Adds the offenders of `later`, a tally of the same rule over entries after this one's.
+    void merge(const Tally& later) {
+        if (count_ == 0) first_ = later.first_;
+        count_ += later.count_;
+    }
     // "<count> <what> (first <first>)", when there was any.
     void report(Problems& problems) const;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "validate_checks.h"
+#include "validate_parallel.h"
 
 namespace emesh::detail {
 namespace {
@@ -26,9 +27,20 @@ void check_hashes(const View& view, Problems& problems) {
     if (table_hash != h.table_hash)
         problems.add(ErrorCode::hash_mismatch, "header and section table hash " + num(table_hash) +
                                                    ", header.table_hash says " + num(h.table_hash));
+    // One task per section (XXH64 is sequential within one), the big ones first.
+    std::vector<uint32_t> order(h.section_count);
+    for (uint32_t i = 0; i < h.section_count; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return entry_at(view, a).size > entry_at(view, b).size; });
+    std::vector<uint64_t> hashes(h.section_count);
+    uint64_t total = 0;
+    for (uint32_t i = 0; i < h.section_count; ++i) total += entry_at(view, i).size;
+    run_tasks(order.size(), total, [&](size_t k) {
+        const SectionEntry& e = entry_at(view, order[k]);
+        hashes[order[k]] = xxh64(view.base + e.offset, size_t(e.size));
+    });
     for (uint32_t i = 0; i < h.section_count; ++i) {
         const SectionEntry& e = entry_at(view, i);
-        const uint64_t hash = xxh64(view.base + e.offset, size_t(e.size));
+        const uint64_t hash = hashes[i];
         if (hash != e.hash)
             problems.add(ErrorCode::hash_mismatch,
                          entry_name(i, e.tag) + ": payload hash " + num(hash) + ", table says " + num(e.hash));

@@ -13,6 +13,7 @@
 #include <cstring>
 
 #include "validate_checks.h"
+#include "validate_parallel.h"
 
 namespace emesh::detail {
 namespace {
@@ -63,28 +64,38 @@ EdgeRecordResult check_edge_records(const View& view, Problems& problems) {
 // ALWAYS_DRAW edge. A v3 that is none without ALWAYS_DRAW (flags already reported) has no
 // position to compare with, and is skipped rather than read.
 void check_evos(const View& view, Problems& problems) {
-    Tally differ(ErrorCode::evo_mismatch, "EVOs differ from the vertices their edges name");
-    Tally non_finite(ErrorCode::non_finite, "EVOs hold NaN or infinity");
+    struct Part {
+        Tally differ{ErrorCode::evo_mismatch, "EVOs differ from the vertices their edges name"};
+        Tally non_finite{ErrorCode::non_finite, "EVOs hold NaN or infinity"};
+    };
     const Vertex* vs = view.vertices.data;
-    const size_t nv = view.vertices.size;
-    for (size_t i = 0; i < view.edges.size && i < view.evos.size; ++i) {
-        const Edge& e = view.edges[i];
-        const Evo& evo = view.evos[i];
-        const uint32_t v3 = (e.flags & kEdgeAlwaysDraw) ? e.v2 : e.v3;
-        bool same = std::memcmp(evo.v0, vs[e.v0].position, 12) == 0 && std::memcmp(evo.v1, vs[e.v1].position, 12) == 0 &&
-                    std::memcmp(evo.v2, vs[e.v2].position, 12) == 0 && std::memcmp(evo.n0, vs[e.v0].normal, 12) == 0 &&
-                    std::memcmp(evo.n1, vs[e.v1].normal, 12) == 0;
-        if (v3 < nv) same = same && std::memcmp(evo.v3, vs[v3].position, 12) == 0;
-        if (!same) differ.add([&] { return "EVOS[" + num(i) + "], against " + edge_name(i); });
-        const float* f = reinterpret_cast<const float*>(&evo);  // 18 packed floats
-        for (int k = 0; k < 18; ++k)
-            if (!std::isfinite(f[k])) {
-                non_finite.add([&] { return "EVOS[" + num(i) + "]"; });
-                break;
-            }
+    const size_t nv = view.vertices.size, n = std::min(view.edges.size, view.evos.size);
+    constexpr size_t kPart = size_t(1) << 20;  // edges per task
+    std::vector<Part> parts((n + kPart - 1) / kPart);
+    run_tasks(parts.size(), uint64_t(n) * (sizeof(Edge) + sizeof(Evo)), [&](size_t p) {
+        Part& part = parts[p];
+        for (size_t i = p * kPart; i < std::min(n, (p + 1) * kPart); ++i) {
+            const Edge& e = view.edges[i];
+            const Evo& evo = view.evos[i];
+            const uint32_t v3 = (e.flags & kEdgeAlwaysDraw) ? e.v2 : e.v3;
+            bool same = std::memcmp(evo.v0, vs[e.v0].position, 12) == 0 && std::memcmp(evo.v1, vs[e.v1].position, 12) == 0 &&
+                        std::memcmp(evo.v2, vs[e.v2].position, 12) == 0 && std::memcmp(evo.n0, vs[e.v0].normal, 12) == 0 &&
+                        std::memcmp(evo.n1, vs[e.v1].normal, 12) == 0;
+            if (v3 < nv) same = same && std::memcmp(evo.v3, vs[v3].position, 12) == 0;
+            if (!same) part.differ.add([&] { return "EVOS[" + num(i) + "], against " + edge_name(i); });
+            const float* f = reinterpret_cast<const float*>(&evo);  // 18 packed floats
+            bool finite = true;
+            for (int k = 0; k < 18; ++k) finite = finite && std::isfinite(f[k]);
+            if (!finite) part.non_finite.add([&] { return "EVOS[" + num(i) + "]"; });
+        }
+    });
+    Part all;
+    for (const Part& part : parts) {
+        all.differ.merge(part.differ);
+        all.non_finite.merge(part.non_finite);
     }
-    differ.report(problems);
-    non_finite.report(problems);
+    all.differ.report(problems);
+    all.non_finite.report(problems);
 }
 
 // Every triangle side against its record, in triangle order, so the first triangle to use an

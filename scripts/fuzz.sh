@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target for a while, seeded from tests/ and ../shared/testdata.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 60)] [TARGET ...]
-#   targets: emesh obj ply off stl gltf glb (default: all)
+#   targets: emesh emesh_rehashed obj ply off stl gltf glb (default: all)
+#   emesh_rehashed recomputes every hash after each mutation, so it fuzzes the checks behind them.
 # Exits non-zero when a target finds a crash; the input is left in build-fuzz/artifacts/.
 # Turn every crash into a regression test: copy it to tests/fuzz/regressions/<target>/.
 set -euo pipefail
@@ -9,7 +10,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(emesh obj ply off stl gltf glb)
+((${#targets[@]})) || targets=(emesh emesh_rehashed obj ply off stl gltf glb)
 
 "$root/scripts/install-deps.sh"
 missing=()
@@ -31,7 +32,9 @@ seed() {  # seed TARGET DIR: copies the seed files for TARGET into DIR
   local target=$1 dir=$2 ext
   mkdir -p "$dir"
   case $target in
-    emesh) find "$root/tests" -name '*.emesh' -exec cp {} "$dir/" \; ;;
+    # Valid small files: the golden cube and tests/fuzz/seeds/emesh (boundary, non-manifold,
+    # inconsistent edges, FELD and SEED), baked by inkbake.
+    emesh|emesh_rehashed) find "$root/tests" -name '*.emesh' -size -64k -exec cp {} "$dir/" \; ;;
     *) ext=$target
        find "$root/samples" "$root/tests" -name "*.$ext" -size -256k -exec cp {} "$dir/" \; 2>/dev/null || true
        [[ -d $testdata ]] && find "$testdata" -name "*.$ext" -size -256k -exec cp {} "$dir/" \; 2>/dev/null || true ;;

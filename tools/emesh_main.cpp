@@ -76,7 +76,9 @@ int main(int argc, char** argv) {
     // trusted, and the exit code says so).
     emesh::install_truncation_guard();
     emesh::MappedFile file;
-    if (emesh::Error e = file.map(path)) return fail(kIo, path, e.message);
+    // Validation reads every byte: map all pages at once instead of faulting them in one by one.
+    const auto prefault = *validate ? emesh::MappedFile::Prefault::all : emesh::MappedFile::Prefault::lazy;
+    if (emesh::Error e = file.map(path, prefault)) return fail(kIo, path, e.message);
     const int status = run_command(path, file, bool(*validate), bool(*info), kind, json, export_path);
     if (emesh::Error e = file.check_unchanged()) return fail(kIo, path, e.message);
     return status;

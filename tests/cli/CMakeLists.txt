@@ -7,6 +7,7 @@ inkfin_add_gtest(test_cli
     cli_support.cpp
     inkbake_cli_test.cpp
     emesh_cli_test.cpp
+    emesh_metadata_cli_test.cpp
     testdata_real_test.cpp
     testdata_bad_test.cpp
     testdata_gltf_test.cpp

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 #include "emesh.h"
@@ -328,12 +328,22 @@ TEST(ValidatorRules, SpecTableListsEveryCodeWithTheLibrarysName) {
     const size_t begin = all.find("| code | name |");
     ASSERT_NE(begin, std::string::npos) << "SPEC.md has no code table";
     const std::string s = all.substr(begin, all.find("\n\n", begin) - begin);
-    const std::regex row(R"(\n\| *([0-9]+) *\| *([a-z_0-9]+) *\|)");
+    // Rows "| N | name | meaning |" (std::regex is avoided: GCC 12 warns inside it under ASan).
     int rows = 0, expected = 1;
-    for (auto it = std::sregex_iterator(s.begin(), s.end(), row); it != std::sregex_iterator(); ++it, ++expected) {
-        const int code = std::stoi((*it)[1]);
-        EXPECT_EQ(code, expected) << "the table is numbered in order, without gaps";
-        EXPECT_EQ((*it)[2].str(), emesh::error_code_name(ErrorCode(code))) << "code " << code;
+    std::istringstream lines(s);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.size() < 3 || line[0] != '|' || !std::isdigit(static_cast<unsigned char>(line[line.find_first_not_of("| ")])))
+            continue;
+        std::vector<std::string> cells;
+        std::istringstream cols(line.substr(1));
+        for (std::string cell; std::getline(cols, cell, '|');) {
+            const size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+            cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+        }
+        ASSERT_GE(cells.size(), 2u) << line;
+        const int code = std::stoi(cells[0]);
+        EXPECT_EQ(code, expected++) << "the table is numbered in order, without gaps";
+        EXPECT_EQ(cells[1], emesh::error_code_name(ErrorCode(code))) << "code " << code;
         ++rows;
     }
     EXPECT_EQ(rows, int(ErrorCode::seed_bad_id));

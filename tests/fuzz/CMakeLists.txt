@@ -4,6 +4,11 @@
 add_executable(fuzz_emesh fuzz_emesh.cpp)
 target_link_libraries(fuzz_emesh PRIVATE inkfin_format)
 target_link_options(fuzz_emesh PRIVATE -fsanitize=fuzzer)
+# The same reader with every hash recomputed after each mutation, so mutations reach the checks
+# of the payloads (vertices, edges against triangles, field, seeds, metadata).
+add_executable(fuzz_emesh_rehashed fuzz_emesh_rehashed.cpp)
+target_link_libraries(fuzz_emesh_rehashed PRIVATE inkfin_format)
+target_link_options(fuzz_emesh_rehashed PRIVATE -fsanitize=fuzzer)
 
 # One importer target per input kind: the bytes go to a file with that extension, so the whole
 # import path (reading, sniffing, parsing) is what gets fuzzed.
