@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "emesh_commands.h"
+#include "json_text.h"
 
 namespace emesh_tool {
 namespace {
@@ -67,6 +68,12 @@ int run_dump(const std::string& path, const emesh::View& view, const std::string
         out = {{"positions", positions}, {"ids", ids}, {"faces", faces}, {"barycentric", bary}, {"phases", phases}};
     } else if (kind == "metadata") {
         if (view.metadata.empty()) return fail(kInvalid, path, "the file has no META section");
+        // The format library's strict reader first: it bounds the nesting, which the JSON
+        // library would otherwise follow until the stack runs out.
+        emesh::JsonValue checked;
+        std::string error;
+        if (!emesh::parse_json(view.metadata.data, view.metadata.size, checked, error))
+            return fail(kInvalid, path, "META does not hold valid JSON: " + error);
         out = json::parse(view.metadata.begin(), view.metadata.end(), nullptr, false);
         if (out.is_discarded()) return fail(kInvalid, path, "META does not hold valid JSON");
     }
