@@ -6,8 +6,8 @@
 // and f1, and flags that follow from these. This file recomputes all of it from TRIS, in one
 // pass over the edges and one over the triangles: with the edges sorted, the records of the
 // pairs whose smaller endpoint is a lie in one run, found through a per-vertex start index, and
-// a side's record is a binary search in that run. So a 6M-triangle file costs a few hundred
-// milliseconds and an extra 4 bytes per edge and per vertex.
+// a side's record is a binary search in that run. So a 9M-triangle file costs about two
+// seconds and an extra 4 bytes per edge and 9 per vertex.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
