@@ -82,8 +82,10 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
         s.ragged_amount = s.ragged_amount > 0.0f ? 0.0f
                                                  : (start.ragged_amount > 0.0f ? start.ragged_amount : kDefaultRaggedAmount);
         break;
-    case ControlKey::alpha_down: s.alpha -= kAlphaStep; break;
-    case ControlKey::alpha_up: s.alpha += kAlphaStep; break;
+    // n·l never leaves [-1, 1]: past it the picture is all black or has no black, the range
+    // --alpha refuses, so the keys stop at its ends.
+    case ControlKey::alpha_down: s.alpha = std::max(-1.0f, s.alpha - kAlphaStep); break;
+    case ControlKey::alpha_up: s.alpha = std::min(1.0f, s.alpha + kAlphaStep); break;
     case ControlKey::line_thinner: s.line_width_px = std::max(kLineWidthStep, s.line_width_px - kLineWidthStep); break;
     case ControlKey::line_wider: s.line_width_px = std::min(256.0f, s.line_width_px + kLineWidthStep); break;
     // Left/right turn the light about the camera's y axis, up/down about its x axis.

@@ -92,6 +92,11 @@ TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
     EXPECT_EQ(c.settings.ragged_amount, 0.0f);
     inkfin::apply_key(c, ControlKey::alpha_up, start);
     EXPECT_FLOAT_EQ(c.settings.alpha, start.alpha + 0.05f);
+    for (int i = 0; i < 100; ++i) inkfin::apply_key(c, ControlKey::alpha_up, start);
+    EXPECT_EQ(c.settings.alpha, 1.0f) << "the keys stop where --alpha's range ends";
+    for (int i = 0; i < 100; ++i) inkfin::apply_key(c, ControlKey::alpha_down, start);
+    EXPECT_EQ(c.settings.alpha, -1.0f);
+    c.settings.alpha = start.alpha;
     for (int i = 0; i < 100; ++i) inkfin::apply_key(c, ControlKey::line_thinner, start);
     EXPECT_FLOAT_EQ(c.settings.line_width_px, 0.5f) << "the line never vanishes";
     inkfin::apply_key(c, ControlKey::next_fin_mode, start);
