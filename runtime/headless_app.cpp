@@ -16,6 +16,7 @@
 #include "pass_outline.h"
 #include "png_writer.h"
 #include "renderer.h"
+#include "output_path.h"
 #include "segment_dump.h"
 
 namespace inkfin {
@@ -115,6 +116,11 @@ int run_headless(const Options& options, Clock::time_point start) {
     // The output first: a name that would destroy the input, or could never be written, is
     // refused before the mesh is mapped or a context exists.
     check_image_output(options.output, {options.input});
+    if (!options.dump_segments.empty()) {
+        if (emesh::is_standard_output(options.dump_segments) && emesh::is_standard_output(options.output))
+            throw Failure(kExitUsage, "-", "-o - and --dump-segments - cannot both be standard output");
+        check_segment_dump_output(options.dump_segments, {options.input, options.output});
+    }
     // The file's structure is checked before there is a context: a malformed file never meets GL.
     // Its hashes are checked on other threads meanwhile; a mismatch stops the run before a draw.
     auto step = Clock::now();

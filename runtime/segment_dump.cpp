@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "errors.h"
+#include "output_path.h"
 
 namespace inkfin {
 
@@ -16,25 +17,33 @@ uint32_t bits_of(float value) {
     return bits;
 }
 
-void write_pass(std::FILE* out, const char* name, const std::vector<ContourSegment>& segments) {
+void write_pass(std::string& out, const char* name, const std::vector<ContourSegment>& segments) {
+    char line[256];
     for (const ContourSegment& s : segments) {
-        std::fprintf(out, "%s %u %u %u %u", name, s.edges[0], s.edges[1], s.edges[2], s.edges[3]);
-        for (float v : s.a) std::fprintf(out, " %08x", bits_of(v));
-        for (float v : s.b) std::fprintf(out, " %08x", bits_of(v));
-        std::fprintf(out, " %u\n", s.free_ends);
+        int n = std::snprintf(line, sizeof line, "%s %u %u %u %u", name, s.edges[0], s.edges[1], s.edges[2], s.edges[3]);
+        out.append(line, size_t(n));
+        for (float v : s.a) out.append(line, size_t(std::snprintf(line, sizeof line, " %08x", bits_of(v))));
+        for (float v : s.b) out.append(line, size_t(std::snprintf(line, sizeof line, " %08x", bits_of(v))));
+        out.append(line, size_t(std::snprintf(line, sizeof line, " %u\n", s.free_ends)));
     }
 }
 
 }  // namespace
 
+void check_segment_dump_output(const std::string& path, const std::vector<std::string>& inputs) {
+    const emesh::OutputRefusal refusal = emesh::check_output(path, inputs, {".txt"});
+    if (refusal)
+        throw Failure(refusal.kind == emesh::OutputRefusal::usage ? kExitUsage : kExitIo, path, refusal.message);
+}
+
 void write_segment_dump(const std::string& path, const std::vector<ContourSegment>& shadow,
                         const std::vector<ContourSegment>& silhouette) {
-    std::FILE* out = std::fopen(path.c_str(), "w");
-    if (!out) throw Failure(kExitIo, path, "cannot write the segment dump");
-    write_pass(out, "shadow", shadow);
-    write_pass(out, "smooth-silhouette", silhouette);
-    const bool ok = std::ferror(out) == 0;
-    if (std::fclose(out) != 0 || !ok) throw Failure(kExitIo, path, "cannot write the segment dump");
+    std::string text;
+    write_pass(text, "shadow", shadow);
+    write_pass(text, "smooth-silhouette", silhouette);
+    const emesh::Error error = emesh::write_output(
+        path, [&](int fd) { return emesh::write_stream(fd, text.data(), text.size()); });
+    if (error) throw Failure(kExitIo, path, "cannot write the segment dump: " + error.message);
 }
 
 }  // namespace inkfin

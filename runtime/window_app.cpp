@@ -280,6 +280,9 @@ void reload(Renderer& renderer, WindowState& st, LastGood& good) {
 }  // namespace
 
 int run_window(const Options& options, Clock::time_point start) {
+    // --screenshot follows the rules of every output (never the input, a device or a folder;
+    // only .png), checked before there is a window.
+    if (!options.screenshot.empty()) check_image_output(options.screenshot, {options.input});
     // Checked before there is a window; the hashes are checked meanwhile, and by the end of the
     // upload (a damaged file then exits 3 before anything is drawn).
     LoadedMesh mesh = load_mesh(options.input, !options.ignore_hashes);

@@ -423,6 +423,47 @@ TEST(CliOutputSafety, InkviewToStandardOutputIsThePng) {
     EXPECT_FALSE(file_exists(dir + "/-"));
 }
 
+// inkview's other outputs follow the same rules: the headless --dump-segments text (.txt) and the
+// window's --screenshot (.png, the window under Xvfb), checked before the mesh is read.
+TEST(CliOutputSafety, InkviewsSegmentDumpAndScreenshotFollowTheSameRules) {
+    const std::string dir = fresh_dir("inkview_other_outputs");
+    const std::vector<Tool> tools = tools_in(dir);
+    ASSERT_EQ(tools[1].name, "inkview");
+    const std::string baked = tools[1].input, png = dir + "/picture.png";
+    const Tool dump{"inkview", baked, ".txt", [baked, png](const std::string& out) {
+                        return std::vector<std::string>{inkfin_test::program("inkview"), baked, "--headless", "-o", png,
+                                                        "--size", "32x24", "--passes", "fill,shadow",
+                                                        "--dump-segments", out};
+                    }};
+    expect_refused(dump, dir, baked, 1, "is the same file as the input");
+    const std::string fifo = dir + "/segments_fifo.txt";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+    expect_refused(dump, dir, fifo, 2, "is a FIFO");
+    EXPECT_TRUE(S_ISFIFO(mode_of(fifo)));
+    expect_refused(dump, dir, dir + "/segments.png", 1, ".txt");
+    EXPECT_FALSE(file_exists(png)) << "refused before the picture was drawn";
+    // The dump may not replace the picture the same run writes either.
+    write_file(png, "an older picture");
+    expect_refused(dump, dir, png, 1, "is the same file as the input");
+    EXPECT_EQ(read_file(png), "an older picture");
+    const Outcome fine = run_in(dir, dump.command(dir + "/segments.txt"));
+    EXPECT_EQ(fine.exit_code, 0) << fine.err;
+    EXPECT_NE(read_file(dir + "/segments.txt").find("shadow "), std::string::npos) << "the dump holds the segments";
+
+    const std::string xvfb = "/usr/bin/xvfb-run";
+    ASSERT_TRUE(file_exists(xvfb)) << "xvfb-run is part of the test build's dependencies";
+    const Tool screenshot{"inkview", baked, ".png", [baked, xvfb](const std::string& out) {
+                              return std::vector<std::string>{xvfb, "-a", inkfin_test::program("inkview"), baked,
+                                                              "--size", "32x24", "--screenshot", out, "--frames", "1"};
+                          }};
+    expect_refused(screenshot, dir, baked, 1, "is the same file as the input");
+    expect_refused(screenshot, dir, dir + "/shot.jpg", 1, ".png");
+    const std::string shot_fifo = dir + "/shot_fifo.png";
+    ASSERT_EQ(mkfifo(shot_fifo.c_str(), 0644), 0);
+    expect_refused(screenshot, dir, shot_fifo, 2, "is a FIFO");
+    expect_no_temporaries(dir);
+}
+
 // PNG bytes are never sprayed on a terminal: with standard output on a pseudo-terminal, "-" is
 // refused before any work.
 TEST(CliOutputSafety, InkviewRefusesAPngOnATerminal) {
