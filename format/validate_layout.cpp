@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "validate_checks.h"
+#include "verify_hashes.h"
 #include "validate_parallel.h"
 
 namespace emesh::detail {
@@ -25,8 +26,8 @@ void check_hashes(const View& view, Problems& problems) {
     const Header& h = *view.header;
     const uint64_t table_hash = header_table_hash(view.base);
     if (table_hash != h.table_hash)
-        problems.add(ErrorCode::hash_mismatch, "header and section table hash " + num(table_hash) +
-                                                   ", header.table_hash says " + num(h.table_hash));
+        problems.add(ErrorCode::hash_mismatch, "the header and section table hash to " + hash_hex(table_hash) +
+                                                   ", header.table_hash says " + hash_hex(h.table_hash));
     // One task per section (XXH64 is sequential within one), the big ones first.
     std::vector<uint32_t> order(h.section_count);
     for (uint32_t i = 0; i < h.section_count; ++i) order[i] = i;
@@ -43,7 +44,7 @@ void check_hashes(const View& view, Problems& problems) {
         const uint64_t hash = hashes[i];
         if (hash != e.hash)
             problems.add(ErrorCode::hash_mismatch,
-                         entry_name(i, e.tag) + ": payload hash " + num(hash) + ", table says " + num(e.hash));
+                         entry_name(i, e.tag) + ": payload hash " + hash_hex(hash) + ", the table says " + hash_hex(e.hash));
     }
 }
 

@@ -6,15 +6,11 @@
 #include <system_error>
 
 namespace emesh {
-namespace {
-
-std::string hex(uint64_t value) {  // as `emesh info` shows hashes
+std::string hash_hex(uint64_t value) {
     char text[24];
     std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
     return text;
 }
-
-}  // namespace
 
 HashCheck::HashCheck(const View& view, unsigned threads) : file_(view.base) {
     const Header& h = *view.header;
@@ -64,14 +60,14 @@ Error HashCheck::wait() {
     for (const Job& job : jobs_) {
         if (job.actual == job.expected) continue;
         if (job.index == kTableJob)
-            return {ErrorCode::hash_mismatch, "the header and section table hash to " + hex(job.actual) +
-                                                  ", header.table_hash says " + hex(job.expected)};
+            return {ErrorCode::hash_mismatch, "the header and section table hash to " + hash_hex(job.actual) +
+                                                  ", header.table_hash says " + hash_hex(job.expected)};
         ++differing;
         if (!first || job.index < first->index) first = &job;
     }
     if (!first) return {};
     std::string message = "section " + std::to_string(first->index) + " (" + tag_name(first->tag) +
-                          "): payload hash " + hex(first->actual) + ", the table says " + hex(first->expected);
+                          "): payload hash " + hash_hex(first->actual) + ", the table says " + hash_hex(first->expected);
     if (differing == 2) message += " (and 1 more section)";
     if (differing > 2) message += " (and " + std::to_string(differing - 1) + " more sections)";
     return {ErrorCode::hash_mismatch, message};

@@ -10,12 +10,16 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "emesh.h"
 
 namespace emesh {
+
+// A hash as every message and `emesh info` show it: 16 lower-case hex digits.
+std::string hash_hex(uint64_t value);
 
 class HashCheck {
 public:

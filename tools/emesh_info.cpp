@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "verify_hashes.h"
 #include "emesh_commands.h"
 #include "json_text.h"
 
@@ -32,12 +33,6 @@ Metadata read_metadata(const emesh::View& view) {
     return m;
 }
 
-std::string hex64(uint64_t v) {
-    char buf[24];
-    snprintf(buf, sizeof buf, "%016llx", (unsigned long long)v);
-    return buf;
-}
-
 struct EdgeCounts {
     uint64_t boundary = 0, nonmanifold = 0, crease = 0, diagonal = 0, inconsistent = 0;
 };
@@ -60,7 +55,7 @@ json section_table(const emesh::View& view) {
     for (uint32_t i = 0; i < h.section_count; ++i) {
         const auto& e = *reinterpret_cast<const emesh::SectionEntry*>(view.base + h.table_offset + uint64_t(i) * h.entry_size);
         list.push_back({{"tag", emesh::tag_name(e.tag)}, {"offset", e.offset}, {"size", e.size},
-                        {"count", e.count}, {"stride", e.stride}, {"hash", hex64(e.hash)},
+                        {"count", e.count}, {"stride", e.stride}, {"hash", emesh::hash_hex(e.hash)},
                         {"known", emesh::is_known_tag(e.tag)}});
     }
     return list;
