@@ -10,14 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf_buffer_files.h"
+
 namespace inkbake {
 namespace {
-
-std::string folder_of(const std::string& path) {
-    const size_t slash = path.find_last_of('/');
-    if (slash == std::string::npos) return ".";
-    return slash == 0 ? "/" : path.substr(0, slash);
-}
 
 int hex_digit(char c) {
     if (c >= '0' && c <= '9') return c - '0';
@@ -127,7 +123,7 @@ std::vector<std::string> gltf_buffer_inputs(const std::string& path) {
     const nlohmann::json gltf = nlohmann::json::parse(json, keep, false);
     std::vector<std::string> files;
     if (!gltf.is_object() || !gltf.contains("buffers") || !gltf["buffers"].is_array()) return files;
-    const std::string folder = folder_of(path);
+    const std::string folder = gltf::folder_of(path);  // as the importer resolves the URIs
     for (const nlohmann::json& buffer : gltf["buffers"]) {
         if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string()) continue;
         const std::string uri = buffer["uri"].get<std::string>();

@@ -49,23 +49,23 @@ long ink_pixels(const Picture& p) {
     return count;
 }
 
-// The centroids of the ink's 8-connected blobs: one per mark, or a few touching marks.
-std::vector<Pixel> blob_centroids(const Picture& p) {
+// The ink's 8-connected blobs with their centroid, pixel count and second moments.
+struct Blob {
+    double x = 0, y = 0, xx = 0, xy = 0, yy = 0;
+    long pixels = 0;
+};
+std::vector<Blob> blobs(const Picture& p) {
     std::vector<int> seen(size_t(p.width) * p.height, 0);
-    std::vector<Pixel> centroids;
-    for (int y0 = 0; y0 < p.height; ++y0) {
+    std::vector<Blob> out;
+    for (int y0 = 0; y0 < p.height; ++y0)
         for (int x0 = 0; x0 < p.width; ++x0) {
             if (!p.is_ink(x0, y0) || seen[size_t(y0) * p.width + x0]) continue;
-            std::vector<std::pair<int, int>> stack = {{x0, y0}};
+            std::vector<std::pair<int, int>> stack = {{x0, y0}}, members;
             seen[size_t(y0) * p.width + x0] = 1;
-            double sx = 0, sy = 0;
-            long n = 0;
             while (!stack.empty()) {
-                auto [x, y] = stack.back();
+                const auto [x, y] = stack.back();
                 stack.pop_back();
-                sx += x + 0.5;
-                sy += y + 0.5;
-                ++n;
+                members.push_back({x, y});
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
                         const int nx = x + dx, ny = y + dy;
@@ -74,9 +74,23 @@ std::vector<Pixel> blob_centroids(const Picture& p) {
                         stack.push_back({nx, ny});
                     }
             }
-            centroids.push_back({sx / n, sy / n});
+            Blob b;
+            b.pixels = long(members.size());
+            for (const auto& [x, y] : members) b.x += x + 0.5, b.y += y + 0.5;
+            b.x /= b.pixels, b.y /= b.pixels;
+            for (const auto& [x, y] : members) {
+                const double dx = x + 0.5 - b.x, dy = y + 0.5 - b.y;
+                b.xx += dx * dx, b.xy += dx * dy, b.yy += dy * dy;
+            }
+            out.push_back(b);
         }
-    }
+    return out;
+}
+
+// The centroids of the ink's blobs: one per mark, or a few touching marks.
+std::vector<Pixel> blob_centroids(const Picture& p) {
+    std::vector<Pixel> centroids;
+    for (const Blob& blob : blobs(p)) centroids.push_back({blob.x, blob.y});
     return centroids;
 }
 
@@ -169,44 +183,6 @@ TEST(Marks, ScreenDensityIsTheSameAtAnyZoom) {
     EXPECT_GT(near_share, 0.01);
     EXPECT_GT(far_share, 0.6 * near_share);
     EXPECT_LT(far_share, 1.6 * near_share);
-}
-
-// The ink's 8-connected blobs with their centroid, pixel count and second moments.
-struct Blob {
-    double x = 0, y = 0, xx = 0, xy = 0, yy = 0;
-    long pixels = 0;
-};
-std::vector<Blob> blobs(const Picture& p) {
-    std::vector<int> seen(size_t(p.width) * p.height, 0);
-    std::vector<Blob> out;
-    for (int y0 = 0; y0 < p.height; ++y0)
-        for (int x0 = 0; x0 < p.width; ++x0) {
-            if (!p.is_ink(x0, y0) || seen[size_t(y0) * p.width + x0]) continue;
-            std::vector<std::pair<int, int>> stack = {{x0, y0}}, members;
-            seen[size_t(y0) * p.width + x0] = 1;
-            while (!stack.empty()) {
-                const auto [x, y] = stack.back();
-                stack.pop_back();
-                members.push_back({x, y});
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int nx = x + dx, ny = y + dy;
-                        if (!p.is_ink(nx, ny) || seen[size_t(ny) * p.width + nx]) continue;
-                        seen[size_t(ny) * p.width + nx] = 1;
-                        stack.push_back({nx, ny});
-                    }
-            }
-            Blob b;
-            b.pixels = long(members.size());
-            for (const auto& [x, y] : members) b.x += x + 0.5, b.y += y + 0.5;
-            b.x /= b.pixels, b.y /= b.pixels;
-            for (const auto& [x, y] : members) {
-                const double dx = x + 0.5 - b.x, dy = y + 0.5 - b.y;
-                b.xx += dx * dx, b.xy += dx * dy, b.yy += dy * dy;
-            }
-            out.push_back(b);
-        }
-    return out;
 }
 
 // Marks lie along the baked field. On the tube seen from the side the field (the circumference,
