@@ -26,6 +26,8 @@ struct OutputRefusal {
     enum Kind { none, usage, io } kind = none;  // usage: exit 1, io: exit 2 in all three programs
     std::string message;                        // one line, without the output's name
     explicit operator bool() const { return kind != none; }
+    // The exit code every program gives it (the contract's 1 usage, 2 I/O).
+    int exit_code() const { return kind == usage ? 1 : 2; }
 };
 
 // "-" names standard output.

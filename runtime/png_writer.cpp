@@ -33,7 +33,7 @@ void check_image_output(const std::string& path, const std::vector<std::string>&
         throw Failure(kExitUsage, path, "standard output is a terminal; redirect it to a file or a pipe");
     const emesh::OutputRefusal refusal = emesh::check_output(path, inputs, image_extensions());
     if (refusal)
-        throw Failure(refusal.kind == emesh::OutputRefusal::usage ? kExitUsage : kExitIo, path, refusal.message);
+        throw Failure(ExitCode(refusal.exit_code()), path, refusal.message);
 }
 
 void write_png_atomic(const std::string& path, const Image& image) {

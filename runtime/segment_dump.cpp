@@ -33,7 +33,7 @@ void write_pass(std::string& out, const char* name, const std::vector<ContourSeg
 void check_segment_dump_output(const std::string& path, const std::vector<std::string>& inputs) {
     const emesh::OutputRefusal refusal = emesh::check_output(path, inputs, {".txt"});
     if (refusal)
-        throw Failure(refusal.kind == emesh::OutputRefusal::usage ? kExitUsage : kExitIo, path, refusal.message);
+        throw Failure(ExitCode(refusal.exit_code()), path, refusal.message);
 }
 
 void write_segment_dump(const std::string& path, const std::vector<ContourSegment>& shadow,

@@ -56,7 +56,7 @@ private:
 int check_export_output(const std::string& path, const std::string& output) {
     const emesh::OutputRefusal refusal = emesh::check_output(output, {path}, {".obj"});
     if (!refusal) return kOk;
-    return fail(refusal.kind == emesh::OutputRefusal::usage ? kUsage : kIo, output, refusal.message);
+    return fail(refusal.exit_code(), output, refusal.message);
 }
 
 int run_export(const std::string& path, const emesh::View& view, const std::string& output) {

@@ -151,7 +151,7 @@ int run(int argc, char** argv) {
     std::vector<std::string> inputs = inkbake::gltf_buffer_inputs(input);  // a glTF's .bin files
     inputs.insert(inputs.begin(), input);
     if (const emesh::OutputRefusal refusal = emesh::check_output(output, inputs, {".emesh"}))
-        return fail(refusal.kind == emesh::OutputRefusal::usage ? kUsage : kIo, output, refusal.message);
+        return fail(refusal.exit_code(), output, refusal.message);
 
     inkbake::Progress progress(!quiet);
     auto t0 = std::chrono::steady_clock::now();
