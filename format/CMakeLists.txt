@@ -17,6 +17,7 @@ add_library(inkfin_format STATIC
   huge_pages.cpp
   mapped_file.cpp
   verify_hashes.cpp
+  thread_count.cpp
 )
 target_include_directories(inkfin_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

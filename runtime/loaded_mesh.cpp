@@ -6,9 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <thread>
 
 #include "errors.h"
+#include "thread_count.h"
 
 namespace inkfin {
 namespace {
@@ -21,16 +21,6 @@ void truncate_for_test(const LoadedMesh& mesh) {
     if (!bytes || !*bytes) return;
     if (::truncate(mesh.path.c_str(), off_t(std::strtoll(bytes, nullptr, 10))) != 0)
         throw Failure(kExitIo, mesh.path, "test truncation failed");
-}
-
-// The hash threads: INKFIN_THREADS when set (as for the bake; 1 checks on one thread), else one
-// per core. The upload runs beside them, so the check costs a load only its longest section.
-unsigned hash_threads() {
-    if (const char* forced = std::getenv("INKFIN_THREADS")) {
-        const long n = std::strtol(forced, nullptr, 10);
-        if (n >= 1) return unsigned(std::min(n, 64L));
-    }
-    return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace
@@ -87,7 +77,9 @@ LoadedMesh load_mesh(const std::string& path, bool check_hashes) {
     mesh.radius = header.radius > 0.0f ? header.radius : 1.0f;
     truncate_for_test(mesh);
     // Last, once nothing here can throw: the threads read the mapping until they are joined.
-    if (check_hashes) mesh.hashes = std::make_unique<emesh::HashCheck>(mesh.view, hash_threads());
+    // One thread per core (INKFIN_THREADS as for the bake): the upload runs beside them, so the
+    // check costs a load only its longest section.
+    if (check_hashes) mesh.hashes = std::make_unique<emesh::HashCheck>(mesh.view, emesh::thread_count(64));
     return mesh;
 }
 

@@ -2,6 +2,8 @@
 // bake), so a pool would save nothing measurable.
 #include "parallel.h"
 
+#include "thread_count.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
@@ -10,13 +12,7 @@
 
 namespace inkbake {
 
-unsigned bake_threads() {
-    if (const char* forced = std::getenv("INKFIN_THREADS")) {
-        const long n = std::strtol(forced, nullptr, 10);
-        if (n >= 1) return unsigned(std::min(n, 16L));
-    }
-    return std::max(1u, std::min(std::thread::hardware_concurrency(), 16u));
-}
+unsigned bake_threads() { return emesh::thread_count(16); }
 
 void run_concurrently(const std::function<void()>& first, const std::function<void()>& second) {
     if (bake_threads() < 2) {
