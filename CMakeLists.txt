@@ -36,6 +36,7 @@ if(INKFIN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(format)
 
 # What the three command lines share (cli/): the --version text and the number checks. The revision comes from a
@@ -48,9 +49,9 @@ add_custom_target(inkfin_revision
           "-DGIT=${GIT_EXECUTABLE}" -P ${CMAKE_SOURCE_DIR}/cli/write_revision.cmake
   BYPRODUCTS ${INKFIN_REVISION_SOURCE}
   VERBATIM)
-add_library(inkfin_cli STATIC cli/version.cpp ${INKFIN_REVISION_SOURCE})
+add_library(inkfin_cli STATIC cli/version.cpp cli/fail.cpp ${INKFIN_REVISION_SOURCE})
 add_dependencies(inkfin_cli inkfin_revision)
-target_include_directories(inkfin_cli PUBLIC ${CMAKE_SOURCE_DIR}/cli)
+target_include_directories(inkfin_cli PUBLIC ${CMAKE_SOURCE_DIR}/cli ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(inkfin_cli PRIVATE inkfin_format)
 if(INKFIN_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -60,44 +60,66 @@ add_custom_command(
     -DOUTPUT=${INKFIN_EMBEDDED_CPP}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${INKFIN_EMBED_DEPENDS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding shaders and the stroke texture into inkview"
+  COMMENT "Embedding shaders and the stroke texture into the render library"
   VERBATIM)
 
-# The parts without GL (command line, camera, window controls): unit-tested without a context.
-add_library(inkview_logic STATIC
-  options.cpp
+# The renderer as a library (inkfin/render.h): a baked file on the caller's current GL 4.5
+# context. It links the format library, GL (through libepoxy), GLM and stb only; no window, no
+# command line. Installed with the package (cmake/inkfinConfig.cmake.in) as inkfin::render.
+add_library(inkfin_render STATIC
+  render.cpp
   camera.cpp
-  window_controls.cpp
-)
-target_include_directories(inkview_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(inkview_logic PUBLIC glm::glm PRIVATE inkfin_cli CLI11::CLI11)
-
-add_executable(inkview
-  main.cpp
   loaded_mesh.cpp
-  context_egl.cpp
-  context_glfw.cpp
+  gpu_mesh.cpp
   gl_check.cpp
   shader_program.cpp
-  gpu_mesh.cpp
-  framebuffer.cpp
-  msaa_limit.cpp
   stroke_texture.cpp
   pass_fill.cpp
   pass_outline.cpp
   pass_contour.cpp
   pass_marks.cpp
   pass_hatch.cpp
-  segment_dump.cpp
-  renderer.cpp
-  png_writer.cpp
-  headless_app.cpp
-  window_app.cpp
+  frame_drawer.cpp
   embedded_lookup.cpp
   ${INKFIN_EMBEDDED_CPP}
 )
-target_link_libraries(inkview PRIVATE
-  inkview_logic inkfin_format PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
+add_library(inkfin::render ALIAS inkfin_render)
+set_target_properties(inkfin_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
+target_include_directories(inkfin_render PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  # The runtime's own headers, for inkview and the tests in this build only.
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(inkfin_render
+  PUBLIC glm::glm
+  PRIVATE inkfin_format PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB)
+
+# The parts of inkview without GL (command line, window controls): unit-tested without a context.
+add_library(inkview_logic STATIC
+  options.cpp
+  window_controls.cpp
+  view_camera.cpp
+)
+target_link_libraries(inkview_logic PUBLIC inkfin_render glm::glm PRIVATE inkfin_cli CLI11::CLI11)
+
+# inkview's two ways to run (headless, window) and what only they need: contexts, an offscreen
+# target, PNG and segment output. A library so the render tests can make a context in-process.
+add_library(inkview_app STATIC
+  context_egl.cpp
+  context_glfw.cpp
+  framebuffer.cpp
+  msaa_limit.cpp
+  segment_dump.cpp
+  png_writer.cpp
+  headless_app.cpp
+  window_app.cpp
+)
+target_link_libraries(inkview_app
+  PUBLIC inkview_logic inkfin_render inkfin_format inkfin_cli
+  PRIVATE PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
+
+add_executable(inkview main.cpp)
+target_link_libraries(inkview PRIVATE inkview_app)
 
 # Regenerates samples/ink_stroke.png (deterministic; the PNG is committed, so this is only
 # built on request: `ninja inkfin_make_ink_stroke`).

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 
 namespace inkfin {
 
@@ -19,9 +21,7 @@ Camera make_camera(const CameraInput& in) {
     const float aspect = float(in.width) / float(in.height);
     const glm::vec3 target = in.target + (in.pan.x * right + in.pan.y * up) * r;
 
-    Camera camera;
-    camera.ortho = in.ortho;
-    camera.toward_viewer = toward_viewer;
+    glm::mat4 projection;
     float distance;
     if (in.ortho) {
         // Half the shorter side covers radius / fit world units.
@@ -29,7 +29,7 @@ Camera make_camera(const CameraInput& in) {
         const float half_h = in.width >= in.height ? half_short : half_short / aspect;
         const float half_w = half_h * aspect;
         distance = 3.0f * r;
-        camera.projection = glm::ortho(-half_w, half_w, -half_h, half_h, distance - 1.5f * r,
+        projection = glm::ortho(-half_w, half_w, -half_h, half_h, distance - 1.5f * r,
                                        distance + 1.5f * r);
     } else {
         const float half_fov_short = glm::radians(kPerspectiveShorterSideFovDeg) * 0.5f;
@@ -39,13 +39,44 @@ Camera make_camera(const CameraInput& in) {
         // r / fit at this distance touches it.
         distance = (r / in.fit) / std::sin(half_fov_short);
         const float near_plane = std::max(distance - 1.01f * r, 0.01f * r);
-        camera.projection = glm::perspective(2.0f * std::atan(tan_half_fovy), aspect, near_plane,
+        projection = glm::perspective(2.0f * std::atan(tan_half_fovy), aspect, near_plane,
                                              distance + 1.01f * r);
     }
-    camera.eye = target + distance * toward_viewer;
-    camera.view = glm::lookAt(camera.eye, target, up);
-    camera.view_projection = camera.projection * camera.view;
-    camera.world_to_camera_rotation = glm::mat3(camera.view);
+    return camera_from_matrices(glm::lookAt(target + distance * toward_viewer, target, up), projection);
+}
+
+CameraInput orbit_input(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width, int height,
+                        bool ortho, float fit) {
+    CameraInput input;
+    input.target = model.center;
+    input.radius = model.radius;
+    input.azimuth_deg = azimuth_deg;
+    input.elevation_deg = elevation_deg;
+    input.ortho = ortho;
+    input.fit = fit;
+    input.width = width;
+    input.height = height;
+    return input;
+}
+
+CameraMatrices orbit_camera(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width, int height,
+                            bool ortho, float fit) {
+    const Camera camera = make_camera(orbit_input(model, azimuth_deg, elevation_deg, width, height, ortho, fit));
+    return {camera.view, camera.projection};
+}
+
+Camera camera_from_matrices(const glm::mat4& view, const glm::mat4& projection) {
+    Camera camera;
+    camera.view = view;
+    camera.projection = projection;
+    camera.view_projection = projection * view;
+    camera.world_to_camera_rotation = glm::mat3(view);
+    const glm::mat4 camera_to_world = glm::inverse(view);
+    camera.eye = glm::vec3(camera_to_world[3]);
+    camera.toward_viewer = glm::normalize(glm::vec3(camera_to_world[2]));  // the camera's +Z
+    // A perspective projection has w = -z_camera (row 3 is (0, 0, -1, 0)); an orthographic one
+    // has w = 1 (row 3 is (0, 0, 0, 1)).
+    camera.ortho = projection[2][3] == 0.0f && projection[3][3] != 0.0f;
     return camera;
 }
 

@@ -10,6 +10,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "inkfin/render.h"
+
 namespace inkfin {
 
 struct CameraInput {
@@ -37,5 +39,15 @@ struct Camera {
 constexpr float kPerspectiveShorterSideFovDeg = 30.0f;
 
 Camera make_camera(const CameraInput& input);
+
+// The orbit around a model that inkfin::orbit_camera() and inkview's view share (no panning).
+CameraInput orbit_input(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width, int height,
+                        bool ortho, float fit);
+
+// The camera the passes need from a view and a projection matrix alone (what a program embedding
+// the renderer gives): the eye and the direction toward the viewer come out of the inverse view,
+// orthographic is a projection whose last row is (0, 0, 0, 1). make_camera() ends here too, so
+// inkview and an embedding program draw the same pixels from the same matrices.
+Camera camera_from_matrices(const glm::mat4& view, const glm::mat4& projection);
 
 }  // namespace inkfin

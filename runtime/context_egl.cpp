@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 
 namespace inkfin {
 

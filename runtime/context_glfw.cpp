@@ -1,6 +1,6 @@
 #include "context_glfw.h"
 
-#include "errors.h"
+#include "inkfin/failure.h"
 
 namespace inkfin {
 

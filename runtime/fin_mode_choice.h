@@ -8,7 +8,7 @@
 
 #include <string_view>
 
-#include "options.h"
+#include "inkfin/render.h"
 
 namespace inkfin {
 

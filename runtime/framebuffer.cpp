@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "gl_check.h"
 
 namespace inkfin {

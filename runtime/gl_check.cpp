@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 
 namespace inkfin {
 

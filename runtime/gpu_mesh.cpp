@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "gl_check.h"
 #include "loaded_mesh.h"
 

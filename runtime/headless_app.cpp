@@ -7,15 +7,16 @@
 
 #include "apps.h"
 #include "context_egl.h"
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "framebuffer.h"
 #include "gl_check.h"
 #include "gpu_mesh.h"
-#include "loaded_mesh.h"
 #include "msaa_limit.h"
 #include "pass_outline.h"
 #include "png_writer.h"
-#include "renderer.h"
+#include "frame_drawer.h"
+#include "render_internals.h"
+#include "view_camera.h"
 #include "output_path.h"
 #include "segment_dump.h"
 
@@ -32,6 +33,8 @@ double milliseconds_since(Clock::time_point since) {
 // each frame is timed alone: the median and the fastest are robust where a mean is not.
 // glFinish after every frame: llvmpipe does its work there, and frames must not overlap.
 void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
+    const Camera camera = view_camera(base, renderer.info(), base.width, base.height);
+    const GpuMesh& mesh = RenderInternals::drawer(renderer).mesh();
     struct Case {
         const char* name;
         bool fill, outline, shadow, silhouette;
@@ -70,7 +73,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
     std::vector<std::string> not_drawn(std::size(cases));
     for (Case& c : cases) {  // warm-up: lazy programs, the paper layout, shader JIT
         try {
-            renderer.draw(settings_of(c), base.width, base.height);
+            renderer.draw(settings_of(c), matrices_of(camera));
             glFinish();
         } catch (const InternalError& error) {
             // One mode beyond this GL (2.7 GB of paper fins on llvmpipe) must not cost the others.
@@ -82,13 +85,13 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
             if (!not_drawn[size_t(&c - cases)].empty()) continue;
             const RenderSettings settings = settings_of(c);
             const auto start = Clock::now();
-            renderer.draw(settings, base.width, base.height);
+            renderer.draw(settings, matrices_of(camera));
             glFinish();
             c.times.push_back(milliseconds_since(start));
         }
     }
     std::fprintf(stderr, "bench: %dx%d, %d frames each, %u triangles, %u edges\n", base.width, base.height,
-                 frames, renderer.mesh().triangle_count, renderer.mesh().edge_count);
+                 frames, mesh.triangle_count, mesh.edge_count);
     double fill_ms = 0.0;
     for (Case& c : cases) {
         if (const std::string& why = not_drawn[size_t(&c - cases)]; !why.empty()) {
@@ -101,10 +104,10 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         std::fprintf(stderr, "bench: %-40s median %8.2f ms  fastest %8.2f ms  (fastest %.2fx fill)\n", c.name,
                      median, c.times.front(), fill_ms > 0 ? c.times.front() / fill_ms : 0.0);
     }
-    const uint32_t edges = renderer.mesh().edge_count;
+    const uint32_t edges = mesh.edge_count;
     std::fprintf(stderr, "bench: GPU memory: mesh buffers %zu bytes (EVO section %zu); fin extra: paper %zu, "
                  "pulled %zu, geometry %zu\n",
-                 renderer.mesh().bytes(), size_t(edges) * GpuMesh::kEvoStride,
+                 mesh.bytes(), size_t(edges) * GpuMesh::kEvoStride,
                  OutlinePass::extra_bytes(FinMode::paper, edges), OutlinePass::extra_bytes(FinMode::pulled, edges),
                  OutlinePass::extra_bytes(FinMode::geometry, edges));
 }
@@ -124,7 +127,7 @@ int run_headless(const Options& options, Clock::time_point start) {
     // The file's structure is checked before there is a context: a malformed file never meets GL.
     // Its hashes are checked on other threads meanwhile; a mismatch stops the run before a draw.
     auto step = Clock::now();
-    LoadedMesh mesh = load_mesh(options.input, !options.ignore_hashes);  // hashes checked beside what follows
+    Model model = Model::open(options.input, !options.ignore_hashes);  // hashes checked beside what follows
     const double map_ms = milliseconds_since(step);
 
     step = Clock::now();
@@ -136,17 +139,13 @@ int run_headless(const Options& options, Clock::time_point start) {
     glFinish();
     const double context_ms = milliseconds_since(step);
 
-    step = Clock::now();
-    Renderer renderer;
+    // The fill program, then the upload (timed inside: the library makes both at once). The
+    // mapping goes with the upload, so nothing done to the file afterwards can fault us.
+    Renderer renderer(model);
+    renderer.resize(settings.width, settings.height);
     glFinish();
-    const double programs_ms = milliseconds_since(step);
-
-    step = Clock::now();
-    renderer.set_mesh(upload_mesh(mesh));
-    const double hash_wait_ms = mesh.hash_wait_ms;
-    mesh = LoadedMesh();  // the GPU has the bytes: unmap, so nothing done to the file can fault us
-    glFinish();
-    const double upload_ms = milliseconds_since(step);
+    const UploadTimings& made = RenderInternals::timings(renderer);
+    const double programs_ms = made.programs_ms, upload_ms = made.upload_ms, hash_wait_ms = made.hash_wait_ms;
 
     step = Clock::now();
     renderer.prepare(settings);  // the fin program; for paper fins, the expanded layout
@@ -155,7 +154,7 @@ int run_headless(const Options& options, Clock::time_point start) {
 
     step = Clock::now();
     framebuffer.bind();
-    renderer.draw(settings, settings.width, settings.height);
+    renderer.draw(settings, matrices_of(view_camera(settings, renderer.info(), settings.width, settings.height)));
     glFinish();
     check_gl("drawing the frame");
     const double draw_ms = milliseconds_since(step);
@@ -163,8 +162,8 @@ int run_headless(const Options& options, Clock::time_point start) {
 
     if (!options.dump_segments.empty())
         write_segment_dump(options.dump_segments,
-                           settings.passes.shadow ? renderer.shadow_segments() : std::vector<ContourSegment>{},
-                           settings.passes.smooth_silhouette ? renderer.silhouette_segments()
+                           settings.passes.shadow ? RenderInternals::drawer(renderer).shadow_segments() : std::vector<ContourSegment>{},
+                           settings.passes.smooth_silhouette ? RenderInternals::drawer(renderer).silhouette_segments()
                                                              : std::vector<ContourSegment>{});
 
     step = Clock::now();
@@ -180,8 +179,8 @@ int run_headless(const Options& options, Clock::time_point start) {
                      "profile: map+check %.2f ms, EGL context %.2f ms, fill program+stroke texture %.2f ms, "
                      "upload %.2f ms, fin program+layout %.2f ms (%s fins), first draw %.2f ms -> "
                      "first frame %.2f ms after start; readback+png %.2f ms\n",
-                     gl_renderer_name(), gl_version_name(), renderer.mesh().vertex_count,
-                     renderer.mesh().triangle_count, renderer.mesh().edge_count, renderer.mesh().bytes(),
+                     gl_renderer_name(), gl_version_name(), RenderInternals::drawer(renderer).mesh().vertex_count,
+                     renderer.info().triangles, renderer.info().edges, RenderInternals::drawer(renderer).mesh().bytes(),
                      map_ms, context_ms, programs_ms, upload_ms, prepare_ms, fin_mode_name(settings.fins), draw_ms,
                      first_frame_ms, write_ms);
     }

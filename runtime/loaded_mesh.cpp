@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "thread_count.h"
 
 namespace inkfin {

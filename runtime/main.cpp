@@ -7,7 +7,7 @@
 
 #include "apps.h"
 #include "emesh.h"
-#include "errors.h"
+#include "fail.h"
 #include "options.h"
 #include "huge_pages.h"
 
@@ -23,14 +23,10 @@ int main(int argc, char** argv) {
     try {
         return options.headless ? inkfin::run_headless(options, start) : inkfin::run_window(options, start);
     } catch (const inkfin::Failure& failure) {
-        const std::string& subject = failure.subject().empty() ? options.input : failure.subject();
-        std::fprintf(stderr, "inkview: error: %s: %s\n", subject.c_str(), failure.what());
-        return failure.code();
+        return inkfin::fail(failure, options.input);
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "inkview: error: %s: out of memory\n", options.input.c_str());
-        return inkfin::kExitInternal;
+        return inkfin::fail(inkfin::kExitInternal, options.input, "out of memory");
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "inkview: error: %s: %s\n", options.input.c_str(), error.what());
-        return inkfin::kExitInternal;
+        return inkfin::fail(inkfin::kExitInternal, options.input, error.what());
     }
 }

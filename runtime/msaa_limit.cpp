@@ -2,7 +2,7 @@
 
 #include <epoxy/gl.h>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "options.h"
 
 namespace inkfin {

@@ -9,19 +9,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "fail.h"
 #include "number_check.h"
 #include "version.h"
 
 namespace inkfin {
-
-const char* fin_mode_name(FinMode mode) {
-    switch (mode) {
-    case FinMode::paper: return "paper";
-    case FinMode::pulled: return "pulled";
-    case FinMode::geometry: return "geometry";
-    }
-    return "?";
-}
 
 const char* const kWindowKeysHelp =
     "Window controls:\n"
@@ -154,6 +146,7 @@ std::string msaa_problem(int requested, int max_samples) {
 }
 
 ParseResult parse_options(int argc, char** argv) {
+    set_program_name("inkview");  // every error line from here on, the parser's own included
     ParseResult result;
     Options& options = result.options;
     RenderSettings& render = options.render;
@@ -347,11 +340,9 @@ ParseResult parse_options(int argc, char** argv) {
     } catch (const CLI::Success& done) {  // --help, --version
         result.exit_code = app.exit(done);
     } catch (const CLI::ParseError& error) {
-        std::cerr << "inkview: error: " << error.what() << " (see --help)\n";
-        result.exit_code = 1;
+        result.exit_code = fail_without_file(kExitUsage, std::string(error.what()) + " (see --help)");
     } catch (const UsageError& error) {
-        std::cerr << "inkview: error: " << error.message << "\n";
-        result.exit_code = 1;
+        result.exit_code = fail_without_file(kExitUsage, error.message);
     }
     return result;
 }

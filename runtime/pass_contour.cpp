@@ -10,7 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "gl_check.h"
 #include "shader_program.h"
 

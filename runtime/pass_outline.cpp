@@ -7,7 +7,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "fin_mode_choice.h"
 #include "gl_check.h"
 #include "shader_program.h"

@@ -15,14 +15,10 @@
 #include "camera.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
-#include "options.h"
+#include "inkfin/render.h"
 #include "stroke_texture.h"
 
 namespace inkfin {
-
-// The fin mode used when --fins is not given, for the current context's renderer
-// (fin_mode_for_renderer() of GL_RENDERER: geometry on llvmpipe and softpipe, pulled on a GPU).
-FinMode default_fin_mode();
 
 struct OutlineSettings {
     FinMode mode = FinMode::pulled;

@@ -8,7 +8,7 @@
 #include <stb_image_write.h>
 
 #include "emesh.h"
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "output_path.h"
 
 namespace inkfin {

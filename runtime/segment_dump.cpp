@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "output_path.h"
 
 namespace inkfin {

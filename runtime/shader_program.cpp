@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "embedded_files.h"
-#include "errors.h"
+#include "inkfin/failure.h"
 
 namespace inkfin {
 

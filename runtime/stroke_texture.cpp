@@ -6,7 +6,7 @@
 #include <stb_image.h>
 
 #include "embedded_files.h"
-#include "errors.h"
+#include "inkfin/failure.h"
 #include "gl_check.h"
 
 namespace inkfin {

@@ -16,21 +16,20 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "apps.h"
 #include "context_glfw.h"
-#include "errors.h"
+#include "fail.h"
 #include "framebuffer.h"
 #include "gl_check.h"
-#include "gpu_mesh.h"
-#include "loaded_mesh.h"
 #include "msaa_limit.h"
 #include "pass_outline.h"
 #include "png_writer.h"
-#include "renderer.h"
+#include "view_camera.h"
 #include "window_controls.h"
 
 namespace inkfin {
@@ -89,7 +88,7 @@ std::optional<ControlKey> control_key_for(int glfw_key) {
 // window says instead of dying.
 void report(WindowState& st, const std::string& subject, const std::string& what, const std::string& note) {
     const std::string line = what + (note.empty() ? "" : "; " + note);
-    std::fprintf(stderr, "inkview: error: %s: %s\n", subject.c_str(), line.c_str());
+    fail(kExitOk, subject, line);  // the window goes on: nothing to exit with
     std::fflush(stderr);
     st.status = "error: " + line;
     st.status_since = Clock::now();
@@ -212,7 +211,7 @@ private:
 struct LastGood {
     bool drawn = false;              // no frame drawn yet: a failure then ends the program
     RenderSettings settings;         // of the last frame that drew
-    std::optional<GpuMesh> replaced; // the mesh a reload replaced, until the new one has drawn
+    std::optional<Renderer> replaced; // what a reload replaced, until the new one has drawn
     int failures_in_a_row = 0;
 };
 
@@ -223,7 +222,9 @@ bool draw_or_go_back(Renderer& renderer, WindowState& st, LastGood& good, int wi
     ViewControls& controls = st.controls;
     std::optional<Failure> failed;
     try {
-        renderer.draw(controls.settings, width, height, controls.pan);
+        renderer.resize(width, height);
+        renderer.draw(controls.settings,
+                      matrices_of(view_camera(controls.settings, renderer.info(), width, height, controls.pan)));
         glFinish();  // so the title shows the frame's real cost (llvmpipe draws here)
         check_gl("drawing a frame");
     } catch (const Failure& failure) {
@@ -235,7 +236,7 @@ bool draw_or_go_back(Renderer& renderer, WindowState& st, LastGood& good, int wi
         if (!good.drawn || good.failures_in_a_row >= 2) throw *failed;
         ++good.failures_in_a_row;
         if (good.replaced) {
-            renderer.set_mesh(std::move(*good.replaced));  // the reloaded mesh that failed goes
+            renderer = std::move(*good.replaced);  // the reloaded mesh that failed goes
             good.replaced.reset();
             report(st, *failed, "kept the previous mesh");
         } else {
@@ -259,10 +260,9 @@ void reload(Renderer& renderer, WindowState& st, LastGood& good) {
     const Options& options = *st.options;
     try {
         // Mapped only for the upload; the mesh shown is replaced only when it worked.
-        LoadedMesh loaded = load_mesh(options.input, !options.ignore_hashes);
-        GpuMesh fresh = upload_mesh(loaded);
-        loaded = LoadedMesh();
-        GpuMesh previous = renderer.set_mesh(std::move(fresh));
+        Model model = Model::open(options.input, !options.ignore_hashes);
+        Renderer fresh(model);  // uploaded, and the file unmapped again
+        Renderer previous = std::exchange(renderer, std::move(fresh));
         if (!good.replaced) good.replaced = std::move(previous);  // the one that drew, not one in between
         std::printf("inkview: reloaded %s\n", options.input.c_str());
         std::fflush(stdout);
@@ -285,7 +285,7 @@ int run_window(const Options& options, Clock::time_point start) {
     if (!options.screenshot.empty()) check_image_output(options.screenshot, {options.input});
     // Checked before there is a window; the hashes are checked meanwhile, and by the end of the
     // upload (a damaged file then exits 3 before anything is drawn).
-    LoadedMesh mesh = load_mesh(options.input, !options.ignore_hashes);
+    Model model = Model::open(options.input, !options.ignore_hashes);
     TestKeys test_keys;
     const std::string file_name = std::filesystem::path(options.input).filename().string();
     GlfwWindow window(options.render.width, options.render.height, "inkview - " + file_name, options.render.msaa);
@@ -294,9 +294,7 @@ int run_window(const Options& options, Clock::time_point start) {
     glfwSwapInterval(options.frames > 0 ? 0 : 1);  // --frames runs as fast as it can
 
     // GL objects live in this scope, inside the window's lifetime.
-    Renderer renderer;
-    renderer.set_mesh(upload_mesh(mesh));
-    mesh = LoadedMesh();  // unmapped once on the GPU: the file may change while we show it
+    Renderer renderer(model);  // unmapped once on the GPU: the file may change while we show it
 
     WindowState state;
     state.options = &options;

@@ -37,7 +37,7 @@ int run_dump(const std::string& path, const emesh::View& view, const std::string
                              {"face_count", e.face_count}});
         out = {{"edges", edges}};
     } else if (kind == "field") {
-        if (!view.find(emesh::kTagField)) return fail(kInvalid, path, "the file has no FELD section (bake with --field)");
+        if (!view.find(emesh::kTagField)) return fail(inkfin::kExitInvalidFile, path, "the file has no FELD section (bake with --field)");
         json positions = json::array(), directions = json::array(), principal = json::array();
         json k1 = json::array(), k2 = json::array();
         for (size_t i = 0; i < view.field.size; ++i) {
@@ -51,7 +51,7 @@ int run_dump(const std::string& path, const emesh::View& view, const std::string
         out = {{"positions", positions}, {"directions", directions}, {"principal_directions", principal},
                {"k1", k1}, {"k2", k2}};
     } else if (kind == "marks") {
-        if (!view.find(emesh::kTagSeeds)) return fail(kInvalid, path, "the file has no SEED section (bake with --marks)");
+        if (!view.find(emesh::kTagSeeds)) return fail(inkfin::kExitInvalidFile, path, "the file has no SEED section (bake with --marks)");
         json positions = json::array(), ids = json::array(), faces = json::array(), bary = json::array();
         json phases = json::array();
         for (const emesh::Seed& s : view.seeds) {
@@ -67,18 +67,18 @@ int run_dump(const std::string& path, const emesh::View& view, const std::string
         }
         out = {{"positions", positions}, {"ids", ids}, {"faces", faces}, {"barycentric", bary}, {"phases", phases}};
     } else if (kind == "metadata") {
-        if (view.metadata.empty()) return fail(kInvalid, path, "the file has no META section");
+        if (view.metadata.empty()) return fail(inkfin::kExitInvalidFile, path, "the file has no META section");
         // The format library's strict reader first: it bounds the nesting, which the JSON
         // library would otherwise follow until the stack runs out.
         emesh::JsonValue checked;
         std::string error;
         if (!emesh::parse_json(view.metadata.data, view.metadata.size, checked, error))
-            return fail(kInvalid, path, "META does not hold valid JSON: " + error);
+            return fail(inkfin::kExitInvalidFile, path, "META does not hold valid JSON: " + error);
         out = json::parse(view.metadata.begin(), view.metadata.end(), nullptr, false);
-        if (out.is_discarded()) return fail(kInvalid, path, "META does not hold valid JSON");
+        if (out.is_discarded()) return fail(inkfin::kExitInvalidFile, path, "META does not hold valid JSON");
     }
     printf("%s\n", out.dump().c_str());
-    return kOk;
+    return inkfin::kExitOk;
 }
 
 }  // namespace emesh_tool

@@ -55,7 +55,7 @@ private:
 
 int check_export_output(const std::string& path, const std::string& output) {
     const emesh::OutputRefusal refusal = emesh::check_output(output, {path}, {".obj"});
-    if (!refusal) return kOk;
+    if (!refusal) return inkfin::kExitOk;
     return fail(refusal.exit_code(), output, refusal.message);
 }
 
@@ -83,8 +83,8 @@ int run_export(const std::string& path, const emesh::View& view, const std::stri
         }
         return out.flush(true);
     });
-    if (error) return fail(kIo, output, error.message);
-    return kOk;
+    if (error) return fail(inkfin::kExitIo, output, error.message);
+    return inkfin::kExitOk;
 }
 
 }  // namespace emesh_tool

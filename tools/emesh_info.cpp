@@ -91,7 +91,7 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
             {"metadata", metadata},
         };
         printf("%s\n", dump(out).c_str());
-        return kOk;
+        return inkfin::kExitOk;
     }
     printf("%s: emesh %s, %llu bytes\n", path.c_str(), version.c_str(), (unsigned long long)h.file_size);
     printf("  vertices   %zu\n  triangles  %zu\n", view.vertices.size, view.triangles.size);
@@ -112,7 +112,7 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
                (unsigned long long)s["offset"].get<uint64_t>(), (unsigned long long)s["size"].get<uint64_t>(),
                (unsigned long long)s["count"].get<uint64_t>(), s["stride"].get<unsigned>(),
                s["hash"].get<std::string>().c_str());
-    return kOk;
+    return inkfin::kExitOk;
 }
 
 int run_validate(const std::string& path, const emesh::MappedFile& file, bool as_json) {
@@ -128,7 +128,7 @@ int run_validate(const std::string& path, const emesh::MappedFile& file, bool as
         for (const emesh::Error& e : problems)
             fprintf(stderr, "emesh: error: %s: %s: %s\n", path.c_str(), emesh::error_code_name(e.code), e.message.c_str());
     }
-    return problems.empty() ? kOk : kInvalid;
+    return problems.empty() ? inkfin::kExitOk : inkfin::kExitInvalidFile;
 }
 
 }  // namespace emesh_tool

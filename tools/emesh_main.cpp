@@ -15,15 +15,6 @@
 #include "emesh_commands.h"
 #include "version.h"
 
-namespace emesh_tool {
-
-int fail(int code, const std::string& file, const std::string& what) {
-    fprintf(stderr, "emesh: error: %s: %s\n", file.c_str(), what.c_str());
-    return code;
-}
-
-}  // namespace emesh_tool
-
 namespace {
 
 using namespace emesh_tool;
@@ -37,12 +28,12 @@ int check_command(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         if (argv[i][0] == '-') continue;
         for (const char* command : kCommands) {
-            if (std::strcmp(argv[i], command) == 0) return kOk;
+            if (std::strcmp(argv[i], command) == 0) return inkfin::kExitOk;
         }
-        fprintf(stderr, "emesh: error: unknown command '%s' (commands: %s)\n", argv[i], kCommandList);
-        return kUsage;
+        inkfin::fail_without_file(inkfin::kExitUsage, std::string("unknown command '") + argv[i] + "' (commands: " + kCommandList + ")");
+        return inkfin::kExitUsage;
     }
-    return kOk;
+    return inkfin::kExitOk;
 }
 
 // The subcommand on an already mapped file.
@@ -51,7 +42,7 @@ int run_command(const std::string& path, const emesh::MappedFile& file, bool val
     if (validate) return run_validate(path, file, json);
     emesh::View view;
     if (emesh::Error e = emesh::open(file.data(), file.size(), view))
-        return fail(kInvalid, path, std::string(emesh::error_code_name(e.code)) + ": " + e.message);
+        return fail(inkfin::kExitInvalidFile, path, std::string(emesh::error_code_name(e.code)) + ": " + e.message);
     if (info) return run_info(path, view, json);
     if (!export_path.empty()) return run_export(path, view, export_path);
     return run_dump(path, view, kind);
@@ -61,6 +52,7 @@ int run_command(const std::string& path, const emesh::MappedFile& file, bool val
 
 int main(int argc, char** argv) {
     using namespace emesh_tool;
+    inkfin::set_program_name("emesh");
     CLI::App app{"emesh: inspect and validate .emesh edge-mesh files", "emesh"};
     app.require_subcommand(1);
     app.set_version_flag("--version", inkfin::version_text("emesh", inkfin::EmeshUse::reads),
@@ -83,22 +75,22 @@ int main(int argc, char** argv) {
     CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");
     exporter->add_option("file", path, "The .emesh file")->required();
     exporter->add_option("output", export_path, "The .obj to write (replaced atomically; a symlink is written through), or - for standard output")->required();
-    if (check_command(argc, argv) != kOk) return kUsage;
+    if (check_command(argc, argv) != inkfin::kExitOk) return inkfin::kExitUsage;
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
         return app.exit(e);
     } catch (const CLI::RequiredError& e) {
         if (app.get_subcommands().empty()) {
-            fprintf(stderr, "emesh: error: name a command: %s (see --help)\n", kCommandList);
+            inkfin::fail_without_file(inkfin::kExitUsage, std::string("name a command: ") + kCommandList + " (see --help)");
         } else {
-            fprintf(stderr, "emesh: error: %s (see emesh %s --help)\n", e.what(),
-                    app.get_subcommands().front()->get_name().c_str());
+            inkfin::fail_without_file(inkfin::kExitUsage, std::string(e.what()) + " (see emesh " +
+                                                              app.get_subcommands().front()->get_name() + " --help)");
         }
-        return kUsage;
+        return inkfin::kExitUsage;
     } catch (const CLI::ParseError& e) {
-        fprintf(stderr, "emesh: error: %s (see --help)\n", e.what());
-        return kUsage;
+        inkfin::fail_without_file(inkfin::kExitUsage, std::string(e.what()) + " (see --help)");
+        return inkfin::kExitUsage;
     }
 
     // A file truncated while it is read reads as zeros instead of killing the program; the
@@ -110,8 +102,8 @@ int main(int argc, char** argv) {
     emesh::MappedFile file;
     // Validation reads every byte: map all pages at once instead of faulting them in one by one.
     const auto prefault = *validate ? emesh::MappedFile::Prefault::all : emesh::MappedFile::Prefault::lazy;
-    if (emesh::Error e = file.map(path, prefault)) return fail(kIo, path, e.message);
+    if (emesh::Error e = file.map(path, prefault)) return fail(inkfin::kExitIo, path, e.message);
     const int status = run_command(path, file, bool(*validate), bool(*info), kind, json, export_path);
-    if (emesh::Error e = file.check_unchanged()) return fail(kIo, path, e.message);
+    if (emesh::Error e = file.check_unchanged()) return fail(inkfin::kExitIo, path, e.message);
     return status;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bake.h"
+#include "fail.h"
 #include "gltf_buffer_inputs.h"
 #include "importers.h"
 #include "number_check.h"
@@ -22,12 +23,7 @@
 
 namespace {
 
-enum Exit { kOk = 0, kUsage = 1, kIo = 2, kInvalid = 3, kInternal = 4 };
-
-int fail(int code, const std::string& file, const std::string& what) {
-    fprintf(stderr, "inkbake: error: %s: %s\n", file.c_str(), what.c_str());
-    return code;
-}
+using inkfin::fail;
 
 std::string base_name(const std::string& path) {
     size_t slash = path.rfind('/');
@@ -134,8 +130,8 @@ int run(int argc, char** argv) {
     } catch (const CLI::Success& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        fprintf(stderr, "inkbake: error: %s (see --help)\n", e.what());
-        return kUsage;
+        inkfin::fail_without_file(inkfin::kExitUsage, std::string(e.what()) + " (see --help)");
+        return inkfin::kExitUsage;
     }
     options.up = up == "z" ? inkbake::UpAxis::z : inkbake::UpAxis::y;
     options.fix_orientation = !keep_orientation;
@@ -146,7 +142,7 @@ int run(int argc, char** argv) {
     // The output is checked before anything is read or baked (output_path.h): never an input,
     // never a device, FIFO or folder, always a .emesh; a symlink is written through.
     if (emesh::is_standard_output(output))
-        return fail(kUsage, output, "a .emesh file cannot be written to standard output (it is meant to be mapped); "
+        return fail(inkfin::kExitUsage, output, "a .emesh file cannot be written to standard output (it is meant to be mapped); "
                                     "name a file with -o");
     std::vector<std::string> inputs = inkbake::gltf_buffer_inputs(input);  // a glTF's .bin files
     inputs.insert(inputs.begin(), input);
@@ -159,7 +155,7 @@ int run(int argc, char** argv) {
     inkbake::PolygonSoup soup;
     if (inkbake::ImportError e = inkbake::import_any(input, soup)) {
         progress.finish();
-        return fail(e.kind == inkbake::ImportError::io ? kIo : kInvalid, input, e.message);
+        return fail(e.kind == inkbake::ImportError::io ? inkfin::kExitIo : inkfin::kExitInvalidFile, input, e.message);
     }
     const double import_ms = ms_since(t0);
 
@@ -170,27 +166,27 @@ int run(int argc, char** argv) {
     progress.finish();
     if (!quiet)
         for (const std::string& w : mesh.warnings) fprintf(stderr, "inkbake: warning: %s: %s\n", input.c_str(), w.c_str());
-    if (be) return fail(kInvalid, input, be.message);
+    if (be) return fail(inkfin::kExitInvalidFile, input, be.message);
     const double bake_ms = ms_since(t1);
 
     auto t2 = std::chrono::steady_clock::now();
     const std::string meta = inkbake::bake_metadata(base_name(input), options, mesh);
-    if (emesh::Error e = inkbake::write_baked(output, mesh, meta)) return fail(kIo, output, e.message);
+    if (emesh::Error e = inkbake::write_baked(output, mesh, meta)) return fail(inkfin::kExitIo, output, e.message);
     if (verbose) print_stats(output, mesh, import_ms, bake_ms, ms_since(t2));
-    return kOk;
+    return inkfin::kExitOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    inkfin::set_program_name("inkbake");
     inkfin::reexec_with_huge_pages(argv);  // big meshes: far fewer page faults (huge_pages.h)
     emesh::install_truncation_guard();      // big inputs are mapped: a truncation is an error, not SIGBUS
     try {
         return run(argc, argv);
     } catch (const std::bad_alloc&) {
-        fprintf(stderr, "inkbake: error: out of memory\n");
+        return inkfin::fail_without_file(inkfin::kExitInternal, "out of memory");
     } catch (const std::exception& e) {
-        fprintf(stderr, "inkbake: error: internal: %s\n", e.what());
+        return inkfin::fail_without_file(inkfin::kExitInternal, std::string("internal: ") + e.what());
     }
-    return kInternal;
 }

@@ -1,5 +1,7 @@
-# Render tests: inkview run as a program (headless on Mesa's llvmpipe, and in a window under
-# Xvfb), its PNGs checked against geometry and against stored images.
+# Render tests: the render library called in-process (in_process.h) on Mesa's llvmpipe, and
+# inkview run as a program (headless, and in a window under Xvfb) where the program itself is
+# what is tested: its errors, its PNG against stored images, and that it draws what the library
+# draws. Pictures are checked against geometry.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INKFIN_TEST_STB REQUIRED IMPORTED_TARGET stb)
 
@@ -7,6 +9,8 @@ inkfin_add_gtest(test_render
   SOURCES
     test_meshes.cpp
     render_harness.cpp
+    in_process.cpp
+    program_matches_library_test.cpp
     sphere_test.cpp
     outline_test.cpp
     fin_modes_test.cpp
@@ -22,7 +26,7 @@ inkfin_add_gtest(test_render
     hatch_test.cpp
     inconsistent_windings_test.cpp
     test_meshes_test.cpp
-  LIBS inkfin_format inkview_logic PkgConfig::INKFIN_TEST_STB)
+  LIBS inkfin_format inkview_app PkgConfig::INKFIN_TEST_STB)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 # The tests run the programs, so building the tests builds them.

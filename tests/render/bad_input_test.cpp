@@ -223,8 +223,8 @@ TEST(InkviewHashes, AChangedTableOrHeaderIsRefusedAsTheTable) {
 // it was made.
 TEST(InkviewHashes, AValidFileDrawsTheSameWithOrWithoutTheCheck) {
     std::string checked_log;
-    const Picture checked = render_256(sphere_file(), {"--profile"}, "hash_checked.png", &checked_log);
-    const Picture unchecked = render_256(sphere_file(), {"--ignore-hashes"}, "hash_unchecked.png");
+    const Picture checked = render_program_256(sphere_file(), {"--profile"}, "hash_checked.png", &checked_log);
+    const Picture unchecked = render_program_256(sphere_file(), {"--ignore-hashes"}, "hash_unchecked.png");
     ASSERT_EQ(checked.width, 256);
     EXPECT_EQ(count_differing(checked, unchecked, 0), 0);
     EXPECT_NE(checked_log.find("profile: hashes checked"), std::string::npos) << checked_log;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "in_process.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 
@@ -15,10 +16,7 @@ namespace {
 TEST(RenderEdgeCases, EmptyMeshGivesBlankPaper) {
     const std::string mesh = scratch_dir() + "empty.emesh";
     write_emesh(mesh, TestMesh{});
-    const std::string out = scratch_dir() + "empty.png";
-    RunResult run = run_inkview({mesh, "--headless", "-o", out, "--size", "64x48", "--background", "102030"});
-    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
-    const Picture p = read_png(out);
+    const Picture p = draw_in_process(mesh, {"--size", "64x48", "--background", "102030"});
     ASSERT_EQ(p.width, 64);
     ASSERT_EQ(p.height, 48);
     long other = 0;
@@ -42,11 +40,8 @@ TEST(RenderEdgeCases, LoneTriangleHasItsThreeBoundaryEdgesFromBothSides) {
     write_emesh(file, mesh);
     for (const char* view : {"0,0", "180,0"}) {
         SCOPED_TRACE(view);
-        const std::string out = scratch_dir() + "triangle.png";
-        RunResult run = run_inkview({file, "--headless", "-o", out, "--size", "128x128", "--ortho", "--view", view,
-                                     "--passes", "outline", "--line-width", "4"});
-        ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
-        const Picture p = read_png(out);
+        const Picture p = draw_in_process(file, {"--size", "128x128", "--ortho", "--view", view, "--passes", "outline",
+                                                 "--line-width", "4"});
         ASSERT_EQ(p.width, 128);
         // Radius sqrt(2) about the center (0, 0): a unit is 0.9 * 64 / sqrt(2) pixels.
         const double unit = 0.9 * 64 / std::sqrt(2.0);

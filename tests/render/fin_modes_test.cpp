@@ -10,6 +10,7 @@
 #include "baked_meshes.h"
 #include "fin_mode_choice.h"
 #include "outline_checks.h"
+#include "in_process.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 
@@ -20,12 +21,9 @@ void expect_modes_agree(const std::string& mesh, const std::vector<std::string>&
     Picture pictures[3];
     const char* modes[3] = {"paper", "pulled", "geometry"};
     for (int i = 0; i < 3; ++i) {
-        const std::string out = scratch_dir() + name + "_" + modes[i] + ".png";
-        std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256", "--fins", modes[i]};
-        args.insert(args.end(), view.begin(), view.end());
-        RunResult run = run_inkview(args);
-        ASSERT_EQ(run.exit_code, 0) << modes[i] << ": " << run.stderr_text;
-        pictures[i] = read_png(out);
+        std::vector<std::string> look = {"--size", "256x256", "--fins", modes[i]};
+        look.insert(look.end(), view.begin(), view.end());
+        pictures[i] = draw_in_process(mesh, look, name + "_" + modes[i] + ".png");
         ASSERT_EQ(pictures[i].width, 256);
     }
     EXPECT_EQ(count_differing(pictures[0], pictures[1], 0), 0) << "paper and pulled differ";
@@ -65,12 +63,12 @@ TEST(FinModes, EachModeDrawsTheAnalyticOutline) {
         SCOPED_TRACE(std::string(mode) + " fins");
         const std::vector<std::string> common = {"--passes", "outline", "--ortho", "--line-width", "3", "--fins", mode};
         std::vector<std::string> sphere = common;
-        expect_circle_outline(render_256(sphere_file(), sphere, std::string("mode_circle_") + mode + ".png"), 0.9 * 128);
+        expect_circle_outline(draw_256(sphere_file(), sphere), 0.9 * 128);
         std::vector<std::string> cube = common;
         cube.insert(cube.end(), {"--view", view});
-        expect_cube_silhouette(render_256(cube_file(), cube, std::string("mode_cube_") + mode + ".png"), project);
+        expect_cube_silhouette(draw_256(cube_file(), cube), project);
         cube.insert(cube.end(), {"--crease-angle", "45"});
-        const Picture creases = render_256(cube_file(), cube, std::string("mode_creases_") + mode + ".png");
+        const Picture creases = draw_256(cube_file(), cube);
         ASSERT_EQ(creases.width, 256);
         const Pixel center = project({0, 0, 0});
         auto spoke_ink = [&](Vec3 end) {

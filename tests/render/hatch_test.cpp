@@ -60,9 +60,9 @@ Counts count_where(const Picture& p, const Picture& reference, Where where) {
 
 TEST(Hatch, StrokesInTheShadowAndTheBandOnlyAndTheSameEveryRun) {
     if (sphere_with_field().empty()) GTEST_SKIP() << "inkbake is not built";
-    const Picture fill = render_256(sphere_with_field(), with(kSideLight, {"--passes", "fill"}), "hatch_fill.png");
-    const Picture hatched = render_256(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}), "hatch_a.png");
-    const Picture again = render_256(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}), "hatch_b.png");
+    const Picture fill = draw_256(sphere_with_field(), with(kSideLight, {"--passes", "fill"}));
+    const Picture hatched = draw_256(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}));
+    const Picture again = draw_256(sphere_with_field(), with(kSideLight, {"--passes", "fill,hatch"}));
     ASSERT_EQ(hatched.width, 256);
     EXPECT_EQ(count_differing(hatched, again, 0), 0);
     // Beyond the band (n.l - alpha > 0.15, with a margin for the mesh's facets): the fill's pixels.
@@ -97,9 +97,8 @@ TEST(Hatch, StripesFollowTheBakedField) {
         ASSERT_LT(std::abs(-d[0] * std::sin(t) + d[1] * std::cos(t)), 0.05) << "vertex " << v << ": not around the tube";
     }
     // The light from the viewer and the whole front in the band, where stripes are ink on paper.
-    const Picture p = render_256(tube, {"--passes", "fill,hatch", "--ortho", "--view", "0,0", "--light", "0,0,1",
-                                        "--alpha", "-0.2", "--hatch-band", "1.5", "--hatch-spacing", "0.08"},
-                                 "hatch_tube.png");
+    const Picture p = draw_256(tube, {"--passes", "fill,hatch", "--ortho", "--view", "0,0", "--light", "0,0,1",
+                                        "--alpha", "-0.2", "--hatch-band", "1.5", "--hatch-spacing", "0.08"});
     ASSERT_EQ(p.width, 256);
     std::vector<double> deviations;
     for (int y0 = 0; y0 + 24 <= 256; y0 += 24)
@@ -118,8 +117,8 @@ TEST(Hatch, StripesFollowTheBakedField) {
 
 TEST(Hatch, FileWithoutFieldDrawsNothingAndSaysSo) {
     std::string note;
-    const Picture hatched = render_256(sphere_file(), {"--passes", "fill,outline,hatch"}, "hatch_none.png", &note);
-    const Picture plain = render_256(sphere_file(), {"--passes", "fill,outline"}, "hatch_none_plain.png");
+    const Picture hatched = draw_256(sphere_file(), {"--passes", "fill,outline,hatch"}, &note);
+    const Picture plain = draw_256(sphere_file(), {"--passes", "fill,outline"});
     ASSERT_EQ(hatched.width, 256);
     EXPECT_EQ(count_differing(hatched, plain, 0), 0);
     EXPECT_NE(note.find("hatch pass draws nothing"), std::string::npos) << note;

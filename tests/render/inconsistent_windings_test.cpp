@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "emesh.h"
+#include "in_process.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 #include "view_math.h"
@@ -173,10 +174,11 @@ void expect_outline(const TestMesh& mesh, const View& view, double crease_deg, c
 
 Picture render_outline(const std::string& mesh, const char* mode, const std::string& view, bool ortho,
                        double crease_deg, const std::string& name) {
-    std::vector<std::string> args = {"--passes", "outline", "--fins", mode, "--view", view, "--line-width", "3"};
+    std::vector<std::string> args = {"--size", "256x256", "--passes", "outline", "--fins", mode,
+                                     "--view", view, "--line-width", "3"};
     if (ortho) args.push_back("--ortho");
     if (crease_deg >= 0) args.insert(args.end(), {"--crease-angle", std::to_string(crease_deg)});
-    return render_256(mesh, args, name + "_" + mode + ".png");
+    return draw_in_process(mesh, args, name + "_" + mode + ".png");
 }
 
 const TestMesh& moebius() {

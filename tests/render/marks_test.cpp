@@ -101,12 +101,12 @@ const std::vector<std::string> kMarksAlone = {"--passes", "marks", "--ortho", "-
 TEST(Marks, TwoRendersOfTheSameViewAreIdentical) {
     if (marked_sphere().empty()) GTEST_SKIP() << "inkbake is not built";
     const std::vector<std::string> view = {"--passes", "fill,outline,marks", "--view", "30,20"};
-    const Picture a = render_256(marked_sphere(), view, "marks_repeat_a.png");
-    const Picture b = render_256(marked_sphere(), view, "marks_repeat_b.png");
+    const Picture a = draw_256(marked_sphere(), view);
+    const Picture b = draw_256(marked_sphere(), view);
     ASSERT_EQ(a.width, kSide);
     EXPECT_EQ(count_differing(a, b, 0), 0);
     // And the marks are there: more ink than the outline alone gives.
-    const Picture outline = render_256(marked_sphere(), {"--passes", "fill,outline", "--view", "30,20"}, "marks_repeat_c.png");
+    const Picture outline = draw_256(marked_sphere(), {"--passes", "fill,outline", "--view", "30,20"});
     EXPECT_GT(ink_pixels(a), ink_pixels(outline) + 200);
 }
 
@@ -118,8 +118,7 @@ TEST(Marks, OnlyOnVisibleSurface) {
     ASSERT_FALSE(mesh.empty());
     // The square's screen rectangle from its own outline (boundary edges are always drawn): the
     // first ink from the image's center outward, each way.
-    const Picture outline = render_256(mesh, {"--passes", "outline", "--ortho", "--view", "0,0", "--line-width", "2"},
-                                   "marks_hidden_outline.png");
+    const Picture outline = draw_256(mesh, {"--passes", "outline", "--ortho", "--view", "0,0", "--line-width", "2"});
     ASSERT_EQ(outline.width, kSide);
     auto first_ink = [&](int dx, int dy) {
         int x = kSide / 2, y = kSide / 2;
@@ -133,7 +132,7 @@ TEST(Marks, OnlyOnVisibleSurface) {
         std::vector<std::string> args = kMarksAlone;
         args[1] = passes;
         args.insert(args.end(), {"--mark-band", "0.6"});
-        const Picture p = render_256(mesh, args, std::string("marks_hidden_") + passes + ".png");
+        const Picture p = draw_256(mesh, args);
         ASSERT_EQ(p.width, kSide);
         long hidden = 0, visible = 0;
         for (int y = 0; y < p.height; ++y)
@@ -153,8 +152,8 @@ TEST(Marks, StayOnTheSurfaceAsTheCameraMoves) {
     if (marked_sphere().empty()) GTEST_SKIP() << "inkbake is not built";
     std::vector<std::string> a_args = kMarksAlone, b_args = kMarksAlone;
     b_args[4] = "1.5,0";
-    const Picture a = render_256(marked_sphere(), a_args, "marks_move_a.png");
-    const Picture b = render_256(marked_sphere(), b_args, "marks_move_b.png");
+    const Picture a = draw_256(marked_sphere(), a_args);
+    const Picture b = draw_256(marked_sphere(), b_args);
     const std::vector<Pixel> before = blob_centroids(a), after = blob_centroids(b);
     ASSERT_GT(before.size(), 40u);
     size_t followed = 0;
@@ -175,8 +174,8 @@ TEST(Marks, ScreenDensityIsTheSameAtAnyZoom) {
     std::vector<std::string> near_args = kMarksAlone, far_args = kMarksAlone;
     near_args.insert(near_args.end(), {"--mark-band", "0.6"});
     far_args.insert(far_args.end(), {"--mark-band", "0.6", "--fit", "0.45"});
-    const Picture near = render_256(marked_sphere(), near_args, "marks_zoom_near.png");
-    const Picture far = render_256(marked_sphere(), far_args, "marks_zoom_far.png");
+    const Picture near = draw_256(marked_sphere(), near_args);
+    const Picture far = draw_256(marked_sphere(), far_args);
     // Disk areas: radius 0.9 and 0.45 of the half side (inkbake's radius of the unit sphere is 1).
     const double near_share = ink_pixels(near) / (3.14159265 * 115.2 * 115.2);
     const double far_share = ink_pixels(far) / (3.14159265 * 57.6 * 57.6);
@@ -196,9 +195,8 @@ TEST(Marks, MarksFollowTheBakedField) {
     if (tube.empty()) GTEST_SKIP() << "inkbake is not built";
     const ProjectedField field(tube);
     ASSERT_TRUE(field.ok());
-    const Picture p = render_256(tube, {"--passes", "marks", "--ortho", "--view", "0,0", "--light", "0,0,1",
-                                        "--mark-size", "14", "--mark-band", "1", "--mark-curvature", "0.5"},
-                                 "marks_tube.png");
+    const Picture p = draw_256(tube, {"--passes", "marks", "--ortho", "--view", "0,0", "--light", "0,0,1",
+                                        "--mark-size", "14", "--mark-band", "1", "--mark-curvature", "0.5"});
     ASSERT_EQ(p.width, kSide);
     std::vector<double> deviations;
     for (const Blob& b : blobs(p)) {
@@ -218,8 +216,8 @@ TEST(Marks, MarksFollowTheBakedField) {
 
 TEST(Marks, FileWithoutSeedsDrawsNothingAndSaysSo) {
     std::string note;
-    const Picture with_marks = render_256(sphere_file(), {"--passes", "fill,outline,marks"}, "marks_none.png", &note);
-    const Picture fill = render_256(sphere_file(), {"--passes", "fill,outline"}, "marks_none_fill.png");
+    const Picture with_marks = draw_256(sphere_file(), {"--passes", "fill,outline,marks"}, &note);
+    const Picture fill = draw_256(sphere_file(), {"--passes", "fill,outline"});
     ASSERT_EQ(with_marks.width, kSide);
     EXPECT_EQ(count_differing(with_marks, fill, 0), 0);
     EXPECT_NE(note.find("marks pass draws nothing"), std::string::npos) << note;

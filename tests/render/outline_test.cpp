@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "outline_checks.h"
+#include "in_process.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 #include "view_math.h"
@@ -18,16 +19,13 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kLineWidth = 3.0;
 
 Picture render(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name) {
-    const std::string out = scratch_dir() + name;
-    std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256", "--line-width", "3"};
+    std::vector<std::string> args = {"--size", "256x256", "--line-width", "3"};
     args.insert(args.end(), extra.begin(), extra.end());
     if (std::find(extra.begin(), extra.end(), "--passes") == extra.end()) {
         args.push_back("--passes");
         args.push_back("outline");
     }
-    RunResult run = run_inkview(args);
-    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
-    return read_png(out);
+    return draw_in_process(mesh, args, name);
 }
 
 TEST(OutlineAlone, SphereOrthoIsTheCircleOnly) {
@@ -50,11 +48,8 @@ TEST(OutlineAlone, WidthInPixelsWhateverTheDistanceOrSize) {
     for (const char* fit : {"0.3", "0.9"}) {
         for (const char* size : {"256x256", "512x512"}) {
             SCOPED_TRACE(std::string("fit ") + fit + ", size " + size);
-            const std::string out = scratch_dir() + "width.png";
-            RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", size, "--fit", fit,
-                                         "--passes", "outline", "--line-width", "10"});
-            ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
-            const Picture p = read_png(out);
+            const Picture p = draw_in_process(sphere_file(), {"--size", size, "--fit", fit, "--passes", "outline",
+                                                              "--line-width", "10"});
             ASSERT_GT(p.width, 0);
             long widest = 0;
             for (int y = p.height / 2 - 20; y < p.height / 2 + 20; ++y) {  // the right rim, about level

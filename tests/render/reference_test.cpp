@@ -35,6 +35,7 @@ void copy_file(const std::string& from, const std::string& to) {
 
 void expect_matches_reference(const std::string& mesh, const std::vector<std::string>& view,
                               const std::string& reference_name) {
+    // The program's own PNG: these pictures are what a user gets from the command line.
     const std::string out = scratch_dir() + reference_name;
     std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256"};
     args.insert(args.end(), view.begin(), view.end());

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include "in_process.h"
 #include "test_meshes.h"
 
 namespace inkfin_test {
@@ -148,8 +149,8 @@ long count_differing(const Picture& a, const Picture& b, int level) {
     return count;
 }
 
-Picture render_256(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
-                   std::string* stderr_text) {
+Picture render_program_256(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
+                           std::string* stderr_text) {
     const std::string out = scratch_dir() + name;
     std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256"};
     args.insert(args.end(), extra.begin(), extra.end());
@@ -157,6 +158,15 @@ Picture render_256(const std::string& mesh, const std::vector<std::string>& extr
     EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
     if (stderr_text) *stderr_text = run.stderr_text;
     return read_png(out);
+}
+
+Picture draw_256(const std::string& mesh, const std::vector<std::string>& extra, std::string* stderr_text) {
+    std::vector<std::string> look = {"--size", "256x256"};
+    look.insert(look.end(), extra.begin(), extra.end());
+    if (stderr_text) ::testing::internal::CaptureStderr();
+    Picture picture = draw_in_process(mesh, look);
+    if (stderr_text) *stderr_text = ::testing::internal::GetCapturedStderr();
+    return picture;
 }
 
 }  // namespace inkfin_test

@@ -39,10 +39,13 @@ struct Picture {
         return p[0] < level && p[1] < level && p[2] < level;
     }
 };
-// inkview `mesh` --headless at 256x256 with `extra` into scratch_dir() + name; expects exit 0,
-// hands back stderr when asked, and reads the PNG.
-Picture render_256(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
-                   std::string* stderr_text = nullptr);
+// The program: inkview `mesh` --headless at 256x256 with `extra` into scratch_dir() + name;
+// expects exit 0, hands back stderr when asked, and reads the PNG.
+Picture render_program_256(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
+                           std::string* stderr_text = nullptr);
+// The library in-process (in_process.h): the same picture as render_program_256 without a
+// process or a PNG; `stderr_text` gets what the library printed (a pass's note).
+Picture draw_256(const std::string& mesh, const std::vector<std::string>& extra, std::string* stderr_text = nullptr);
 // Reads a PNG (4 channels); width 0 when it cannot.
 Picture read_png(const std::string& path);
 // Pixels differing by more than `level` in any channel; -1 when the sizes differ.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "in_process.h"
 #include "render_harness.h"
 
 namespace inkfin_test {
@@ -19,14 +20,11 @@ struct DiskRender {
 
 // A red paper, so the disk's brightest gray (255 at x = 1) still differs from it.
 DiskRender render_disk(int width, int height, const std::string& alpha, const std::string& name) {
-    const std::string out = scratch_dir() + name;
-    RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size",
-                                 std::to_string(width) + "x" + std::to_string(height), "--ortho", "--view",
-                                 "0,0", "--light", "1,0,0", "--alpha", alpha, "--passes", "fill",
-                                 "--background", "ff0000"});
-    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
     DiskRender disk;
-    disk.picture = read_png(out);
+    disk.picture = draw_in_process(sphere_file(), {"--size", std::to_string(width) + "x" + std::to_string(height),
+                                                   "--ortho", "--view", "0,0", "--light", "1,0,0", "--alpha", alpha,
+                                                   "--passes", "fill", "--background", "ff0000"},
+                                   name);
     disk.radius_px = 0.9 * std::min(width, height) / 2.0;
     return disk;
 }

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "baked_meshes.h"
+#include "in_process.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 #include "view_math.h"
@@ -40,12 +41,9 @@ const std::string& coarse_sphere_file() {
 }
 
 Picture render(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name) {
-    const std::string out = scratch_dir() + name;
-    std::vector<std::string> args = {mesh, "--headless", "-o", out, "--size", "256x256", "--background", "ff0000"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    RunResult run = run_inkview(args);
-    EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
-    return read_png(out);
+    std::vector<std::string> look = {"--size", "256x256", "--background", "ff0000"};
+    look.insert(look.end(), extra.begin(), extra.end());
+    return draw_in_process(mesh, look, name);
 }
 
 const std::vector<std::string> kSideLight = {"--ortho", "--view", "0,0", "--light", "1,0,0", "--alpha", "0.5"};

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "emesh.h"
+#include "in_process.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 
@@ -73,9 +74,9 @@ uint64_t edge_count_of(const std::string& path) {
 
 // The headless picture of `mesh` in kView with `extra`: what the window must show.
 Picture headless_picture(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name) {
-    std::vector<std::string> args(kView.begin() + 2, kView.end());  // render_256 gives the size
-    args.insert(args.end(), extra.begin(), extra.end());
-    return render_256(mesh, args, name);
+    std::vector<std::string> look(kView.begin(), kView.end());
+    look.insert(look.end(), extra.begin(), extra.end());
+    return draw_in_process(mesh, look, name);
 }
 
 struct WindowRun {

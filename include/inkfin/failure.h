@@ -1,5 +1,9 @@
-// The program's failures, each with the exit code of the command-line contract, so that every
-// layer can throw and main() alone decides what reaches stderr.
+// inkfin/failure.h: how inkfin says something went wrong, in the three programs and in the render
+// library. Every failure carries the exit code of the command-line contract (docs/conventions.md)
+// and the file it is about, so any layer can throw and only the program's main() decides what
+// reaches stderr (cli/fail.h writes the one line). A program embedding the renderer catches
+// Failure like any std::runtime_error and reads code() to tell its own mistake (usage), an
+// unreadable file (io), a refused file (invalid_file) and a GL problem (internal) apart.
 #pragma once
 
 #include <stdexcept>

@@ -1,10 +1,10 @@
-// One frame of inkview, whatever the context: the passes in order over one GpuMesh, drawn into
-// the bound framebuffer. Headless and window code differ only in where they get that.
+// One frame, whatever the context: the passes in order over one GpuMesh, drawn into the bound
+// framebuffer from a camera. The library's Renderer (inkfin/render.h) is this and its size.
 #pragma once
 
 #include "camera.h"
 #include "gpu_mesh.h"
-#include "options.h"
+#include "inkfin/render.h"
 #include "pass_contour.h"
 #include "pass_fill.h"
 #include "pass_hatch.h"
@@ -13,20 +13,19 @@
 
 namespace inkfin {
 
-class Renderer {
+class FrameDrawer {
 public:
-    Renderer();  // compiles the fill program, loads the stroke texture; needs a current context
+    FrameDrawer();  // compiles the fill program, loads the stroke texture; needs a current context
     // Draws `mesh` from now on and hands back the one it replaces (empty the first time), so a
     // caller can put it back if the new one cannot be drawn.
     GpuMesh set_mesh(GpuMesh mesh);
     const GpuMesh& mesh() const { return mesh_; }
 
     // Compiles and builds what drawing `settings` needs, so the first draw is only drawing.
-    void prepare(const RenderSettings& settings);
-    // The camera the settings ask for (window panning added), for a width x height target.
-    Camera camera_for(const RenderSettings& settings, int width, int height, glm::vec2 pan = {}) const;
-    // Clears and draws the selected passes into the bound framebuffer (viewport set here).
-    void draw(const RenderSettings& settings, int width, int height, glm::vec2 pan = {});
+    void prepare(const InkSettings& settings);
+    // Clears and draws the selected passes into the bound framebuffer (viewport set here). A
+    // multisampled framebuffer (GL_SAMPLES >= 2) gets soft edges (alpha to coverage).
+    void draw(const InkSettings& settings, const Camera& camera, int width, int height);
     // The surface strokes' segments as the last draw extracted them (empty when not drawn).
     std::vector<ContourSegment> shadow_segments() const { return shadow_.read_segments(); }
     std::vector<ContourSegment> silhouette_segments() const { return silhouette_.read_segments(); }

@@ -1,4 +1,4 @@
-#include "renderer.h"
+#include "frame_drawer.h"
 
 #include <algorithm>
 
@@ -7,9 +7,9 @@
 
 namespace inkfin {
 
-Renderer::Renderer() = default;
+FrameDrawer::FrameDrawer() = default;
 
-GpuMesh Renderer::set_mesh(GpuMesh mesh) {
+GpuMesh FrameDrawer::set_mesh(GpuMesh mesh) {
     GpuMesh previous = std::move(mesh_);
     mesh_ = std::move(mesh);
     fill_.attach(mesh_);
@@ -20,29 +20,18 @@ GpuMesh Renderer::set_mesh(GpuMesh mesh) {
     return previous;
 }
 
-void Renderer::prepare(const RenderSettings& settings) {
+void FrameDrawer::prepare(const InkSettings& settings) {
     if (settings.passes.outline) outline_.prepare(mesh_, settings.fins);
     if (settings.passes.shadow) shadow_.prepare(mesh_);
     if (settings.passes.smooth_silhouette) silhouette_.prepare(mesh_);
     if (settings.passes.marks) marks_.prepare(mesh_);
 }
 
-Camera Renderer::camera_for(const RenderSettings& settings, int width, int height, glm::vec2 pan) const {
-    CameraInput input;
-    input.target = mesh_.center;
-    input.radius = mesh_.radius;
-    input.azimuth_deg = settings.azimuth_deg;
-    input.elevation_deg = settings.elevation_deg;
-    input.ortho = settings.ortho;
-    input.fit = settings.fit;
-    input.width = width;
-    input.height = height;
-    input.pan = pan;
-    return make_camera(input);
-}
-
-void Renderer::draw(const RenderSettings& settings, int width, int height, glm::vec2 pan) {
-    const Camera camera = camera_for(settings, width, height, pan);
+void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, int width, int height) {
+    // The target says whether edges can be soft: inkview's --msaa, or the caller's framebuffer.
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);
+    const bool soft_edges = samples > 1;
     glViewport(0, 0, width, height);
     glDisable(GL_CULL_FACE);  // open meshes show their inside; fins have either winding
     glDisable(GL_BLEND);
@@ -73,7 +62,7 @@ void Renderer::draw(const RenderSettings& settings, int width, int height, glm::
                                             ? 0.5f * settings.mark_size_px
                                             : 0.0f);
         fill.depth_offset_px = passes.any_line() ? reach_px + 1.0f : 0.0f;
-        fill.soft_edges = settings.msaa > 1;
+        fill.soft_edges = soft_edges;
         fill.two_sided = bool(mesh_.triangle_boundary_edges);
         // Without the fill, lines still need the surface's depth to hide what it hides.
         fill_.draw(mesh_, camera, fill, /*depth_only=*/!passes.fill);
@@ -98,7 +87,7 @@ void Renderer::draw(const RenderSettings& settings, int width, int height, glm::
         outline.ink = glm::vec3(0.0f);
         outline.viewport_width = width;
         outline.viewport_height = height;
-        outline.soft_edges = settings.msaa > 1;
+        outline.soft_edges = soft_edges;
         outline_.draw(mesh_, camera, outline);
     }
     ContourSettings contour;
@@ -111,7 +100,7 @@ void Renderer::draw(const RenderSettings& settings, int width, int height, glm::
     contour.ink = glm::vec3(0.0f);
     contour.viewport_width = width;
     contour.viewport_height = height;
-    contour.soft_edges = settings.msaa > 1;
+    contour.soft_edges = soft_edges;
     if (passes.shadow) shadow_.draw(mesh_, camera, contour);
     if (passes.smooth_silhouette) silhouette_.draw(mesh_, camera, contour);
     if (passes.marks) {

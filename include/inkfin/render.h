@@ -1,0 +1,165 @@
+// inkfin/render.h: the ink renderer as a library. Open a baked .emesh file, make a renderer on
+// your own OpenGL 4.5 core context, and draw the model as an ink drawing into whatever
+// framebuffer is bound, from your camera:
+//
+//     inkfin::Model model = inkfin::Model::open("ogre.emesh");   // no GL needed yet
+//     inkfin::Renderer renderer(model);                          // uploads; context current
+//     renderer.resize(width, height);
+//     inkfin::InkSettings look;                                  // the defaults of inkview
+//     look.passes.shadow = true;
+//     renderer.draw(look, inkfin::orbit_camera(renderer.info(), 30.0f, 10.0f, width, height));
+//
+// Everything here throws inkfin::Failure (inkfin/failure.h) with what went wrong and the file it
+// is about. The renderer keeps GL objects of the context that was current when it was made:
+// make, draw with, and destroy it with that context current. One context, one thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "inkfin/failure.h"
+
+namespace inkfin {
+
+// How the outline's fins become screen quads (runtime/README.md compares them): the paper's
+// expanded vertex layout, one instanced quad per edge pulled from the edge buffer, or a geometry
+// shader. They draw the same picture.
+enum class FinMode { paper, pulled, geometry };
+inline const char* fin_mode_name(FinMode mode) {
+    switch (mode) {
+    case FinMode::paper: return "paper";
+    case FinMode::pulled: return "pulled";
+    case FinMode::geometry: return "geometry";
+    }
+    return "?";
+}
+// The fastest mode on the current context's GL (what inkview uses unless told): the geometry
+// shader on Mesa's software renderers, pulled fins on GPUs. Needs a current context.
+FinMode default_fin_mode();
+
+// The passes, drawn in this order over the fill. Marks and hatch draw nothing on a file baked
+// without --marks / --field.
+struct PassSelection {
+    bool fill = true;
+    bool outline = true;
+    bool shadow = false;             // the stroke on the boundary of the black region
+    bool smooth_silhouette = false;  // the zero set of interpolated n.v
+    bool marks = false;              // small ink marks at the baked seeds (needs SEED and FELD)
+    bool hatch = false;              // strokes along the baked field in the shadow (needs FELD)
+    // Passes drawn over the surface that need its depth (the fill, or a depth-only pre-pass).
+    bool any_line() const { return outline || shadow || smooth_silhouette || marks || hatch; }
+};
+
+// The look: everything the picture depends on except the camera and the target's size. The
+// defaults are inkview's.
+struct InkSettings {
+    glm::vec3 light{-1.0f, 1.0f, 1.0f};  // toward the light, camera space; normalized when used
+    float alpha = 0.35f;                 // n.l below alpha is black
+    PassSelection passes;
+    float line_width_px = 4.0f;
+    glm::vec3 background{1.0f, 1.0f, 1.0f};
+    FinMode fins = FinMode::pulled;
+    std::optional<float> crease_angle_deg;  // unset: creases are not drawn
+    // Noise of the object-space position added to n.l - alpha (fill and shadow stroke alike);
+    // ragged_scale is the noise's feature size in model radii. 0: the clean curve.
+    float ragged_amount = 0.0f;
+    float ragged_scale = 0.15f;
+    float line_taper = 0.0f;  // 0..1: how much the surface strokes' width varies along them
+    // The marks pass: a mark's size on screen, and where marks appear: in the lit band
+    // 0 < n.l - alpha < mark_band (near the terminator), or where |k1| times the model's radius
+    // is above mark_curvature (curved regions; a sphere is 1).
+    float mark_size_px = 10.0f;
+    float mark_band = 0.3f;
+    float mark_curvature = 4.0f;
+    // The hatch pass: stripes in the shadow and in the gray band 0 <= n.l - alpha < hatch_band,
+    // hatch_spacing model radii apart on the surface.
+    float hatch_band = 0.15f;
+    float hatch_spacing = 0.025f;
+};
+
+// The caller's camera: world to camera, and camera to clip space (OpenGL conventions, as
+// glm::lookAt and glm::perspective or glm::ortho make them). The model is drawn in the file's own
+// coordinates (its model matrix is the identity).
+struct CameraMatrices {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+};
+
+// What a baked file holds, for framing and for a status line.
+struct ModelInfo {
+    uint32_t vertices = 0;
+    uint32_t triangles = 0;
+    uint32_t edges = 0;
+    glm::vec3 center{0.0f};  // the bounding box's center
+    float radius = 1.0f;     // the largest distance of a vertex from center (never 0)
+    bool has_field = false;  // FELD: hatch and marks can draw
+    bool has_marks = false;  // SEED: marks can draw
+};
+
+// inkview's camera: looking at the model's center from azimuth (about +Y, from +Z toward +X) and
+// elevation (toward +Y), the model's radius spanning `fit` of half the shorter side of a
+// width x height picture (docs/conventions.md).
+CameraMatrices orbit_camera(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width,
+                            int height, bool ortho = false, float fit = 0.9f);
+
+struct LoadedMesh;        // the runtime's own types, not part of the library's interface
+struct RenderInternals;   // what inkview's diagnostics reach (runtime/render_internals.h)
+
+// A baked file, mapped and checked: its structure and every index at open (a malformed file
+// never meets GL), its hashes on other threads from then until a Renderer is made from it.
+class Model {
+public:
+    // Throws Failure: kExitIo when the file cannot be read, kExitInvalidFile when it is not a
+    // valid .emesh (the message names the rule). check_hashes false: draw a file whose hashes do
+    // not match (still structurally safe, only maybe not what was baked).
+    static Model open(const std::string& path, bool check_hashes = true);
+    ~Model();
+    Model(Model&&) noexcept;
+    Model& operator=(Model&&) noexcept;
+
+    const std::string& path() const { return path_; }
+    ModelInfo info() const { return info_; }
+
+private:
+    Model();
+    friend class Renderer;
+    friend struct RenderInternals;
+    std::string path_;
+    ModelInfo info_;
+    std::unique_ptr<LoadedMesh> mesh_;  // the mapping: handed to the GPU (and dropped) by a Renderer
+};
+
+class Renderer {
+public:
+    // Copies the model into GL buffers on the current context (an OpenGL 4.5 core context) and
+    // compiles the fill program. Throws Failure: kExitInvalidFile when a hash differs, kExitIo
+    // when the file changed while it was read, kExitInternal for GL (too old, out of memory).
+    // The file's bytes go to the GPU and its mapping is dropped: a Model makes one Renderer (its
+    // path and info stay). Making a second from it throws Failure kExitUsage.
+    explicit Renderer(Model& model);
+    ~Renderer();  // frees the GL objects: the context must be current
+    Renderer(Renderer&&) noexcept;
+    Renderer& operator=(Renderer&&) noexcept;
+
+    // The target's size in pixels: line widths and marks are in pixels. Until called, 1 x 1.
+    void resize(int width, int height);
+    // Compiles and builds what drawing `settings` needs, so the next draw is only drawing
+    // (optional: draw() does it when needed).
+    void prepare(const InkSettings& settings);
+    // Clears the bound framebuffer to the background and draws the selected passes into it, over
+    // the viewport (0, 0, width, height). A multisampled target (GL_SAMPLES >= 2) gets soft edges.
+    void draw(const InkSettings& settings, const CameraMatrices& camera);
+    ModelInfo info() const;
+
+private:
+    friend struct RenderInternals;
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace inkfin
