@@ -37,6 +37,7 @@ if(INKFIN_SANITIZE)
 endif()
 
 add_subdirectory(format)
+add_subdirectory(support)
 
 # What the three command lines share (cli/): the --version text and the number checks. The revision comes from a
 # source generated at every build and rewritten only when `git describe` changes: a commit

@@ -1,4 +1,9 @@
-# The format library: standard library (and POSIX) only, so the runtime can link it freely.
+# The format library: the file contract (reading, writing, validating .emesh), standard library
+# (and POSIX) only, so the runtime can link it freely. What a program does around it (signal
+# handlers, re-exec for huge pages, INKFIN_THREADS) is in support/, which this never links.
+# The library does start threads of its own (std::thread: writing in pieces, validating, hashing),
+# because how a section's pieces are hashed in order is part of writing the file; how many is the
+# caller's to say (WriteInput::threads, HashCheck's count; 0: one per core).
 add_library(inkfin_format STATIC
   errors.cpp
   xxh64.cpp
@@ -14,10 +19,8 @@ add_library(inkfin_format STATIC
   write_file.cpp
   atomic_file.cpp
   output_path.cpp
-  huge_pages.cpp
   mapped_file.cpp
   verify_hashes.cpp
-  thread_count.cpp
 )
 target_include_directories(inkfin_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

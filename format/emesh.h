@@ -260,15 +260,32 @@ Error open(const void* data, size_t size, View& out);
 // Returns every problem found (empty when the file is valid).
 std::vector<Error> validate(const void* data, size_t size);
 
+// Told of every MappedFile's pages while they are mapped, so that a program can guard them: the
+// programs' truncation guard (support/truncation_guard.h) is one. The library itself installs
+// none and handles no signal; without a watcher a map is simply unwatched.
+class MappingWatcher {
+public:
+    virtual ~MappingWatcher() = default;
+    // Right after the mmap: a handle for the mapping, or -1 when it cannot be watched.
+    virtual int watch(const uint8_t* data, size_t size) = 0;
+    // Right before the munmap.
+    virtual void unwatch(int handle) = 0;
+    // Whether a read of the mapping faulted since watch() (its bytes past the fault read as zeros).
+    virtual bool damaged(int handle) const = 0;
+};
+
+// The watcher for every map() from now on (nullptr, the default: none). It must outlive the
+// MappedFiles it watches; a map made before keeps the watcher it had.
+void set_mapping_watcher(MappingWatcher* watcher);
+
 // A read-only memory map of a whole file. Moves, does not copy.
 //
 // A mapped file that another process truncates makes every read past the new end raise SIGBUS.
-// After install_truncation_guard(), such a fault inside a live MappedFile no longer kills the
-// program: the handler maps zero-filled pages over the rest of that mapping and marks it damaged,
-// so the reader carries on over zeros, and check_unchanged() then reports the file as changed.
-// The caller must therefore call check_unchanged() after the last read it relies on (after the
-// GPU upload, for a viewer) and discard what it read if that fails. Faults at other addresses
-// go to the handler that was there before.
+// Under a watcher that repairs such faults (the programs' truncation guard maps zero-filled
+// pages over the rest of that mapping and marks it damaged), the reader carries on over zeros,
+// and check_unchanged() then reports the file as changed. The caller must therefore call
+// check_unchanged() after the last read it relies on (after the GPU upload, for a viewer) and
+// discard what it read if that fails.
 class MappedFile {
 public:
     MappedFile() = default;
@@ -288,23 +305,21 @@ public:
     const uint8_t* data() const { return data_; }
     size_t size() const { return size_; }
 
-    // io error when the file was truncated under a read of this mapping, or when its size or
-    // modification time differ from the moment it was mapped (it was rewritten in place; a file
-    // replaced by rename, as inkbake writes, leaves this mapping on the old bytes and passes).
+    // io error when the watcher saw a read of this mapping fault (the file was truncated), or
+    // when its size or modification time differ from the moment it was mapped (it was rewritten
+    // in place; a file replaced by rename, as inkbake writes, leaves this mapping on the old
+    // bytes and passes).
     Error check_unchanged() const;
 
 private:
     void release();
     const uint8_t* data_ = nullptr;
     size_t size_ = 0;
-    int fd_ = -1;            // kept open so that check_unchanged() asks about the mapped file
-    int guard_slot_ = -1;    // index in the truncation guard's table, -1 when not registered
+    int fd_ = -1;                       // kept open so that check_unchanged() asks about the mapped file
+    MappingWatcher* watcher_ = nullptr; // the one that accepted this mapping, if any
+    int watch_handle_ = -1;             // its handle for this mapping
     int64_t mtime_ns_ = 0;
 };
-
-// Installs the SIGBUS handler described above (once; later calls do nothing). Programs call it
-// at start; a library never installs signal handlers on its own.
-void install_truncation_guard();
 
 // ---------------------------------------------------------------------------------------------
 // Writing

@@ -8,6 +8,11 @@
 // then added to its section's hash. A section's hash must see its pieces in order, so a thread
 // whose piece is next in line hashes it and the others wait their turn: hashing runs at several
 // GB/s, far faster than the rest, so the turn is short.
+//
+// The threads stay here, in the file contract, and not with the programs' plumbing (support/):
+// the pieces' hashing order is what makes a section's hash, so scheduling them is part of
+// writing the file. The library reads no environment: how many threads is WriteInput::threads
+// (inkbake fills it from INKFIN_THREADS, support/thread_count.h); 0 means one per core, at most 8.
 #include <fcntl.h>
 #include <unistd.h>
 

@@ -97,7 +97,7 @@ add_executable(inkview
   ${INKFIN_EMBEDDED_CPP}
 )
 target_link_libraries(inkview PRIVATE
-  inkview_logic inkfin_format PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
+  inkview_logic inkfin_format inkfin_support PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
 
 # Regenerates samples/ink_stroke.png (deterministic; the PNG is committed, so this is only
 # built on request: `ninja inkfin_make_ink_stroke`).

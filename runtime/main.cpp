@@ -10,6 +10,7 @@
 #include "errors.h"
 #include "options.h"
 #include "huge_pages.h"
+#include "truncation_guard.h"
 
 int main(int argc, char** argv) {
     inkfin::reexec_with_huge_pages(argv);  // big meshes: far fewer page faults (huge_pages.h)

@@ -10,6 +10,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh" -DINKFIN_BUILD_TESTS=ON -DINKFIN_WERROR=ON
 build=${INKFIN_BUILD_DIR:-$root/build}
 # Every program in the comparison gets huge pages for its large allocations, as inkbake and
-# inkview ask for themselves (format/huge_pages.h): the baselines are given the same footing.
+# inkview ask for themselves (support/huge_pages.h): the baselines are given the same footing.
 export GLIBC_TUNABLES=${GLIBC_TUNABLES:+$GLIBC_TUNABLES:}glibc.malloc.hugetlb=1
 exec /usr/bin/python3 "$root/scripts/bench.py" --bin "$build/bin" "$@"

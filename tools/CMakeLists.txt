@@ -23,12 +23,11 @@ add_library(inkbake_import STATIC
   import/gltf_scene.cpp
   import/gltf_transform.cpp
   import/file_bytes.cpp
-  import/parallel.cpp
 )
 target_include_directories(inkbake_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import)
 find_package(Threads REQUIRED)
 target_link_libraries(inkbake_import PUBLIC Threads::Threads inkfin_format
-  PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
+  PRIVATE inkfin_support TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 
 # The bake pipeline: weld, subdivide, triangulate, orient, normals, edges, EVOs, curvature and
 # direction field, mark seeds, file.
@@ -49,7 +48,7 @@ add_library(inkbake_core STATIC
   bake/metadata.cpp
 )
 target_include_directories(inkbake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bake)
-target_link_libraries(inkbake_core PUBLIC inkbake_import inkfin_format)
+target_link_libraries(inkbake_core PUBLIC inkbake_import inkfin_format PRIVATE inkfin_support)
 
 # OpenSubdiv 3.5's Debian package ships a CMake config naming static libraries it does not
 # install, so find_package(OpenSubdiv) fails: find the shared library and the headers directly.
@@ -68,7 +67,7 @@ target_link_libraries(inkbake_core PRIVATE ${INKFIN_OSD_CPU_LIBRARY} ${INKFIN_CH
 find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(inkbake inkbake_main.cpp progress.cpp gltf_buffer_inputs.cpp)
-target_link_libraries(inkbake PRIVATE inkbake_core inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(inkbake PRIVATE inkbake_core inkfin_support inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(emesh emesh_main.cpp emesh_info.cpp emesh_dump.cpp emesh_export.cpp)
-target_link_libraries(emesh PRIVATE inkfin_format inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(emesh PRIVATE inkfin_format inkfin_support inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@
 #include <cstring>
 
 #include "emesh_commands.h"
+#include "truncation_guard.h"
 #include "version.h"
 
 namespace emesh_tool {

@@ -18,6 +18,7 @@
 #include "progress.h"
 #include "huge_pages.h"
 #include "output_path.h"
+#include "truncation_guard.h"
 #include "version.h"
 
 namespace {

@@ -18,13 +18,18 @@ set(FORMAT_TEST_SOURCES
   validator_rules_test.cpp
   json_text_test.cpp
 )
-inkfin_add_gtest(test_format SOURCES ${FORMAT_TEST_SOURCES} LIBS inkfin_format PkgConfig::XXHASH)
+# mapped_file_test reads a file truncated under its map, which needs the programs' SIGBUS guard
+# (support/truncation_guard.h): support is linked, and built into the ASan copy too.
+inkfin_add_gtest(test_format SOURCES ${FORMAT_TEST_SOURCES} LIBS inkfin_format inkfin_support PkgConfig::XXHASH)
 
 get_target_property(FORMAT_SOURCES inkfin_format SOURCES)
 list(TRANSFORM FORMAT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/../../format/)
-inkfin_add_gtest(test_format_asan SOURCES ${FORMAT_TEST_SOURCES} ${FORMAT_SOURCES} LIBS PkgConfig::XXHASH
-                 TEST_PREFIX "asan.")
-target_include_directories(test_format_asan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../format)
+get_target_property(SUPPORT_SOURCES inkfin_support SOURCES)
+list(TRANSFORM SUPPORT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/../../support/)
+inkfin_add_gtest(test_format_asan SOURCES ${FORMAT_TEST_SOURCES} ${FORMAT_SOURCES} ${SUPPORT_SOURCES}
+                 LIBS PkgConfig::XXHASH TEST_PREFIX "asan.")
+target_include_directories(test_format_asan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../format
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../../support)
 if(NOT INKFIN_SANITIZE)
   target_compile_options(test_format_asan PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)

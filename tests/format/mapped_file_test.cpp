@@ -1,5 +1,6 @@
-// MappedFile against files that change under it: truncated (the SIGBUS guard), rewritten in
-// place, and replaced by rename (what inkbake does, and what must keep working).
+// MappedFile against files that change under it: truncated (under the programs' SIGBUS guard,
+// support/truncation_guard.h), rewritten in place, and replaced by rename (what inkbake does, and
+// what must keep working).
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "emesh.h"
+#include "truncation_guard.h"
 
 namespace {
 

@@ -10,7 +10,7 @@ inkfin_add_gtest(test_import
     import_any_test.cpp
     shared_pieces_test.cpp
     testdata_test.cpp
-  LIBS inkbake_import)
+  LIBS inkbake_import inkfin_support)
 
 # Not a test: timings by hand, `import_timing -n 20 FILE...`.
 add_executable(import_timing import_timing.cpp)

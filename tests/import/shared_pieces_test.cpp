@@ -6,6 +6,7 @@
 #include "file_bytes.h"
 #include "import_test_support.h"
 #include "text_scan.h"
+#include "truncation_guard.h"
 
 namespace inkbake::testing {
 namespace {

@@ -27,7 +27,7 @@ public:
         return {data_.get(), size_};
     }
     // For a mapped file: whether it was truncated or rewritten while it was parsed (what was
-    // parsed is then not the file). Programs install emesh::install_truncation_guard() so a
+    // parsed is then not the file). Programs install emesh::install_truncation_guard() (support/) so a
     // truncation reads zeros and is reported here, instead of killing the process.
     ImportError check_unchanged() const;
 
