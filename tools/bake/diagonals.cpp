@@ -3,19 +3,16 @@
 
 #include <algorithm>
 
+#include "vec3d.h"
+
 namespace inkbake {
 namespace {
 
-struct D3 {
-    double x, y, z;
-};
-D3 normal_of(const std::vector<emesh::Vertex>& vs, uint32_t a, uint32_t b, uint32_t c) {
-    const float *p = vs[a].position, *q = vs[b].position, *r = vs[c].position;
-    const double e1[3] = {double(q[0]) - p[0], double(q[1]) - p[1], double(q[2]) - p[2]};
-    const double e2[3] = {double(r[0]) - p[0], double(r[1]) - p[1], double(r[2]) - p[2]};
-    return {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+// The triangle (a, b, c)'s normal, its length twice the area.
+Vec3d face_normal(const std::vector<emesh::Vertex>& vs, uint32_t a, uint32_t b, uint32_t c) {
+    const Vec3d p = position_of(vs, a);
+    return cross(position_of(vs, b) - p, position_of(vs, c) - p);
 }
-double dot(const D3& a, const D3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // Whether an edge between a and b exists: groups are sorted by (min, max) vertex.
 bool edge_exists(const EdgeGroups& g, const std::vector<emesh::Triangle>& tris, uint32_t a, uint32_t b) {
@@ -74,9 +71,9 @@ size_t resolve_diagonal_collisions(std::vector<emesh::Triangle>& tris, std::vect
             if (seen_polygons.size() == 1) continue;  // the first quad on this edge keeps its split
             // The quad runs d -> q -> e -> p; split it along q - p instead.
             if (edge_exists(groups, tris, q, p)) continue;
-            const D3 before = normal_of(vertices, d, e, p), before2 = normal_of(vertices, e, d, q);
-            const D3 n1 = normal_of(vertices, q, e, p), n2 = normal_of(vertices, p, d, q);
-            const D3 sum{before.x + before2.x, before.y + before2.y, before.z + before2.z};
+            const Vec3d before = face_normal(vertices, d, e, p), before2 = face_normal(vertices, e, d, q);
+            const Vec3d n1 = face_normal(vertices, q, e, p), n2 = face_normal(vertices, p, d, q);
+            const Vec3d sum = before + before2;
             if (!(dot(n1, sum) > 0 && dot(n2, sum) > 0)) continue;  // the other split folds over
             tris[t] = emesh::Triangle{{q, e, p}};
             tris[u] = emesh::Triangle{{p, d, q}};

@@ -3,24 +3,15 @@
 
 #include <cmath>
 
+#include "vec3d.h"
+
 namespace inkbake {
-namespace {
-
-struct D3 {
-    double x = 0, y = 0, z = 0;
-};
-inline D3 sub(const float* a, const float* b) { return {double(a[0]) - b[0], double(a[1]) - b[1], double(a[2]) - b[2]}; }
-inline D3 cross(const D3& a, const D3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-inline double dot(const D3& a, const D3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline double length(const D3& a) { return std::sqrt(dot(a, a)); }
-
-}  // namespace
 
 void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vector<emesh::Triangle>& triangles,
                             const std::vector<SoupTriangle>& corner_normals, const std::vector<Vec3f>& given,
                             BakeStats& stats) {
     const size_t nv = vertices.size();
-    std::vector<D3> given_sum(given.empty() ? 0 : nv);
+    std::vector<Vec3d> given_sum(given.empty() ? 0 : nv);
     std::vector<uint8_t> has_given(nv, 0);
     if (!given.empty()) {
         for (size_t t = 0; t < triangles.size(); ++t) {
@@ -35,7 +26,7 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
                     ++stats.unusable_given_normals;
                     continue;
                 }
-                D3& sum = given_sum[src.v[k]];
+                Vec3d& sum = given_sum[src.v[k]];
                 sum.x += g.x / len;
                 sum.y += g.y / len;
                 sum.z += g.z / len;
@@ -48,21 +39,22 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
     // normals (most exported ones) skips three arc cosines per triangle and an array.
     bool any_needs_computed = false;
     for (size_t i = 0; i < nv && !any_needs_computed; ++i) any_needs_computed = !given_is_usable(i);
-    std::vector<D3> computed_sum(any_needs_computed ? nv : 0);
+    std::vector<Vec3d> computed_sum(any_needs_computed ? nv : 0);
     if (any_needs_computed) {
         for (size_t t = 0; t < triangles.size(); ++t) {
             const emesh::Triangle& tri = triangles[t];
-            const float* p[3] = {vertices[tri.v[0]].position, vertices[tri.v[1]].position, vertices[tri.v[2]].position};
-            D3 n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+            const Vec3d p[3] = {position_of(vertices, tri.v[0]), position_of(vertices, tri.v[1]),
+                                position_of(vertices, tri.v[2])};
+            Vec3d n = cross(p[1] - p[0], p[2] - p[0]);
             const double nl = length(n);
             if (!(nl > 0)) continue;  // zero area: no direction to contribute
             for (int k = 0; k < 3; ++k) {
-                D3 e1 = sub(p[(k + 1) % 3], p[k]), e2 = sub(p[(k + 2) % 3], p[k]);
+                Vec3d e1 = p[(k + 1) % 3] - p[k], e2 = p[(k + 2) % 3] - p[k];
                 const double l1 = length(e1), l2 = length(e2);
                 if (!(l1 > 0 && l2 > 0)) continue;
                 const double c = std::fmax(-1.0, std::fmin(1.0, dot(e1, e2) / (l1 * l2)));
                 const double w = std::acos(c) / nl;  // angle times the unit normal
-                D3& sum = computed_sum[tri.v[k]];
+                Vec3d& sum = computed_sum[tri.v[k]];
                 sum.x += n.x * w;
                 sum.y += n.y * w;
                 sum.z += n.z * w;
@@ -71,7 +63,7 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
     }
     for (size_t i = 0; i < nv; ++i) {
         float* out = vertices[i].normal;
-        const D3* pick = nullptr;
+        const Vec3d* pick = nullptr;
         if (given_is_usable(i)) {
             pick = &given_sum[i];
             ++stats.given_normals_used;

@@ -1,5 +1,6 @@
-// vec3d.h — double-precision 3-vectors for the surface-analysis steps (curvature, direction
-// field, seeds), which accumulate many small differences and so never work in float.
+// vec3d.h — double-precision 3-vectors for the steps that accumulate many small differences or
+// compare nearly parallel normals (vertex normals, quad re-splits, curvature, direction field,
+// seeds), and so never work in float. The bake's one double vector type.
 #pragma once
 
 #include <cmath>
