@@ -1,4 +1,4 @@
-// DESIGN.md's view conventions as matrices. World is right-handed, +Y up. The camera looks at
+// docs/conventions.md's view as matrices. World is right-handed, +Y up. The camera looks at
 // the bounding-box center; at azimuth 0, elevation 0 it sits on +Z looking toward -Z; azimuth
 // turns it about +Y toward +X, elevation raises it toward +Y. The model's radius spans `fit` of
 // half the shorter image side: exactly under ortho; under perspective the sphere of radius

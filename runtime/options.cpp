@@ -46,7 +46,7 @@ const char* const kWindowKeysHelp =
 
 namespace {
 
-// The pass names of DESIGN.md. The planned ones are named so that asking for one gets "not
+// The pass names (docs/conventions.md). The planned ones are named so that asking for one gets "not
 // implemented" rather than "unknown".
 constexpr const char* kImplementedPasses[] = {"fill", "outline", "shadow", "smooth-silhouette", "marks", "hatch"};
 

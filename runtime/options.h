@@ -1,4 +1,4 @@
-// The command line of inkview (DESIGN.md's contract, plus window and profiling options) as
+// inkview's command line (docs/conventions.md's contract, plus window and profiling options) as
 // plain values. Parsing checks every value, so nothing downstream sees an out-of-range number.
 #pragma once
 

@@ -1,4 +1,5 @@
-// Exact counts on meshes whose answers are known by construction (DESIGN.md's counting rules).
+// Exact counts on meshes whose answers are known by construction (the counting rules of
+// docs/conventions.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

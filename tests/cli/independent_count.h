@@ -1,6 +1,6 @@
-// independent_count.h — DESIGN.md's counting rules, applied straight to an OBJ or ASCII PLY
-// file by a deliberately simple parser that shares no code with inkbake. The CLI tests compare
-// `emesh info` against it.
+// independent_count.h — the counting rules of docs/conventions.md, applied straight to an OBJ or
+// ASCII PLY file by a deliberately simple parser that shares no code with inkbake. The CLI tests
+// compare `emesh info` against it.
 #pragma once
 
 #include <cstdint>

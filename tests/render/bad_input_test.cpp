@@ -237,7 +237,7 @@ TEST(InkviewBadInput, UnwritableOutputIsAnIoError) {
     EXPECT_EQ(run.stderr_text.rfind("inkview: error: " + out + ": ", 0), 0u) << run.stderr_text;
 }
 
-// Every pass DESIGN.md names is implemented now (marks and hatch last), so a wrong name is
+// Every pass in docs/conventions.md is implemented now (marks and hatch last), so a wrong name is
 // "unknown", and the message lists them.
 TEST(InkviewBadCommandLine, UnknownPassesAreUsageErrors) {
     const std::string out = scratch_dir() + "never.png";

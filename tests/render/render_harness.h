@@ -1,5 +1,5 @@
 // What the render tests share: running the programs, reading their PNGs, the test meshes as
-// files, and the view arithmetic of DESIGN.md written out independently of the runtime.
+// files, and the view arithmetic of docs/conventions.md written out independently of the runtime.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-// DESIGN.md's view conventions, written out again for the tests (not shared with the runtime,
-// so a mistake in one shows up as a failure against the other).
+// The view conventions of docs/conventions.md, written out again for the tests (not shared with
+// the runtime, so a mistake in one shows up as a failure against the other).
 #pragma once
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 //
 // Importers only parse. They do not weld, triangulate, compute normals or drop degenerate
 // faces: the bake pipeline (tools/bake/) does that once, for every format alike, so the
-// counting rules in DESIGN.md hold whatever the input was.
+// counting rules of docs/conventions.md hold whatever the input was.
 #pragma once
 
 #include <cstdint>
