@@ -38,6 +38,7 @@ endif()
 
 include(GNUInstallDirs)
 add_subdirectory(format)
+add_subdirectory(support)
 
 # What the three command lines share (cli/): the --version text and the number checks. The revision comes from a
 # source generated at every build and rewritten only when `git describe` changes: a commit

@@ -92,7 +92,7 @@ target_include_directories(inkfin_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(inkfin_render
   PUBLIC glm::glm
-  PRIVATE inkfin_format PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB)
+  PRIVATE inkfin_format inkfin_support PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB)
 
 # The parts of inkview without GL (command line, window controls): unit-tested without a context.
 add_library(inkview_logic STATIC
@@ -115,7 +115,7 @@ add_library(inkview_app STATIC
   window_app.cpp
 )
 target_link_libraries(inkview_app
-  PUBLIC inkview_logic inkfin_render inkfin_format inkfin_cli
+  PUBLIC inkview_logic inkfin_render inkfin_format inkfin_support inkfin_cli
   PRIVATE PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
 
 add_executable(inkview main.cpp)
