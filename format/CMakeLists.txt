@@ -22,6 +22,11 @@ add_library(inkfin_format STATIC
   mapped_file.cpp
   verify_hashes.cpp
 )
-target_include_directories(inkfin_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(inkfin::format ALIAS inkfin_format)
+set_target_properties(inkfin_format PROPERTIES EXPORT_NAME format POSITION_INDEPENDENT_CODE ON)
+# Installed as <prefix>/include/inkfin/format/: `#include <inkfin/format/emesh.h>`.
+target_include_directories(inkfin_format PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
 target_link_libraries(inkfin_format PUBLIC Threads::Threads)

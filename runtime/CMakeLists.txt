@@ -27,7 +27,7 @@ set(INKFIN_SHADERS
   hatch.vert
   hatch.frag
 )
-set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl)
+set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl contour_segment.glsl)
 
 set(INKFIN_EMBED_INPUTS)
 foreach(shader IN LISTS INKFIN_SHADERS)
@@ -88,8 +88,10 @@ set_target_properties(inkfin_render PROPERTIES EXPORT_NAME render POSITION_INDEP
 target_include_directories(inkfin_render PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  # The runtime's own headers, for inkview and the tests in this build only.
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+  # The runtime's own headers, for inkview and the tests in this build only; shaders/ for the
+  # layouts C++ and GLSL share (contour_segment.glsl).
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${INKFIN_SHADER_DIR}>)
 target_link_libraries(inkfin_render
   PUBLIC glm::glm
   PRIVATE inkfin_format inkfin_support PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB)

@@ -31,15 +31,19 @@ struct ContourSettings {
     bool soft_edges = false;
 };
 
-// One extracted segment as contour_extract.comp writes it (std430).
-struct ContourSegment {
-    float a[4];         // xyz world position, w stroke parameter (radians)
-    float b[4];
-    uint32_t edges[4];  // a's edge (lo, hi vertex index), then b's; inside a triangle (lo, 0xffffffff)
-    uint32_t free_ends; // bit 0: a, bit 1: b lies on a boundary edge (the line ends there)
-    uint32_t unused[3];
+// One extracted segment, declared once for the shaders and for C++ (shaders/contour_segment.glsl),
+// read with GLSL's vector types spelled as plain C++ structs.
+namespace glsl {
+struct vec4 {
+    float x, y, z, w;
 };
-static_assert(sizeof(ContourSegment) == 64, "matches the shader's Segment");
+struct uvec4 {
+    uint32_t x, y, z, w;
+};
+#include "contour_segment.glsl"
+}  // namespace glsl
+using ContourSegment = glsl::Segment;
+static_assert(sizeof(ContourSegment) == 64, "std430 lays the shader's Segment out in 64 bytes");
 
 class ContourPass {
 public:

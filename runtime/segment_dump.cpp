@@ -20,11 +20,12 @@ uint32_t bits_of(float value) {
 void write_pass(std::string& out, const char* name, const std::vector<ContourSegment>& segments) {
     char line[256];
     for (const ContourSegment& s : segments) {
-        int n = std::snprintf(line, sizeof line, "%s %u %u %u %u", name, s.edges[0], s.edges[1], s.edges[2], s.edges[3]);
+        int n = std::snprintf(line, sizeof line, "%s %u %u %u %u", name, s.edges.x, s.edges.y, s.edges.z, s.edges.w);
         out.append(line, size_t(n));
-        for (float v : s.a) out.append(line, size_t(std::snprintf(line, sizeof line, " %08x", bits_of(v))));
-        for (float v : s.b) out.append(line, size_t(std::snprintf(line, sizeof line, " %08x", bits_of(v))));
-        out.append(line, size_t(std::snprintf(line, sizeof line, " %u\n", s.free_ends)));
+        for (const glsl::vec4& p : {s.a, s.b})
+            for (float v : {p.x, p.y, p.z, p.w})
+                out.append(line, size_t(std::snprintf(line, sizeof line, " %08x", bits_of(v))));
+        out.append(line, size_t(std::snprintf(line, sizeof line, " %u\n", s.info.x)));  // the free-end bits
     }
 }
 

@@ -27,14 +27,7 @@ layout(std430, binding = 0) readonly buffer VertexBuffer {
 layout(std430, binding = 1) readonly buffer TriangleBuffer {
     uint triangle_indices[];  // 3 per triangle (the file's TRIS section)
 };
-struct Segment {
-    vec4 a;      // xyz: world position of the first crossing; w: its stroke parameter (radians)
-    vec4 b;      // the second crossing
-    uvec4 edges; // the crossed edges as vertex pairs (smaller first): a's, then b's
-    uvec4 info;  // x: bit 0 a, bit 1 b is a free end (on a boundary edge: the line stops there);
-                 // yzw: a's and b's offsets from the flat mesh to the curved surface (6 halves;
-                 // the stroke widens inward over that gap, so it meets the flat fill)
-};
+#include "contour_segment.glsl"
 layout(std430, binding = 2) writeonly buffer SegmentBuffer {
     Segment segments[];
 };

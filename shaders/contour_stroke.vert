@@ -18,12 +18,7 @@ layout(location = 11) uniform float u_taper;        // 0: constant width; 1: wid
 layout(location = 12) uniform float u_taper_period; // pixels of u per width variation
 layout(location = 13) uniform uint u_capacity;      // segments the buffer holds (the count may pass it)
 
-struct Segment {
-    vec4 a;
-    vec4 b;
-    uvec4 edges;
-    uvec4 info;  // x: bit 0 a, bit 1 b is a free end; yzw: a's, b's lift off the flat mesh (halves)
-};
+#include "contour_segment.glsl"
 layout(std430, binding = 2) readonly buffer SegmentBuffer {
     Segment segments[];
 };

@@ -8,6 +8,9 @@ add_library(inkfin_support STATIC
   thread_count.cpp
   parallel.cpp
 )
-target_include_directories(inkfin_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed only as a part of the render library's link (its headers are not), so that a static
+# inkfin::render links anywhere.
+set_target_properties(inkfin_support PROPERTIES EXPORT_NAME support POSITION_INDEPENDENT_CODE ON)
+target_include_directories(inkfin_support PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 find_package(Threads REQUIRED)
 target_link_libraries(inkfin_support PUBLIC Threads::Threads PRIVATE inkfin_format)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bake.h"
+#include "depfile.h"
 #include "fail.h"
 #include "gltf_buffer_inputs.h"
 #include "importers.h"
@@ -71,12 +72,17 @@ void print_stats(const std::string& output, const inkbake::BakedMesh& m, double 
 int run(int argc, char** argv) {
     CLI::App app{"inkbake: bake a mesh (OBJ, PLY, OFF, STL, glTF, GLB with Draco) into an .emesh edge-mesh file",
                  "inkbake"};
-    std::string input, output;
+    std::string input, output, depfile;
     inkbake::BakeOptions options;
     std::string up = "y";
     bool keep_orientation = false, verbose = false, quiet = false;
     app.add_option("input", input, "Mesh to read: .obj .ply .off .stl .gltf .glb")->required()->group("Basics");
     app.add_option("-o,--output", output, "The .emesh file to write (replaced atomically)")->required()->group("Basics");
+    app.add_option("--depfile", depfile,
+                   "Also write FILE.d: the files the bake read (the input, a glTF's buffers) as a Makefile rule, "
+                   "for build systems (Ninja, Make, CMake's inkfin_bake)")
+        ->type_name("FILE.d")
+        ->group("Basics");
     app.add_flag("-v,--verbose", verbose, "Print statistics and timings to stdout")->group("Basics");
     app.add_flag("-q,--quiet", quiet, "No warnings, no progress bar")->group("Basics");
     app.set_version_flag("--version", inkfin::version_text("inkbake", inkfin::EmeshUse::writes),
@@ -149,6 +155,14 @@ int run(int argc, char** argv) {
     inputs.insert(inputs.begin(), input);
     if (const emesh::OutputRefusal refusal = emesh::check_output(output, inputs, {".emesh"}))
         return fail(refusal.exit_code(), output, refusal.message);
+    if (!depfile.empty()) {
+        if (emesh::is_standard_output(depfile))
+            return fail(inkfin::kExitUsage, depfile, "--depfile needs a file name (a build system reads it back)");
+        std::vector<std::string> read_or_written = inputs;
+        read_or_written.push_back(output);
+        if (const emesh::OutputRefusal refusal = emesh::check_output(depfile, read_or_written, {".d"}))
+            return fail(refusal.exit_code(), depfile, refusal.message);
+    }
 
     inkbake::Progress progress(!quiet);
     auto t0 = std::chrono::steady_clock::now();
@@ -173,6 +187,13 @@ int run(int argc, char** argv) {
     auto t2 = std::chrono::steady_clock::now();
     const std::string meta = inkbake::bake_metadata(base_name(input), options, mesh);
     if (emesh::Error e = inkbake::write_baked(output, mesh, meta)) return fail(inkfin::kExitIo, output, e.message);
+    // After the .emesh: a build that sees the rule also finds the file it names.
+    if (!depfile.empty()) {
+        const std::string rule = inkbake::depfile_rule(output, inputs);
+        if (emesh::Error e = emesh::write_atomically(
+                depfile, [&](int fd) { return emesh::write_stream(fd, rule.data(), rule.size()); }))
+            return fail(inkfin::kExitIo, depfile, e.message);
+    }
     if (verbose) print_stats(output, mesh, import_ms, bake_ms, ms_since(t2));
     return inkfin::kExitOk;
 }
