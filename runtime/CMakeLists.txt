@@ -68,6 +68,7 @@ add_custom_command(
 # command line. Installed with the package (cmake/inkfinConfig.cmake.in) as inkfin::render.
 add_library(inkfin_render STATIC
   render.cpp
+  notes.cpp
   camera.cpp
   loaded_mesh.cpp
   gpu_mesh.cpp

@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
 
 #include "apps.h"
 #include "emesh.h"
 #include "fail.h"
+#include "inkfin/render.h"
 #include "options.h"
 #include "huge_pages.h"
 #include "truncation_guard.h"
@@ -18,6 +20,8 @@ int main(int argc, char** argv) {
     inkfin::ParseResult parsed = inkfin::parse_options(argc, argv);
     if (parsed.exit_code) return *parsed.exit_code;
     const inkfin::Options& options = parsed.options;
+    // The render library's notes are inkview's to say.
+    inkfin::set_note_handler([](const std::string& note) { std::fprintf(stderr, "inkview: %s\n", note.c_str()); });
     // A file truncated while it is mapped reads as zeros and is then reported (see
     // emesh::MappedFile::check_unchanged), instead of a SIGBUS.
     emesh::install_truncation_guard();

@@ -11,6 +11,7 @@
 #include <glm/matrix.hpp>
 
 #include "inkfin/failure.h"
+#include "notes.h"
 #include "gl_check.h"
 #include "shader_program.h"
 
@@ -128,11 +129,10 @@ void ContourPass::prepare(const GpuMesh& mesh) {
             segment_limit = std::min<size_t>(limit, size_t(std::strtoull(forced, nullptr, 10)));
         const uint32_t fits = uint32_t(std::min<size_t>(segment_limit / sizeof(ContourSegment), UINT32_MAX));
         if (capacity_ > fits) {
-            std::fprintf(stderr,
-                         "inkview: %s: %u triangles could give %u segments; this GL stores at most %u per frame "
-                         "(a frame that finds more drops the rest)\n",
-                         kind_ == ContourKind::shadow ? "shadow" : "smooth-silhouette", mesh.triangle_count, capacity_,
-                         fits);
+            note(std::string(kind_ == ContourKind::shadow ? "shadow" : "smooth-silhouette") + ": " +
+                 std::to_string(mesh.triangle_count) + " triangles could give " + std::to_string(capacity_) +
+                 " segments; this GL stores at most " + std::to_string(fits) +
+                 " per frame (a frame that finds more drops the rest)");
             capacity_ = fits;
         }
         create_buffers(mesh);

@@ -4,6 +4,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "notes.h"
 #include "shader_program.h"
 
 namespace inkfin {
@@ -39,8 +40,7 @@ void HatchPass::draw(const GpuMesh& mesh, const Camera& camera, const HatchSetti
     if (!mesh.field) {
         // Not an error: without a baked field there is no direction for the strokes.
         if (!told_no_field_)
-            std::fprintf(stderr, "inkview: hatch: the file has no FELD section; the hatch pass draws nothing "
-                                 "(bake with inkbake --field)\n");
+            note("hatch: the file has no FELD section; the hatch pass draws nothing (bake with inkbake --field)");
         told_no_field_ = true;
         return;
     }

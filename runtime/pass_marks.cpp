@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "notes.h"
 #include "shader_program.h"
 
 namespace inkfin {
@@ -43,9 +44,9 @@ void MarksPass::prepare(const GpuMesh& mesh) {
     if (!has_marks(mesh)) {
         // Not an error: a file baked without --field --marks simply has nothing to mark.
         if (!told_no_marks_)
-            std::fprintf(stderr, "inkview: marks: the file has no %s section; the marks pass draws nothing "
-                                 "(bake with inkbake --field --marks COUNT)\n",
-                         mesh.seed_count == 0 && !mesh.field ? "SEED or FELD" : (mesh.seed_count == 0 ? "SEED" : "FELD"));
+            note(std::string("marks: the file has no ") +
+                 (mesh.seed_count == 0 && !mesh.field ? "SEED or FELD" : (mesh.seed_count == 0 ? "SEED" : "FELD")) +
+                 " section; the marks pass draws nothing (bake with inkbake --field --marks COUNT)");
         told_no_marks_ = true;
         return;
     }

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -106,6 +107,13 @@ struct ModelInfo {
 // width x height picture (docs/conventions.md).
 CameraMatrices orbit_camera(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width,
                             int height, bool ortho = false, float fit = 0.9f);
+
+// What the renderer says, once, when asked for something it cannot give: the hatch pass on a
+// file without a field, more stroke segments than this GL can store. Not errors: the picture is
+// drawn without them. By default each note is a line on stderr, `inkfin: NOTE`; a program can
+// take them instead (an empty handler puts the default back).
+using NoteHandler = std::function<void(const std::string& note)>;
+void set_note_handler(NoteHandler handler);
 
 struct LoadedMesh;        // the runtime's own types, not part of the library's interface
 struct RenderInternals;   // what inkview's diagnostics reach (runtime/render_internals.h)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "in_process.h"
+#include "inkfin/render.h"
 #include "render_harness.h"
 
 namespace inkfin_test {
@@ -48,6 +49,22 @@ TEST(ProgramMatchesLibrary, EachFinMode) {
     for (const char* mode : {"paper", "pulled", "geometry"})
         expect_same_pixels(two_cubes_file(), {"--size", "96x96", "--view", "20,10", "--fins", mode},
                            std::string("same_fins_") + mode + ".png");
+}
+
+// A note (a pass that cannot draw on this file) goes to the embedding program's handler; inkview
+// installs one that says it as its own.
+TEST(ProgramMatchesLibrary, NotesGoToTheProgramsHandler) {
+    std::vector<std::string> notes;
+    inkfin::set_note_handler([&](const std::string& note) { notes.push_back(note); });
+    draw_in_process(sphere_file(), {"--size", "64x64", "--passes", "fill,hatch"});
+    inkfin::set_note_handler(nullptr);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_EQ(notes[0].rfind("hatch: the file has no FELD section", 0), 0u) << notes[0];
+
+    const std::string out = scratch_dir() + "note.png";
+    const RunResult run = run_inkview({sphere_file(), "--headless", "-o", out, "--size", "64x64", "--passes", "fill,hatch"});
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    EXPECT_EQ(run.stderr_text, "inkview: " + notes[0] + "\n");
 }
 
 }  // namespace
