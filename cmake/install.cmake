@@ -32,3 +32,13 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/inkfinConfigVersion.cmake C
 install(FILES ${CMAKE_BINARY_DIR}/inkfinConfig.cmake ${CMAKE_BINARY_DIR}/inkfinConfigVersion.cmake
               cmake/inkfinBake.cmake
         DESTINATION ${INKFIN_PACKAGE_DIR})
+
+# A sanitized build's libraries call the sanitizer runtime: a program linking them from the
+# package (the install test's consumer, under scripts/test.sh --sanitize) must link it too.
+if(INKFIN_SANITIZE OR INKFIN_FUZZ)
+  foreach(target inkfin_format inkfin_render inkfin_support)
+    if(TARGET ${target})
+      target_link_options(${target} INTERFACE -fsanitize=address,undefined)
+    endif()
+  endforeach()
+endif()
