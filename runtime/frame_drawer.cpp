@@ -83,7 +83,12 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, int wi
         OutlineSettings outline;
         outline.mode = settings.fins;
         outline.line_width_px = settings.line_width_px;
-        outline.crease_angle_deg = settings.crease_angle_deg;
+        outline.creases = !settings.creases           ? CreaseRule::none
+                          : settings.crease_angle_deg ? CreaseRule::angle
+                                                      : CreaseRule::baked;
+        outline.crease_angle_deg = settings.crease_angle_deg.value_or(0.0f);
+        outline.light_world = light_world;
+        outline.alpha = settings.alpha;
         outline.ink = glm::vec3(0.0f);
         outline.viewport_width = width;
         outline.viewport_height = height;

@@ -51,6 +51,18 @@ std::vector<uint32_t> boundary_bits(const emesh::View& view, bool& inconsistent)
     return bits;
 }
 
+// One bit per edge, set where the bake flagged the edge CREASE (what the outline draws by
+// default). Empty when no edge is a crease.
+std::vector<uint32_t> crease_bits(const emesh::View& view) {
+    std::vector<uint32_t> bits;
+    for (size_t e = 0; e < view.edges.size; ++e) {
+        if (!(view.edges.data[e].flags & emesh::kEdgeCrease)) continue;
+        if (bits.empty()) bits.assign((view.edges.size + 31) / 32, 0);
+        bits[e / 32] |= 1u << (e % 32);
+    }
+    return bits;
+}
+
 // The mesh's surface area, read from the mapped sections (no copy), for the seeds' density.
 double surface_area(const emesh::View& view) {
     double area = 0.0;
@@ -105,6 +117,11 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
         gpu.triangle_boundary_edges = create_buffer();
         glNamedBufferStorage(gpu.triangle_boundary_edges.get(), GLsizeiptr(boundary.size() * sizeof(uint32_t)),
                              boundary.data(), 0);
+    }
+    const std::vector<uint32_t> creases = crease_bits(view);
+    if (!creases.empty()) {
+        gpu.crease_bits = create_buffer();
+        glNamedBufferStorage(gpu.crease_bits.get(), GLsizeiptr(creases.size() * sizeof(uint32_t)), creases.data(), 0);
     }
     try {
         check_gl("uploading the mesh");

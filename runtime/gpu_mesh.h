@@ -30,6 +30,9 @@ struct GpuMesh {
     // uses it): where the surface strokes end freely. Derived from the EDGE section at load, and
     // only made when the mesh has boundary edges (0 otherwise).
     GlBuffer triangle_boundary_edges;
+    // One bit per edge (bit e % 32 of word e / 32): the bake flagged edge e CREASE. From the EDGE
+    // section at load; 0 when no edge is a crease.
+    GlBuffer crease_bits;
     // Some edge is INCONSISTENT (its two triangles run it the same way: inkbake
     // --keep-orientation, a non-orientable surface): the windings do not say which side of the
     // surface faces out. From the EDGE section at load.
@@ -51,7 +54,7 @@ struct GpuMesh {
     size_t bytes() const {
         return size_t(vertex_count) * kVertexStride + size_t(triangle_count) * 12 +
                size_t(edge_count) * kEvoStride + (field ? size_t(vertex_count) * kFieldStride : 0) +
-               size_t(seed_count) * kSeedStride;
+               size_t(seed_count) * kSeedStride + (crease_bits ? (size_t(edge_count) + 31) / 32 * 4 : 0);
     }
 };
 

@@ -28,7 +28,7 @@ const char* const kWindowKeysHelp =
     "  - / =            line width down / up by 0.5 px\n"
     "  arrow keys       move the light (turn it about the view's axes)\n"
     "  F                next fin mode (paper, pulled, geometry)\n"
-    "  C                creases on (at 60 degrees unless --crease-angle) / off\n"
+    "  C                creases on / off (the baked ones, or those of --crease-angle)\n"
     "  O                orthographic / perspective\n"
     "  Home             back to the start view\n"
     "  S                save a screenshot (inkview-NNN.png in the current directory)\n"
@@ -161,7 +161,8 @@ ParseResult parse_options(int argc, char** argv) {
                          "Print the version, the .emesh versions read and the build's revision");
     using cli::number_check;
 
-    std::string size_text, view_text, light_text, passes_text, background_text, fins_text, ragged_text;
+    std::string size_text, view_text, light_text, passes_text, background_text, fins_text, ragged_text,
+        creases_text = "on";
     std::optional<float> crease;
 
     app.add_option("file", options.input, "A .emesh file (made by inkbake)")->required();
@@ -216,9 +217,14 @@ ParseResult parse_options(int argc, char** argv) {
                    "same image (default: geometry on a software renderer such as llvmpipe, where it "
                    "is fastest, pulled elsewhere)")
         ->group(look_group);
+    app.add_option("--creases", creases_text,
+                   "Draw the creases the bake flagged (hard edges, long sharp folds) where one of their faces "
+                   "is lit: on or off (default: on)")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->group(look_group);
     app.add_option("--crease-angle", crease,
-                   "Also draw edges whose two face normals differ by more than DEG degrees (default: off; "
-                   "0..180)")
+                   "Draw as creases the edges whose two face normals differ by more than DEG degrees, "
+                   "instead of the baked ones (default: the baked ones; 0..180)")
         ->check(cli::number_from(0, 180))
         ->group(look_group);
 
@@ -328,6 +334,9 @@ ParseResult parse_options(int argc, char** argv) {
         if (!options.dump_segments.empty() && !options.headless)
             throw UsageError{"--dump-segments is for --headless"};
         render.crease_angle_deg = crease;
+        render.creases = creases_text == "on";
+        if (!render.creases && crease)
+            throw UsageError{"--crease-angle draws creases, --creases off draws none: give one of them"};
         if (options.headless && options.output.empty())
             throw UsageError{"--headless needs -o OUT.png"};
         if (!options.headless && !options.output.empty())

@@ -34,6 +34,13 @@ constexpr GLint kStrokePeriod = 11;
 constexpr GLint kInk = 12;
 constexpr GLint kSoftEdges = 13;
 constexpr GLint kTwoSided = 14;
+constexpr GLint kCreaseRule = 15;
+constexpr GLint kLightWorld = 16;
+constexpr GLint kAlpha = 17;
+constexpr GLint kFirstEdge = 18;
+// fin_common.glsl's crease rules and the binding of its CreaseBits buffer.
+constexpr GLint kShaderNoCreases = 0, kShaderBakedCreases = 1, kShaderCreaseByAngle = 2;
+constexpr GLuint kCreaseBitsBinding = 5;
 constexpr GLint kExpandFirstEdge = 0;
 constexpr GLint kExpandEdgeCount = 1;
 
@@ -184,9 +191,11 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
 
     const GLuint program = program_for(settings.mode).get();
     const float half_width = 0.5f * settings.line_width_px;
-    const float crease_cos = settings.crease_angle_deg
-                                 ? std::cos(*settings.crease_angle_deg * 3.14159265358979f / 180.0f)
-                                 : -2.0f;
+    // Baked creases on a file that flags none: nothing to read, nothing drawn.
+    const GLint crease_rule = settings.creases == CreaseRule::angle ? kShaderCreaseByAngle
+                              : settings.creases == CreaseRule::baked && mesh.crease_bits ? kShaderBakedCreases
+                                                                                          : kShaderNoCreases;
+    const float crease_cos = std::cos(settings.crease_angle_deg * 3.14159265358979f / 180.0f);
     glProgramUniformMatrix4fv(program, kViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
     glProgramUniform3fv(program, kEye, 1, glm::value_ptr(camera.eye));
     glProgramUniform3fv(program, kTowardViewer, 1, glm::value_ptr(camera.toward_viewer));
@@ -194,6 +203,11 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
     glProgramUniform2f(program, kViewport, float(settings.viewport_width), float(settings.viewport_height));
     glProgramUniform1f(program, kHalfWidth, half_width);
     glProgramUniform1f(program, kCreaseCos, crease_cos);
+    glProgramUniform1i(program, kCreaseRule, crease_rule);
+    glProgramUniform3fv(program, kLightWorld, 1, glm::value_ptr(settings.light_world));
+    glProgramUniform1f(program, kAlpha, settings.alpha);
+    glProgramUniform1ui(program, kFirstEdge, 0);
+    if (crease_rule == kShaderBakedCreases) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCreaseBitsBinding, mesh.crease_bits.get());
     glProgramUniform1f(program, kDepthBias, kFinDepthBias);
     glProgramUniform1f(program, kStrokePeriod, stroke_.aspect * settings.line_width_px);
     glProgramUniform3fv(program, kInk, 1, glm::value_ptr(settings.ink));
@@ -219,6 +233,7 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
             const uint32_t count = std::min(kPulledBatchEdges, mesh.edge_count - first);
             glBindBufferRange(GL_SHADER_STORAGE_BUFFER, 0, mesh.evos.get(), GLintptr(size_t(first) * GpuMesh::kEvoStride),
                               GLsizeiptr(size_t(count) * GpuMesh::kEvoStride));
+            glProgramUniform1ui(program, kFirstEdge, first);
             glDrawElements(GL_TRIANGLES, GLsizei(count * 6), GL_UNSIGNED_INT, nullptr);
         }
         break;

@@ -20,10 +20,21 @@
 
 namespace inkfin {
 
+// Which edges besides silhouettes and boundaries the outline draws (fin_common.glsl).
+enum class CreaseRule {
+    none,
+    baked,  // the edges the bake flagged CREASE
+    angle,  // edges whose face normals differ by more than crease_angle_deg
+};
+
 struct OutlineSettings {
     FinMode mode = FinMode::pulled;
     float line_width_px = 3.0f;
-    std::optional<float> crease_angle_deg;
+    CreaseRule creases = CreaseRule::baked;
+    float crease_angle_deg = 0.0f;  // CreaseRule::angle
+    // A crease is drawn only where one of its faces is lit: the fill's light and cutoff.
+    glm::vec3 light_world{0.0f, 0.0f, 1.0f};
+    float alpha = 0.35f;
     glm::vec3 ink{0.0f};
     int viewport_width = 1;
     int viewport_height = 1;

@@ -56,12 +56,19 @@ WindowState& state_of(GLFWwindow* window) {
     return *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
 }
 
+std::string shortest_degrees(float degrees) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g deg", double(degrees));
+    return text;
+}
+
 void print_settings(const RenderSettings& s) {
     const glm::vec3 l = glm::normalize(s.light);
     std::printf("inkview: view %.0f,%.0f%s fit %.2f alpha %.2f line %.1f px fins %s creases %s "
                 "light %.2f,%.2f,%.2f passes %s%s%s%s%s%s\n",
                 s.azimuth_deg, s.elevation_deg, s.ortho ? " ortho" : "", s.fit, s.alpha, s.line_width_px,
-                fin_mode_name(s.fins), s.crease_angle_deg ? std::to_string(int(*s.crease_angle_deg)).c_str() : "off",
+                fin_mode_name(s.fins),
+                !s.creases ? "off" : s.crease_angle_deg ? ("above " + shortest_degrees(*s.crease_angle_deg)).c_str() : "baked",
                 l.x, l.y, l.z, s.passes.fill ? "fill " : "", s.passes.outline ? "outline " : "",
                 s.passes.shadow ? "shadow " : "", s.passes.smooth_silhouette ? "smooth-silhouette " : "", s.passes.marks ? "marks " : "",
                 s.passes.hatch ? "hatch" : "");

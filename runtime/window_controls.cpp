@@ -94,10 +94,7 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::light_up: s.light = turn(s.light, -kLightStepDeg, {1, 0, 0}); break;
     case ControlKey::light_down: s.light = turn(s.light, kLightStepDeg, {1, 0, 0}); break;
     case ControlKey::next_fin_mode: s.fins = next(s.fins); break;
-    case ControlKey::toggle_creases:
-        if (s.crease_angle_deg) s.crease_angle_deg.reset();
-        else s.crease_angle_deg = start.crease_angle_deg.value_or(kDefaultCreaseDeg);
-        break;
+    case ControlKey::toggle_creases: s.creases = !s.creases; break;
     case ControlKey::toggle_ortho: s.ortho = !s.ortho; break;
     case ControlKey::reset_view:
         s.azimuth_deg = start.azimuth_deg;

@@ -30,7 +30,6 @@ constexpr float kZoomPerWheelStep = 1.1f;
 constexpr float kLightStepDeg = 10.0f;
 constexpr float kAlphaStep = 0.05f;
 constexpr float kLineWidthStep = 0.5f;
-constexpr float kDefaultCreaseDeg = 60.0f;
 constexpr float kDefaultRaggedAmount = 0.25f;  // G when the command line left --ragged off
 
 // The key a name stands for, as kWindowKeysHelp writes it: a printable key's character ("F" or

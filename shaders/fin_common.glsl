@@ -3,8 +3,10 @@
 //
 // McGuire & Hughes' Edge Vertex Object holds the edge (v0, v1), the third vertices of its two
 // faces (v2, v3) and the vertex normals. The edge is drawn when exactly one of its faces looks
-// at the camera (a silhouette; boundary EVOs have v3 = v2, so always), or, with creases on, when
-// the faces meet at more than the crease angle (see fin_is_drawn for the side it is seen from). Brown's fin: in screen space
+// at the camera (a silhouette; boundary EVOs have v3 = v2, so always), or when it is a crease: by
+// default one the bake flagged (the CREASE bits), with --crease-angle one whose faces meet at more
+// than that angle (the paper's rule, drawn lit or not); a baked crease is drawn only where it is
+// lit on one side at least (see fin_is_drawn for that and for the side it is seen from). Brown's fin: in screen space
 // p = normalize(s0.y - s1.y, s1.x - s0.x) and the corners s0 + p, s1 + p, s1 - p, s0 - p; here
 // s is in pixels (after the perspective divide), p is scaled to half the line width, and the
 // quad is also extended by half the width past both ends, where fin.frag rounds it off, so
@@ -16,9 +18,21 @@ layout(location = 5) uniform vec3 u_toward_viewer;  // world direction to the ca
 layout(location = 6) uniform int u_ortho;
 layout(location = 7) uniform vec2 u_viewport;       // pixels
 layout(location = 8) uniform float u_half_width;    // pixels
-layout(location = 9) uniform float u_crease_cos;    // below this cosine of the face angle: crease; -2 turns creases off
+layout(location = 9) uniform float u_crease_cos;    // kCreaseByAngle: below this cosine of the face angle
 layout(location = 10) uniform float u_depth_bias;   // NDC depth pulled toward the camera
 layout(location = 14) uniform int u_two_sided;      // creases from both sides (see fin_is_drawn)
+layout(location = 15) uniform int u_crease_rule;    // kNoCreases, kBakedCreases or kCreaseByAngle
+layout(location = 16) uniform vec3 u_light_world;   // unit, toward the light: the fill's
+layout(location = 17) uniform float u_alpha;        // the fill's shadow cutoff
+layout(location = 18) uniform uint u_first_edge;    // of the batch drawn (pulled fins), else 0
+
+const int kNoCreases = 0;
+const int kBakedCreases = 1;   // the EDGE section's CREASE flags, one bit per edge
+const int kCreaseByAngle = 2;  // u_crease_cos
+
+layout(std430, binding = 5) readonly buffer CreaseBits {
+    uint crease_words[];  // bit e % 32 of word e / 32: edge e is flagged CREASE
+};
 
 struct Evo {
     vec3 v0, v1, v2, v3, n0, n1;
@@ -41,7 +55,20 @@ const vec4 kNotDrawn = vec4(0.0, 0.0, 2.0, 1.0);
 // tests below are geometric: a silhouette is where the surface, oriented consistently across
 // the edge, folds over as seen from the camera, and the crease angle is the dihedral angle;
 // neither depends on how the faces are wound.
-bool fin_is_drawn(Evo e) {
+//
+// A baked crease between two faces in the black (n.l below alpha on both) is left out: the black
+// already says where the form turns. Faces are turned toward the viewer first where the windings
+// cannot tell outside from inside (u_two_sided), as the fill shades them.
+bool crease_is_lit(vec3 face0, vec3 face1, vec3 to_viewer) {
+    vec3 n0 = normalize(face0), n1 = normalize(face1);
+    if (u_two_sided != 0) {
+        if (dot(n0, to_viewer) < 0.0) n0 = -n0;
+        if (dot(n1, to_viewer) < 0.0) n1 = -n1;
+    }
+    return dot(n0, u_light_world) >= u_alpha || dot(n1, u_light_world) >= u_alpha;
+}
+
+bool fin_is_drawn(Evo e, uint edge) {
     vec3 face0 = cross(e.v1 - e.v0, e.v2 - e.v0);
     vec3 face1 = cross(e.v3 - e.v0, e.v1 - e.v0);
     vec3 to_viewer = u_ortho != 0 ? u_toward_viewer : u_eye - e.v0;
@@ -49,7 +76,11 @@ bool fin_is_drawn(Evo e) {
     bool front1 = dot(face1, to_viewer) > 0.0;
     if (front0 != front1) return true;
     float lengths = length(face0) * length(face1);
-    if (!(lengths > 0.0 && dot(face0, face1) < u_crease_cos * lengths)) return false;
+    if (!(lengths > 0.0)) return false;  // a boundary (v3 = v2) or a degenerate face
+    bool crease = u_crease_rule == kBakedCreases ? ((crease_words[edge >> 5u] >> (edge & 31u)) & 1u) != 0u
+                : u_crease_rule == kCreaseByAngle ? dot(face0, face1) < u_crease_cos * lengths
+                : false;
+    if (!crease || (u_crease_rule == kBakedCreases && !crease_is_lit(face0, face1, to_viewer))) return false;
     // Which side of a crease the camera sees is a question of orientation, which the windings
     // answer only on a closed mesh wound consistently (outward, as inkbake makes it): there a
     // crease whose faces look away is on the far side and is left out (its fin could otherwise

@@ -10,6 +10,7 @@ layout(triangle_strip, max_vertices = 4) out;
 
 in EvoVertex {
     vec3 v0, v1, v2, v3, n0, n1;
+    flat uint edge;
 } evo_in[];
 
 noperspective out vec2 v_stroke_px;
@@ -18,7 +19,7 @@ flat out vec2 v_u_frame;
 
 void main() {
     Evo e = Evo(evo_in[0].v0, evo_in[0].v1, evo_in[0].v2, evo_in[0].v3, evo_in[0].n0, evo_in[0].n1);
-    if (!fin_is_drawn(e)) return;
+    if (!fin_is_drawn(e, evo_in[0].edge)) return;
     const int kStripCorners[4] = int[4](3, 0, 2, 1);
     for (int i = 0; i < 4; ++i) {
         FinVertex fin = fin_vertex(e, kStripCorners[i]);

@@ -11,6 +11,7 @@ layout(location = 5) in vec3 a_n1;
 
 out EvoVertex {
     vec3 v0, v1, v2, v3, n0, n1;
+    flat uint edge;
 } evo_out;
 
 void main() {
@@ -20,5 +21,6 @@ void main() {
     evo_out.v3 = a_v3;
     evo_out.n0 = a_n0;
     evo_out.n1 = a_n1;
+    evo_out.edge = uint(gl_VertexID);  // one point per edge
     gl_Position = vec4(0.0);
 }

@@ -19,7 +19,7 @@ flat out vec2 v_u_frame;
 void main() {
     Evo e = Evo(a_v0, a_v1, a_v2, a_v3, a_n0, a_n1);
     FinVertex fin;
-    if (fin_is_drawn(e)) {
+    if (fin_is_drawn(e, uint(gl_VertexID) / 4u)) {  // 4 corners per edge, indices over all edges
         fin = fin_vertex(e, int(a_corner));
     } else {
         fin = FinVertex(kNotDrawn, vec2(0.0), 0.0, vec2(0.0));

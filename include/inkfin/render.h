@@ -65,7 +65,12 @@ struct InkSettings {
     float line_width_px = 4.0f;
     glm::vec3 background{1.0f, 1.0f, 1.0f};
     FinMode fins = FinMode::pulled;
-    std::optional<float> crease_angle_deg;  // unset: creases are not drawn
+    // Creases: by default the edges the bake flagged (hard edges and long sharp folds: inkbake's
+    // --crease-angle and --crease-min-run), where one of their faces is lit (a crease between two
+    // black faces adds nothing to the black). crease_angle_deg set: instead every edge whose
+    // faces differ by more than that angle, lit or not (the paper's rule). creases false: none.
+    bool creases = true;
+    std::optional<float> crease_angle_deg;
     // Noise of the object-space position added to n.l - alpha (fill and shadow stroke alike);
     // ragged_scale is the noise's feature size in model radii. 0: the clean curve.
     float ragged_amount = 0.0f;

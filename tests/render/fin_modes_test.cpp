@@ -66,7 +66,9 @@ TEST(FinModes, EachModeDrawsTheAnalyticOutline) {
         expect_circle_outline(draw_256(sphere_file(), sphere), 0.9 * 128);
         std::vector<std::string> cube = common;
         cube.insert(cube.end(), {"--view", view});
-        expect_cube_silhouette(draw_256(cube_file(), cube), project);
+        std::vector<std::string> silhouette = cube;
+        silhouette.insert(silhouette.end(), {"--creases", "off"});
+        expect_cube_silhouette(draw_256(cube_file(), silhouette), project);
         cube.insert(cube.end(), {"--crease-angle", "45"});
         const Picture creases = draw_256(cube_file(), cube);
         ASSERT_EQ(creases.width, 256);

@@ -177,7 +177,9 @@ Picture render_outline(const std::string& mesh, const char* mode, const std::str
     std::vector<std::string> args = {"--size", "256x256", "--passes", "outline", "--fins", mode,
                                      "--view", view, "--line-width", "3"};
     if (ortho) args.push_back("--ortho");
+    // A negative crease angle: silhouettes and boundaries alone.
     if (crease_deg >= 0) args.insert(args.end(), {"--crease-angle", std::to_string(crease_deg)});
+    else args.insert(args.end(), {"--creases", "off"});
     return draw_in_process(mesh, args, name + "_" + mode + ".png");
 }
 

@@ -103,11 +103,12 @@ TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
     inkfin::apply_key(c, ControlKey::next_fin_mode, start);
     inkfin::apply_key(c, ControlKey::next_fin_mode, start);
     EXPECT_EQ(c.settings.fins, start.fins) << "three presses cycle through the three modes";
+    ASSERT_TRUE(c.settings.creases) << "the baked creases are drawn from the start";
     inkfin::apply_key(c, ControlKey::toggle_creases, start);
-    ASSERT_TRUE(c.settings.crease_angle_deg);
-    EXPECT_FLOAT_EQ(*c.settings.crease_angle_deg, inkfin::kDefaultCreaseDeg);
+    EXPECT_FALSE(c.settings.creases);
     inkfin::apply_key(c, ControlKey::toggle_creases, start);
-    EXPECT_FALSE(c.settings.crease_angle_deg);
+    EXPECT_TRUE(c.settings.creases);
+    EXPECT_EQ(c.settings.crease_angle_deg, start.crease_angle_deg) << "C switches creases, it sets no angle";
 
     c.settings.light = {0, 0, 1};
     inkfin::apply_key(c, ControlKey::light_right, start);
@@ -174,6 +175,7 @@ TEST(InkviewCommandLine, DefaultsAreTheContracts) {
     EXPECT_FALSE(s.ortho);
     EXPECT_TRUE(s.passes.fill);
     EXPECT_TRUE(s.passes.outline);
+    EXPECT_TRUE(s.creases);
     EXPECT_FALSE(s.crease_angle_deg);
 }
 

@@ -67,17 +67,35 @@ const double kCornerOnElevation = std::atan(1.0 / std::sqrt(2.0)) * 180 / kPi;  
 
 TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesOrtho) {
     const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
-    expect_cube_silhouette(render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation)},
+    expect_cube_silhouette(render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation),
+                                                "--creases", "off"},
                                   "cube_ortho.png"),
                            project);
 }
 
 TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesPerspective) {
     const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, false, 256, 256};
-    expect_cube_silhouette(render(cube_file(), {"--view", "45," + std::to_string(kCornerOnElevation)},
+    expect_cube_silhouette(render(cube_file(), {"--view", "45," + std::to_string(kCornerOnElevation), "--creases", "off"},
                                   "cube_persp.png"),
                            project);
 }
+
+// Ink along the middle of the spoke from the cube's center to `end` (corner-on view: the spokes
+// to the near corner's neighbours are its three visible edges), away from the hexagon and the
+// center: 24 samples.
+int spoke_ink(const Picture& p, const ViewProjector& project, Vec3 end) {
+    const Pixel center = project({0, 0, 0});
+    const Pixel e = project(end);
+    int found = 0;
+    for (int s = 8; s < 32; ++s) {
+        const double t = s / 40.0;
+        found += p.is_ink(int(center.x + t * (e.x - center.x)), int(center.y + t * (e.y - center.y)));
+    }
+    return found;
+}
+
+constexpr Vec3 kNearEnds[3] = {{-1, 1, 1}, {1, -1, 1}, {1, 1, -1}};
+constexpr Vec3 kFarEnds[3] = {{1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
 
 // With creases on, the three edges at the near corner appear; the three at the far corner are
 // creases too, but facing away, so their spokes stay empty.
@@ -87,18 +105,41 @@ TEST(OutlineAlone, CreasesShowOnlyWhereVisible) {
                              {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--crease-angle", "45"},
                              "cube_creases.png");
     ASSERT_EQ(p.width, 256);
-    const Pixel center = project({0, 0, 0});
-    auto spoke_ink = [&](Vec3 end) {
-        const Pixel e = project(end);
-        int found = 0;
-        for (int s = 8; s < 32; ++s) {  // the middle of the spoke, away from the hexagon and the center
-            const double t = s / 40.0;
-            found += p.is_ink(int(center.x + t * (e.x - center.x)), int(center.y + t * (e.y - center.y)));
-        }
-        return found;
-    };
-    for (Vec3 near_end : {Vec3{-1, 1, 1}, Vec3{1, -1, 1}, Vec3{1, 1, -1}}) EXPECT_GE(spoke_ink(near_end), 22);
-    for (Vec3 far_end : {Vec3{1, -1, -1}, Vec3{-1, 1, -1}, Vec3{-1, -1, 1}}) EXPECT_EQ(spoke_ink(far_end), 0);
+    for (Vec3 near_end : kNearEnds) EXPECT_GE(spoke_ink(p, project, near_end), 22);
+    for (Vec3 far_end : kFarEnds) EXPECT_EQ(spoke_ink(p, project, far_end), 0);
+}
+
+// By default the outline draws the creases the file flags (the cube's twelve edges, flagged by
+// the test writer at 40 degrees): corner-on, the hexagon and the three near edges, 9 edges, and
+// nothing of the 3 hidden ones. The light comes from the viewer, so all three faces are lit.
+TEST(OutlineAlone, BakedCreasesAreDrawnByDefault) {
+    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
+    const Picture p = render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
+                                           "0,0,1"},
+                             "cube_baked_creases.png");
+    ASSERT_EQ(p.width, 256);
+    for (Vec3 near_end : kNearEnds) EXPECT_GE(spoke_ink(p, project, near_end), 22);
+    for (Vec3 far_end : kFarEnds) EXPECT_EQ(spoke_ink(p, project, far_end), 0);
+    // The silhouette is all there too (and --creases off leaves exactly it: the tests above).
+    const Pixel a = project(kHexagon[0]), b = project(kHexagon[1]);
+    int hexagon_ink = 0;
+    for (int s = 5; s < 35; ++s) {
+        const double t = s / 40.0;
+        hexagon_ink += p.is_ink(int(a.x + t * (b.x - a.x)), int(a.y + t * (b.y - a.y))) ||
+                       p.is_ink(int(a.x + t * (b.x - a.x)) + 1, int(a.y + t * (b.y - a.y)));
+    }
+    EXPECT_GE(hexagon_ink, 28);
+}
+
+// A baked crease between two black faces draws nothing: the black already says where the form
+// turns. With alpha 0.9 the three faces (n.l = 0.577 toward the viewer) are all black.
+TEST(OutlineAlone, BakedCreaseBetweenBlackFacesDrawsNothing) {
+    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
+    const Picture p = render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
+                                           "0,0,1", "--alpha", "0.9"},
+                             "cube_black_creases.png");
+    ASSERT_EQ(p.width, 256);
+    for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, project, near_end), 0);
 }
 
 // An open mesh shows both its sides, and so its creases from both: a sheet folded by 60 degrees
