@@ -8,7 +8,12 @@
 #
 # Dependencies are the files each bake read, as inkbake reports them (--depfile): touching a
 # model, or a glTF's .bin, re-bakes that model and nothing else; a new inkbake re-bakes all.
-# Works with the Ninja and Makefile generators (CMake 3.20 or newer).
+# Works with the Ninja and Makefile generators (CMake 3.20 or newer). A program that loads the
+# files should depend on <target> (add_dependencies), so building the program alone bakes them;
+# $<TARGET_PROPERTY:<target>,INKFIN_BAKED_FILES> hands their paths to it. Limits that come from
+# the generators: Ninja refuses a '#' in an output's name, and re-bakes every time a model whose
+# path holds '$', '&' or a quote; with Make, a glTF that stops using a .bin keeps re-baking until
+# the build folder is made afresh (CMake keeps old depfile entries).
 function(inkfin_bake target)
   cmake_parse_arguments(PARSE_ARGV 1 INKFIN_BAKE "" "OUTPUT_DIRECTORY" "SOURCES;OPTIONS")
   if(INKFIN_BAKE_UNPARSED_ARGUMENTS)
@@ -34,15 +39,18 @@ function(inkfin_bake target)
   set(outputs)
   foreach(source IN LISTS INKFIN_BAKE_SOURCES)
     get_filename_component(input "${source}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-    if(NOT EXISTS "${input}")
+    if(NOT EXISTS "${input}" OR IS_DIRECTORY "${input}")
       message(FATAL_ERROR "inkfin_bake(${target}): ${source}: no such file (looked for ${input})")
     endif()
     get_filename_component(name "${input}" NAME_WLE)
     set(output "${folder}/${name}.emesh")
-    if(output IN_LIST outputs)
-      message(FATAL_ERROR "inkfin_bake(${target}): two sources bake to ${output}; "
-                          "bake one of them in another inkfin_bake() with its own OUTPUT_DIRECTORY")
+    # Every inkfin_bake() of the project, so that two calls cannot claim one file either.
+    get_property(claimed GLOBAL PROPERTY INKFIN_BAKE_OUTPUTS)
+    if(output IN_LIST claimed)
+      message(FATAL_ERROR "inkfin_bake(${target}): ${source} would bake to ${output}, which another source "
+                          "already bakes to; give one of them its own OUTPUT_DIRECTORY")
     endif()
+    set_property(GLOBAL APPEND PROPERTY INKFIN_BAKE_OUTPUTS "${output}")
     list(APPEND outputs "${output}")
     add_custom_command(
       OUTPUT "${output}"

@@ -23,6 +23,7 @@ add_library(inkfin_format STATIC
   verify_hashes.cpp
 )
 add_library(inkfin::format ALIAS inkfin_format)
+target_compile_features(inkfin_format INTERFACE cxx_std_17)  # emesh.h is C++17
 set_target_properties(inkfin_format PROPERTIES EXPORT_NAME format POSITION_INDEPENDENT_CODE ON)
 # Installed as <prefix>/include/inkfin/format/: `#include <inkfin/format/emesh.h>`.
 target_include_directories(inkfin_format PUBLIC

@@ -93,6 +93,8 @@ target_include_directories(inkfin_render PUBLIC
   # layouts C++ and GLSL share (contour_segment.glsl).
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${INKFIN_SHADER_DIR}>)
+# The public header is C++17 (std::optional): a consumer compiles it as such whatever its default.
+target_compile_features(inkfin_render INTERFACE cxx_std_17)
 target_link_libraries(inkfin_render
   PUBLIC glm::glm
   PRIVATE inkfin_format inkfin_support PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB)

@@ -27,18 +27,26 @@ void FrameDrawer::prepare(const InkSettings& settings) {
     if (settings.passes.marks) marks_.prepare(mesh_);
 }
 
-void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, int width, int height) {
+void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewport viewport, bool clear) {
+    const int width = viewport.width, height = viewport.height;
     // The target says whether edges can be soft: inkview's --msaa, or the caller's framebuffer.
     GLint samples = 0;
     glGetIntegerv(GL_SAMPLES, &samples);
     const bool soft_edges = samples > 1;
-    glViewport(0, 0, width, height);
+    glViewport(viewport.x, viewport.y, width, height);
     glDisable(GL_CULL_FACE);  // open meshes show their inside; fins have either winding
     glDisable(GL_BLEND);
-    glClearColor(settings.background.r, settings.background.g, settings.background.b, 1.0f);
-    glClearDepth(1.0);
+    glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (clear) {
+        // Only the viewport: a picture drawn into part of the target leaves the rest alone.
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(viewport.x, viewport.y, width, height);
+        glClearColor(settings.background.r, settings.background.g, settings.background.b, 1.0f);
+        glClearDepth(1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
 
     const PassSelection& passes = settings.passes;
     // The light is given in camera space; the shading functions are evaluated on the model's

@@ -23,9 +23,13 @@ public:
 
     // Compiles and builds what drawing `settings` needs, so the first draw is only drawing.
     void prepare(const InkSettings& settings);
-    // Clears and draws the selected passes into the bound framebuffer (viewport set here). A
-    // multisampled framebuffer (GL_SAMPLES >= 2) gets soft edges (alpha to coverage).
-    void draw(const InkSettings& settings, const Camera& camera, int width, int height);
+    struct Viewport {
+        int x = 0, y = 0, width = 1, height = 1;
+    };
+    // Draws the selected passes into the bound framebuffer over `viewport` (set here), cleared
+    // to the background first when `clear`. A multisampled framebuffer (GL_SAMPLES >= 2) gets
+    // soft edges (alpha to coverage).
+    void draw(const InkSettings& settings, const Camera& camera, Viewport viewport, bool clear);
     // The surface strokes' segments as the last draw extracted them (empty when not drawn).
     std::vector<ContourSegment> shadow_segments() const { return shadow_.read_segments(); }
     std::vector<ContourSegment> silhouette_segments() const { return silhouette_.read_segments(); }

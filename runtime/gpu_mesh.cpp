@@ -1,6 +1,7 @@
 #include "gpu_mesh.h"
 
 #include <climits>
+#include <exception>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -132,14 +133,14 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
     // Checked after the last read of the mapping, the hash threads' included: a file truncated
     // or rewritten while it was checked and copied (the truncation guard turned any fault into
     // zeros) is not drawn, and is reported as changed rather than as damaged.
-    std::optional<Failure> hash_failure;
+    std::exception_ptr hash_failure;  // the HashMismatch itself, not a sliced copy
     try {
         finish_hash_check(mesh);
-    } catch (const Failure& failure) {
-        hash_failure = failure;
+    } catch (const Failure&) {
+        hash_failure = std::current_exception();
     }
     if (emesh::Error error = mesh.file.check_unchanged()) throw Failure(kExitIo, mesh.path, error.message);
-    if (hash_failure) throw *hash_failure;
+    if (hash_failure) std::rethrow_exception(hash_failure);
     return gpu;
 }
 

@@ -44,9 +44,8 @@ void finish_hash_check(LoadedMesh& mesh) {
     mesh.hashes.reset();
     mesh.hash_wait_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (error)
-        throw Failure(kExitInvalidFile, mesh.path,
-                      std::string(emesh::error_code_name(error.code)) + ": " + error.message +
-                          " (the file is damaged or was edited; --ignore-hashes draws it anyway)");
+        throw HashMismatch(mesh.path, std::string(emesh::error_code_name(error.code)) + ": " + error.message +
+                                          " (the file is damaged or was edited)");
 }
 
 LoadedMesh load_mesh(const std::string& path, bool check_hashes) {

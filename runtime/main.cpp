@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
     emesh::install_truncation_guard();
     try {
         return options.headless ? inkfin::run_headless(options, start) : inkfin::run_window(options, start);
+    } catch (const inkfin::HashMismatch& failure) {
+        return inkfin::fail(failure.code(), failure.subject(), std::string(failure.what()) + "; --ignore-hashes draws it anyway");
     } catch (const inkfin::Failure& failure) {
         return inkfin::fail(failure, options.input);
     } catch (const std::bad_alloc&) {

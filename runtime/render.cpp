@@ -3,14 +3,62 @@
 #include "inkfin/render.h"
 
 #include <chrono>
+#include <cmath>
+#include <string>
+
+#include <epoxy/gl.h>
 
 #include "camera.h"
+#include "gl_check.h"
 #include "gpu_mesh.h"
 #include "render_internals.h"
 
 namespace inkfin {
 
 namespace {
+
+// The depth bits of the bound draw framebuffer (the default one's, or an FBO's attachment).
+bool target_has_depth() {
+    GLint framebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+    GLint type = GL_NONE;
+    glGetNamedFramebufferAttachmentParameteriv(GLuint(framebuffer), framebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT,
+                                               GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type == GL_NONE) return false;
+    GLint bits = 0;
+    glGetNamedFramebufferAttachmentParameteriv(GLuint(framebuffer), framebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT,
+                                               GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+    return bits > 0;
+}
+
+// What would make a picture silently wrong, refused with the field's name. The style limits of
+// inkview's options (alpha from -1 to 1, widths up to 256 px, ...) are the command line's.
+void check_ink_settings(const InkSettings& s) {
+    auto refuse = [](const char* field, const std::string& why) {
+        throw Failure(kExitUsage, "", std::string("InkSettings::") + field + " " + why);
+    };
+    auto finite = [&](const char* field, float value) {
+        if (!std::isfinite(value)) refuse(field, "is not a finite number");
+    };
+    auto positive = [&](const char* field, float value) {
+        finite(field, value);
+        if (!(value > 0.0f)) refuse(field, "must be above 0, got " + std::to_string(value));
+    };
+    for (int i = 0; i < 3; ++i) finite("light", s.light[i]);
+    if (s.light == glm::vec3(0.0f)) refuse("light", "must not be 0, 0, 0 (it is a direction)");
+    for (int i = 0; i < 3; ++i) finite("background", s.background[i]);
+    finite("alpha", s.alpha);
+    positive("line_width_px", s.line_width_px);
+    finite("ragged_amount", s.ragged_amount);
+    positive("ragged_scale", s.ragged_scale);
+    finite("line_taper", s.line_taper);
+    positive("mark_size_px", s.mark_size_px);
+    finite("mark_band", s.mark_band);
+    finite("mark_curvature", s.mark_curvature);
+    finite("hatch_band", s.hatch_band);
+    positive("hatch_spacing", s.hatch_spacing);
+    if (s.crease_angle_deg) finite("crease_angle_deg", *s.crease_angle_deg);
+}
 
 ModelInfo info_of(const GpuMesh& mesh) {
     ModelInfo info;
@@ -54,14 +102,15 @@ LoadedMesh& RenderInternals::mesh(Model& model) { return *model.mesh_; }
 
 struct Renderer::State {
     FrameDrawer drawer;
-    int width = 1;
-    int height = 1;
+    int x = 0, y = 0, width = 1, height = 1;  // the viewport
     UploadTimings timings;
 };
 
 Renderer::Renderer(Model& model) {
-    if (!model.mesh_ || !model.mesh_->file.data())
+    if (!model.mesh_) throw Failure(kExitUsage, "", "this Model was moved from; use the one it was moved to");
+    if (!model.mesh_->file.data())
         throw Failure(kExitUsage, model.path_, "this Model was already uploaded by another Renderer; open the file again");
+    require_gl_45();
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point start) {
         return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -81,22 +130,40 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-void Renderer::resize(int width, int height) {
+void Renderer::resize(int width, int height) { set_viewport(0, 0, width, height); }
+
+void Renderer::set_viewport(int x, int y, int width, int height) {
+    State& state = checked_state();
     if (width < 1 || height < 1)
         throw Failure(kExitUsage, "", "a renderer's size must be at least 1 x 1, got " + std::to_string(width) +
                                           " x " + std::to_string(height));
-    state_->width = width;
-    state_->height = height;
+    state.x = x;
+    state.y = y;
+    state.width = width;
+    state.height = height;
 }
 
-void Renderer::prepare(const InkSettings& settings) { state_->drawer.prepare(settings); }
-
-void Renderer::draw(const InkSettings& settings, const CameraMatrices& camera) {
-    state_->drawer.draw(settings, camera_from_matrices(camera.view, camera.projection), state_->width,
-                        state_->height);
+void Renderer::prepare(const InkSettings& settings) {
+    check_ink_settings(settings);
+    checked_state().drawer.prepare(settings);
 }
 
-ModelInfo Renderer::info() const { return info_of(state_->drawer.mesh()); }
+void Renderer::draw(const InkSettings& settings, const CameraMatrices& camera, Clear clear) {
+    State& state = checked_state();
+    check_ink_settings(settings);
+    if (!target_has_depth())
+        throw Failure(kExitUsage, "", "the bound framebuffer has no depth buffer; the renderer needs one (the surface "
+                                      "hides the lines behind it)");
+    state.drawer.draw(settings, camera_from_matrices(camera.view, camera.projection),
+                      {state.x, state.y, state.width, state.height}, clear == Clear::target);
+}
+
+ModelInfo Renderer::info() const { return info_of(const_cast<Renderer*>(this)->checked_state().drawer.mesh()); }
+
+Renderer::State& Renderer::checked_state() {
+    if (!state_) throw Failure(kExitUsage, "", "this Renderer was moved from; use the one it was moved to");
+    return *state_;
+}
 
 FrameDrawer& RenderInternals::drawer(Renderer& renderer) { return renderer.state_->drawer; }
 const UploadTimings& RenderInternals::timings(const Renderer& renderer) { return renderer.state_->timings; }

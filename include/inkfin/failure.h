@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace inkfin {
 
@@ -33,6 +34,13 @@ public:
 private:
     ExitCode code_;
     std::string subject_;
+};
+
+// A file whose section or table hashes differ from its bytes (kExitInvalidFile): damaged or
+// edited. Model::open(path, false) draws it anyway (inkview: --ignore-hashes).
+class HashMismatch : public Failure {
+public:
+    HashMismatch(std::string subject, const std::string& what) : Failure(kExitInvalidFile, std::move(subject), what) {}
 };
 
 // A GL, context or build problem; the subject is filled in by whoever knows the file.

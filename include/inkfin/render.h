@@ -57,7 +57,7 @@ struct PassSelection {
 };
 
 // The look: everything the picture depends on except the camera and the target's size. The
-// defaults are inkview's.
+// defaults are inkview's (but for `fins`: inkview picks default_fin_mode()).
 struct InkSettings {
     glm::vec3 light{-1.0f, 1.0f, 1.0f};  // toward the light, camera space; normalized when used
     float alpha = 0.35f;                 // n.l below alpha is black
@@ -150,8 +150,9 @@ private:
 class Renderer {
 public:
     // Copies the model into GL buffers on the current context (an OpenGL 4.5 core context) and
-    // compiles the fill program. Throws Failure: kExitInvalidFile when a hash differs, kExitIo
-    // when the file changed while it was read, kExitInternal for GL (too old, out of memory).
+    // compiles the fill program. Throws Failure: HashMismatch (kExitInvalidFile) when a hash
+    // differs, kExitIo when the file changed while it was read, kExitInternal for GL (older than
+    // 4.5, out of memory). Without a current context libepoxy aborts the program: make one first.
     // The file's bytes go to the GPU and its mapping is dropped: a Model makes one Renderer (its
     // path and info stay). Making a second from it throws Failure kExitUsage.
     explicit Renderer(Model& model);
@@ -159,19 +160,33 @@ public:
     Renderer(Renderer&&) noexcept;
     Renderer& operator=(Renderer&&) noexcept;
 
-    // The target's size in pixels: line widths and marks are in pixels. Until called, 1 x 1.
+    // The target's size in pixels: line widths and marks are in pixels. The picture covers
+    // (0, 0, width, height); set_viewport() draws into a part of the target instead. Until
+    // either is called, 1 x 1.
     void resize(int width, int height);
+    void set_viewport(int x, int y, int width, int height);
     // Compiles and builds what drawing `settings` needs, so the next draw is only drawing
     // (optional: draw() does it when needed).
     void prepare(const InkSettings& settings);
-    // Clears the bound framebuffer to the background and draws the selected passes into it, over
-    // the viewport (0, 0, width, height). A multisampled target (GL_SAMPLES >= 2) gets soft edges.
-    void draw(const InkSettings& settings, const CameraMatrices& camera);
+    // Draws the selected passes into the bound framebuffer, over the viewport. The target needs a
+    // depth buffer (the surface hides the lines behind it): without one, Failure kExitUsage.
+    // Clear::target first clears the viewport to the background (color and depth);
+    // Clear::nothing draws over what is there, depth-tested against it, so a model joins a scene
+    // already drawn (or a second model the first). A multisampled target (GL_SAMPLES >= 2) gets
+    // soft edges. Settings that cannot draw (a value not finite, a zero light, a width or scale
+    // not above 0) throw Failure kExitUsage naming the field.
+    //
+    // GL state afterwards: the viewport, depth test on with GL_LEQUAL, depth writes on, blending
+    // and face culling off, the scissor test off; the program, vertex array and buffers bound
+    // are the renderer's. Set what your own drawing needs after it.
+    enum class Clear { target, nothing };
+    void draw(const InkSettings& settings, const CameraMatrices& camera, Clear clear = Clear::target);
     ModelInfo info() const;
 
 private:
     friend struct RenderInternals;
     struct State;
+    State& checked_state();  // throws Failure kExitUsage on a moved-from Renderer
     std::unique_ptr<State> state_;
 };
 

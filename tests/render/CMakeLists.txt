@@ -11,6 +11,7 @@ inkfin_add_gtest(test_render
     render_harness.cpp
     in_process.cpp
     program_matches_library_test.cpp
+    library_api_test.cpp
     sphere_test.cpp
     outline_test.cpp
     fin_modes_test.cpp

@@ -19,12 +19,12 @@ namespace {
 
 using NoSegments = std::vector<inkfin::ContourSegment>;
 
+}  // namespace
+
 // One context for the whole test process, made on first use and current from then on.
-void make_context_current() {
+void make_test_context_current() {
     static const std::unique_ptr<inkfin::EglContext> context = std::make_unique<inkfin::EglContext>();
 }
-
-}  // namespace
 
 Picture draw_in_process(const std::string& mesh, const std::vector<std::string>& look, const std::string& keep_as) {
     // inkview's parser wants a whole headless command line; -o is never written.
@@ -39,7 +39,7 @@ Picture draw_in_process(const std::string& mesh, const std::vector<std::string>&
     }
     inkfin::RenderSettings settings = parsed.options.render;
     try {
-        make_context_current();
+        make_test_context_current();
         if (!parsed.options.fins_given) settings.fins = inkfin::default_fin_mode();
         inkfin::Model model = inkfin::Model::open(mesh, !parsed.options.ignore_hashes);
         inkfin::Renderer renderer(model);

@@ -12,6 +12,9 @@
 
 namespace inkfin_test {
 
+// Makes the test process's one EGL context current (made on first use).
+void make_test_context_current();
+
 // Draws `mesh` with inkview's words `look` (e.g. {"--size", "256x256", "--passes", "fill"});
 // a failure (a bad word, a refused file, GL) fails the test and hands back an empty Picture.
 // With INKFIN_TEST_PICTURES=DIR in the environment the picture is also saved as DIR/keep_as (when
