@@ -14,6 +14,7 @@ add_library(inkfin_format STATIC
   validate_topology.cpp
   validate_metadata.cpp
   validate_surface.cpp
+  validate_render.cpp
   json_text.cpp
   write.cpp
   write_file.cpp

@@ -1,4 +1,4 @@
-// emesh.h — the `.emesh` edge-mesh file, version 1: layout, reader, writer, validator.
+// emesh.h — the `.emesh` edge-mesh file, version 1.2: layout, reader, writer, validator.
 //
 // This header is the library's documentation; format/SPEC.md is the byte-level specification
 // that it implements. The library depends on the C++ standard library (and POSIX for mmap and
@@ -21,7 +21,7 @@ namespace emesh {
 // Fixed layout. All integers and floats are little-endian; the structs below are the bytes.
 
 constexpr uint16_t kMajorVersion = 1;
-constexpr uint16_t kMinorVersion = 1;  // the newest minor this library reads in full (see SPEC.md)
+constexpr uint16_t kMinorVersion = 2;  // the newest minor this library reads in full (see SPEC.md)
 constexpr uint64_t kSectionAlignment = 4096;  // every section payload starts on this boundary
 constexpr uint32_t kNoIndex = 0xFFFFFFFFu;    // "no face" / "no vertex" in index fields
 
@@ -84,10 +84,14 @@ constexpr uint32_t kTagEvos = make_tag('E', 'V', 'O', 'S');       // Evo
 constexpr uint32_t kTagMetadata = make_tag('M', 'E', 'T', 'A');   // UTF-8 JSON, stride 1
 constexpr uint32_t kTagField = make_tag('F', 'E', 'L', 'D');      // FieldSample, since 1.1
 constexpr uint32_t kTagSeeds = make_tag('S', 'E', 'E', 'D');      // Seed, since 1.1
+// Render vertices, since 1.2: all three or none (see View::render_vertices).
+constexpr uint32_t kTagRenderVertices = make_tag('R', 'V', 'T', 'X');   // Vertex
+constexpr uint32_t kTagRenderMap = make_tag('R', 'M', 'A', 'P');        // uint32_t
+constexpr uint32_t kTagRenderTriangles = make_tag('R', 'T', 'R', 'I');  // Triangle
 
-// The minor version that introduced a tag: 0 for the 1.0 sections, 1 for FELD and SEED. The
-// writer stamps a file with the highest minor its sections need, so a file without the 1.1
-// sections stays a 1.0 file, byte for byte.
+// The minor version that introduced a tag: 0 for the 1.0 sections, 1 for FELD and SEED, 2 for
+// RVTX, RMAP and RTRI. The writer stamps a file with the highest minor its sections need, so a
+// file without the later sections stays a 1.0 (or 1.1) file, byte for byte.
 uint16_t minor_version_of_tag(uint32_t tag);
 
 struct Vertex {
@@ -104,7 +108,7 @@ static_assert(sizeof(Triangle) == 12, "Triangle is 12 bytes");
 enum EdgeFlags : uint32_t {
     kEdgeBoundary = 1u << 0,      // exactly one triangle uses the edge
     kEdgeNonManifold = 1u << 1,   // more than two triangles use the edge
-    kEdgeCrease = 1u << 2,        // dihedral angle above the bake's crease angle
+    kEdgeCrease = 1u << 2,        // a crease the bake decided on (SPEC.md: from 1.2, hard normal edges too)
     kEdgeDiagonal = 1u << 3,      // made by triangulating a polygon: not an edge of the input
     kEdgeInconsistent = 1u << 4,  // its two triangles traverse it in the same direction
     kEdgeAlwaysDraw = 1u << 5,    // boundary or non-manifold: the EVO is built to be drawn
@@ -181,13 +185,13 @@ enum class ErrorCode : uint16_t {
     bad_value = 17,            // a forbidden value no finer code names (an unaligned buffer)
     too_large = 18,            // a count the writer or reader refuses to handle
     // Finer codes of the validator (SPEC.md's table): one per rule, so a tool can tell them apart.
-    reserved_not_zero = 19,    // a flag or reserved field (header, table entry, or bytes of a longer header or entry) is not zero in a 1.0 or 1.1 file
+    reserved_not_zero = 19,    // a flag or reserved field (header, table entry, or bytes of a longer header or entry) is not zero in a 1.0, 1.1 or 1.2 file
     padding_not_zero = 20,     // a byte outside the header, the table and the payloads is not zero
     wrong_minor = 21,          // the minor version is not the lowest that the file's sections need
     file_size_unaligned = 22,  // file_size is not a multiple of 4096
     bad_tag = 23,              // a section tag that is not four printable ASCII characters
     bad_bounds = 24,           // the header's bounds or radius differ from what the vertices give
-    bad_normal = 25,           // a vertex normal that is not unit length
+    bad_normal = 25,           // a vertex or render vertex normal that is not unit length
     unused_vertex = 26,        // a vertex that no triangle uses
     degenerate_triangle = 27,  // a triangle that names one vertex twice
     degenerate_edge = 28,      // an edge whose endpoints are the same vertex
@@ -207,6 +211,11 @@ enum class ErrorCode : uint16_t {
     seed_bad_barycentric = 42, // seed barycentrics not finite, non-negative and summing to 1
     seed_bad_phase = 43,       // a seed phase outside [0, 1)
     seed_bad_id = 44,          // seed ids that are not a permutation of 0 .. count - 1
+    render_position_mismatch = 45, // a render vertex whose position is not bit for bit its welded vertex's
+    render_map_unordered = 46,     // RMAP values that decrease
+    render_map_uncovered = 47,     // a welded vertex that no render vertex maps to
+    render_redundant_split = 48,   // two render vertices of one welded vertex with bit-identical normals
+    render_triangle_mismatch = 49, // a render triangle corner whose welded vertex is not TRIS's corner
 };
 const char* error_code_name(ErrorCode code);  // "truncated", ...
 
@@ -240,6 +249,14 @@ struct View {
     Span<char> metadata;           // empty when the file has no META section
     Span<FieldSample> field;       // empty without FELD; else one per vertex
     Span<Seed> seeds;              // empty without SEED; every face index < triangle count
+    // Render vertices (1.2): VERT split where the normals differ, so hard edges keep them. All
+    // three are present or all empty. render_map[i] < vertices.size is the welded vertex of
+    // render_vertices[i] (same position); render_triangles is TRIS in the same order with every
+    // corner < render_vertices.size, and render_map of a corner is TRIS's corner. Without them
+    // a runtime draws the welded vertices and TRIS.
+    Span<Vertex> render_vertices;
+    Span<uint32_t> render_map;
+    Span<Triangle> render_triangles;
 
     // Locates a section by tag; nullptr when absent.
     const SectionEntry* find(uint32_t tag) const;
@@ -250,13 +267,17 @@ struct View {
 };
 
 // Checks the header, the table, every known section's stride and size, and every index (triangle
-// and edge vertex and face indices, seed faces in range; FELD as long as VERT), then fills `out`. Hashes, float finiteness and
-// padding are left to validate(): this is the fast load path. `data` must be 8-byte aligned.
+// and edge vertex and face indices, seed faces, render triangle corners and render map entries in
+// range; FELD as long as VERT; the render sections all three or none, RMAP as long as RVTX and
+// RTRI as TRIS), then fills `out`. Hashes, float finiteness, padding and the render sections'
+// agreement with VERT and TRIS are left to validate(): this is the fast load path. `data` must
+// be 8-byte aligned.
 Error open(const void* data, size_t size, View& out);
 
 // Everything open() checks, plus per-section and table hashes, overlap, zero padding, finite
 // floats, unit normals, flags, consistency of EVOs with VERT/EDGE and of the header's bounds,
-// unit tangent field directions, seed barycentrics and ids.
+// unit tangent field directions, seed barycentrics and ids, render vertices against VERT and
+// render triangles against TRIS.
 // Returns every problem found (empty when the file is valid).
 std::vector<Error> validate(const void* data, size_t size);
 
@@ -339,13 +360,22 @@ struct SectionSource {
 
 struct WriteInput {
     std::vector<SectionSource> sections;  // written in this order, each 4096-aligned
+    // The 1.2 render sections (View::render_vertices says what they hold), written after
+    // `sections` as RVTX, RMAP, RTRI when non-empty; they make the file a 1.2 file. All three or
+    // none, render_map as long as render_vertices, render_triangles as long as a TRIS section in
+    // `sections`, and none of their tags in `sections` too: otherwise the write is refused
+    // (missing_section, size_mismatch, duplicate_section). Not copied: alive until the write returns.
+    Span<Vertex> render_vertices;
+    Span<uint32_t> render_map;
+    Span<Triangle> render_triangles;
     float bbox_min[3];
     float bbox_max[3];
     float radius;
     unsigned threads = 0;  // threads write_file_atomic() may use; 0: one per core (at most 8)
 };
 
-// The complete file as bytes (tests and tools that want it in memory).
+// The complete file as bytes (tests and tools that want it in memory). Throws
+// std::invalid_argument for an input write_file_atomic() refuses.
 std::vector<uint8_t> serialize(const WriteInput& input);
 
 // Writes the file atomically: a temporary file in the destination's directory, fsync, rename.

@@ -52,6 +52,11 @@ const char* error_code_name(ErrorCode code) {
         case ErrorCode::seed_bad_barycentric: return "seed_bad_barycentric";
         case ErrorCode::seed_bad_phase: return "seed_bad_phase";
         case ErrorCode::seed_bad_id: return "seed_bad_id";
+        case ErrorCode::render_position_mismatch: return "render_position_mismatch";
+        case ErrorCode::render_map_unordered: return "render_map_unordered";
+        case ErrorCode::render_map_uncovered: return "render_map_uncovered";
+        case ErrorCode::render_redundant_split: return "render_redundant_split";
+        case ErrorCode::render_triangle_mismatch: return "render_triangle_mismatch";
     }
     return "unknown";
 }

@@ -19,7 +19,14 @@ constexpr KnownSection kKnown[] = {
     {kTagMetadata, 1, false, 0},
     {kTagField, sizeof(FieldSample), false, 1},
     {kTagSeeds, sizeof(Seed), false, 1},
+    {kTagRenderVertices, sizeof(Vertex), false, 2},
+    {kTagRenderMap, sizeof(uint32_t), false, 2},
+    {kTagRenderTriangles, sizeof(Triangle), false, 2},
 };
+
+// The render sections mean something only together (a render triangle indexes RVTX, and a
+// runtime that finds RVTX draws RTRI): a file has all three or none.
+constexpr uint32_t kRenderTags[] = {kTagRenderVertices, kTagRenderMap, kTagRenderTriangles};
 
 std::string num(uint64_t v) { return std::to_string(v); }
 
@@ -148,6 +155,16 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
         if (kKnown[slot].required && !known_entries[slot])
             problems.add(ErrorCode::missing_section, "required section " + tag_name(kKnown[slot].tag) + " is missing");
     if (!problems.empty()) return;
+    std::string render_present, render_missing;
+    for (uint32_t tag : kRenderTags) {
+        std::string& list = known_entries[size_t(known_section(tag) - kKnown)] ? render_present : render_missing;
+        list += (list.empty() ? "" : ", ") + tag_name(tag);
+    }
+    if (!render_present.empty() && !render_missing.empty()) {
+        problems.add(ErrorCode::missing_section, render_present + " without " + render_missing +
+                                                     ": the render sections come all three or none");
+        return;
+    }
 
     auto span_of = [&](uint32_t tag, auto& span) {
         const SectionEntry* e = known_entries[size_t(known_section(tag) - kKnown)];
@@ -167,6 +184,9 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
     span_of(kTagMetadata, view.metadata);
     span_of(kTagField, view.field);
     span_of(kTagSeeds, view.seeds);
+    span_of(kTagRenderVertices, view.render_vertices);
+    span_of(kTagRenderMap, view.render_map);
+    span_of(kTagRenderTriangles, view.render_triangles);
     out = view;
 }
 
@@ -180,13 +200,19 @@ void check_counts(const View& view, Problems& problems) {
     if (view.evos.size != view.edges.size)
         problems.add(ErrorCode::size_mismatch, "EVOS has " + num(view.evos.size) + " entries, EDGE has " +
                                                    num(view.edges.size) + " (one EVO per edge)");
+    if (view.render_map.size != view.render_vertices.size)
+        problems.add(ErrorCode::size_mismatch, "RMAP has " + num(view.render_map.size) + " entries, RVTX has " +
+                                                   num(view.render_vertices.size) + " (one welded vertex per render vertex)");
+    if (view.render_vertices.data && view.render_triangles.size != view.triangles.size)
+        problems.add(ErrorCode::size_mismatch, "RTRI has " + num(view.render_triangles.size) + " entries, TRIS has " +
+                                                   num(view.triangles.size) + " (one render triangle per triangle)");
 }
 
 // Whether every index is in range, as one branch-free pass (the compiler vectorizes it): the
 // load path of a viewer runs this over every file it opens, and the reporting loops below, with
 // a branch per index, took a third of a second on a 6M-triangle file. They run only when this
 // finds something to report.
-bool all_indices_in_range(const View& view, uint32_t nv, uint32_t nt) {
+bool all_indices_in_range(const View& view, uint32_t nv, uint32_t nt, uint32_t nr) {
     uint32_t bad = 0;
     for (size_t t = 0; t < view.triangles.size; ++t) {
         const uint32_t* v = view.triangles.data[t].v;
@@ -200,19 +226,24 @@ bool all_indices_in_range(const View& view, uint32_t nv, uint32_t nt) {
         bad |= uint32_t(e.f1 >= nt) & ~no_second;
     }
     for (size_t i = 0; i < view.seeds.size; ++i) bad |= uint32_t(view.seeds[i].face >= nt);
+    for (size_t t = 0; t < view.render_triangles.size; ++t) {
+        const uint32_t* v = view.render_triangles.data[t].v;
+        bad |= uint32_t(v[0] >= nr) | uint32_t(v[1] >= nr) | uint32_t(v[2] >= nr);
+    }
+    for (size_t i = 0; i < view.render_map.size; ++i) bad |= uint32_t(view.render_map.data[i] >= nv);
     return bad == 0;
 }
 
 }  // namespace
 
 void check_indices(const View& view, Problems& problems) {
-    const uint64_t nv = view.vertices.size, nt = view.triangles.size;
-    if (nv > kNoIndex || nt > kNoIndex) {
-        problems.add(ErrorCode::too_large, num(nv) + " vertices and " + num(nt) +
-                                               " triangles: version 1 indexes with 32 bits");
+    const uint64_t nv = view.vertices.size, nt = view.triangles.size, nr = view.render_vertices.size;
+    if (nv > kNoIndex || nt > kNoIndex || nr > kNoIndex) {
+        problems.add(ErrorCode::too_large, num(nv) + " vertices, " + num(nt) + " triangles and " + num(nr) +
+                                               " render vertices: version 1 indexes with 32 bits");
         return;
     }
-    if (all_indices_in_range(view, uint32_t(nv), uint32_t(nt))) {
+    if (all_indices_in_range(view, uint32_t(nv), uint32_t(nt), uint32_t(nr))) {
         check_counts(view, problems);
         return;
     }
@@ -261,6 +292,26 @@ void check_indices(const View& view, Problems& problems) {
         if (reported++ < kMaxReported)
             problems.add(ErrorCode::index_out_of_range, "SEED[" + num(i) + "].face = " + num(view.seeds[i].face) +
                                                             ", only " + num(nt) + " triangles");
+        if (problems.stop()) return;
+    }
+    // Render triangles index RVTX, and the map names welded vertices: both reach the GPU.
+    for (size_t t = 0; t < view.render_triangles.size; ++t) {
+        const Triangle& tri = view.render_triangles[t];
+        for (int c = 0; c < 3; ++c) {
+            if (tri.v[c] < nr) continue;
+            ++bad;
+            if (reported++ < kMaxReported)
+                problems.add(ErrorCode::index_out_of_range, "RTRI[" + num(t) + "].v[" + num(c) + "] = " + num(tri.v[c]) +
+                                                                ", only " + num(nr) + " render vertices");
+            if (problems.stop()) return;
+        }
+    }
+    for (size_t i = 0; i < view.render_map.size; ++i) {
+        if (view.render_map[i] < nv) continue;
+        ++bad;
+        if (reported++ < kMaxReported)
+            problems.add(ErrorCode::index_out_of_range, "RMAP[" + num(i) + "] = " + num(view.render_map[i]) + ", only " +
+                                                            num(nv) + " vertices");
         if (problems.stop()) return;
     }
     if (reported > kMaxReported)

@@ -34,6 +34,7 @@ std::vector<Error> validate(const void* data, size_t size) {
     detail::check_metadata(view, problems);
     detail::check_field(view, problems);
     detail::check_seeds(view, problems);
+    detail::check_render(view, problems);
     return std::move(problems.list());
 }
 

@@ -48,5 +48,7 @@ void check_metadata(const View& view, Problems& problems);
 // validate_surface.cpp: FELD and SEED values.
 void check_field(const View& view, Problems& problems);
 void check_seeds(const View& view, Problems& problems);
+// validate_render.cpp: RVTX, RMAP and RTRI against VERT and TRIS.
+void check_render(const View& view, Problems& problems);
 
 }  // namespace emesh::detail

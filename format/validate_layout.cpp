@@ -48,7 +48,7 @@ void check_hashes(const View& view, Problems& problems) {
     }
 }
 
-// Minors this library knows (1.0, 1.1) have nothing in their flags and reserved fields, and
+// Minors this library knows (1.0 to 1.2) have nothing in their flags and reserved fields, and
 // nothing in the bytes of a header or an entry longer than the fields they define; a later
 // minor may use all of these (SPEC.md, version policy).
 void check_reserved(const View& view, Problems& problems) {
@@ -75,6 +75,7 @@ void check_reserved(const View& view, Problems& problems) {
 void check_tags_and_minor(const View& view, Problems& problems) {
     const Header& h = *view.header;
     uint16_t needed = 0;
+    uint32_t needing_tag = 0;  // a tag of the minor `needed`, to name in the message
     for (uint32_t i = 0; i < h.section_count; ++i) {
         const SectionEntry& e = entry_at(view, i);
         for (int k = 0; k < 4; ++k) {
@@ -84,11 +85,12 @@ void check_tags_and_minor(const View& view, Problems& problems) {
                 break;
             }
         }
-        needed = std::max(needed, minor_version_of_tag(e.tag));
+        if (minor_version_of_tag(e.tag) > needed) needed = minor_version_of_tag(e.tag), needing_tag = e.tag;
     }
     if (h.minor < needed || (h.minor <= kMinorVersion && h.minor != needed))
         problems.add(ErrorCode::wrong_minor, "minor version " + num(h.minor) + ", the sections need 1." + num(needed) +
-                                                 (needed ? " (FELD or SEED is a 1.1 section)" : " (no 1.1 section)"));
+                                                 (needed ? " (" + tag_name(needing_tag) + " is a 1." + num(needed) + " section)"
+                                                         : std::string(" (no section of a later minor than 1.0)")));
 }
 
 // Byte ranges that must not overlap (the header, the table and every non-empty payload); every

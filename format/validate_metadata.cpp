@@ -23,6 +23,7 @@ constexpr DefinedKey kDefinedKeys[] = {
     {{"options", "weld"}, Kind::number},
     {{"options", "up"}, Kind::string},
     {{"options", "crease_angle"}, Kind::number},
+    {{"options", "crease_min_run"}, Kind::number},
     {{"options", "fix_orientation"}, Kind::boolean},
     {{"options", "subdivide"}, Kind::count},
     {{"options", "scheme"}, Kind::string},

@@ -19,14 +19,47 @@ const SectionSource* section_without_payload(const WriteInput& input) {
     return nullptr;
 }
 
+Error check_render_input(const WriteInput& input) {
+    const size_t nr = input.render_vertices.size, nm = input.render_map.size, nt = input.render_triangles.size;
+    if (!nr && !nm && !nt) return {};
+    if (!nr || !nm || !nt)
+        return {ErrorCode::missing_section,
+                "render sections come all three or none: RVTX has " + std::to_string(nr) + " vertices, RMAP " +
+                    std::to_string(nm) + " entries, RTRI " + std::to_string(nt) + " triangles"};
+    if (nm != nr)
+        return {ErrorCode::size_mismatch, "RMAP has " + std::to_string(nm) + " entries, RVTX " + std::to_string(nr) +
+                                              " vertices (one welded vertex per render vertex)"};
+    for (const SectionSource& s : input.sections) {
+        if (s.tag == kTagRenderVertices || s.tag == kTagRenderMap || s.tag == kTagRenderTriangles)
+            return {ErrorCode::duplicate_section, "section " + tag_name(s.tag) + " is given both in the sections and as render sections"};
+        if (s.tag == kTagTriangles && s.count != nt)
+            return {ErrorCode::size_mismatch, "RTRI has " + std::to_string(nt) + " triangles, TRIS " + std::to_string(s.count) +
+                                                  " (one render triangle per triangle)"};
+    }
+    return {};
+}
+
+WriteInput with_render_sections(const WriteInput& input) {
+    WriteInput out = input;
+    out.render_vertices = {};
+    out.render_map = {};
+    out.render_triangles = {};
+    if (input.render_vertices.empty()) return out;
+    out.sections.push_back({kTagRenderVertices, sizeof(Vertex), input.render_vertices.size, input.render_vertices.data});
+    out.sections.push_back({kTagRenderMap, sizeof(uint32_t), input.render_map.size, input.render_map.data});
+    out.sections.push_back({kTagRenderTriangles, sizeof(Triangle), input.render_triangles.size, input.render_triangles.data});
+    return out;
+}
+
 Layout plan_layout(const WriteInput& input) {
     Layout layout;
     Header& h = layout.header;
     std::memset(&h, 0, sizeof h);
     std::memcpy(h.magic, kMagic, 8);
     h.major = kMajorVersion;
-    // The lowest minor that describes every section written: files without the 1.1 sections
-    // stay 1.0 files, so old readers' validators and the golden file's bytes are unaffected.
+    // The lowest minor that describes every section written: files without the 1.1 or 1.2
+    // sections stay 1.0 (or 1.1) files, so old readers' validators and the golden file's bytes
+    // are unaffected.
     h.minor = 0;
     for (const SectionSource& s : input.sections)
         if (minor_version_of_tag(s.tag) > h.minor) h.minor = minor_version_of_tag(s.tag);
@@ -84,7 +117,9 @@ void compute_bounds(Span<Vertex> vertices, float bbox_min[3], float bbox_max[3],
     radius = float(std::sqrt(r2));
 }
 
-std::vector<uint8_t> serialize(const WriteInput& input) {
+std::vector<uint8_t> serialize(const WriteInput& given) {
+    if (Error e = check_render_input(given)) throw std::invalid_argument("serialize: " + e.message);
+    const WriteInput input = with_render_sections(given);
     if (const SectionSource* s = section_without_payload(input))
         throw std::invalid_argument("serialize: section " + tag_name(s->tag) + " has neither data nor a generator");
     Layout layout = plan_layout(input);

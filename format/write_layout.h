@@ -17,6 +17,15 @@ struct Layout {
 // cannot be written (write_file_atomic returns an error, serialize throws).
 const SectionSource* section_without_payload(const WriteInput& input);
 
+// Whether the render sections of `input` (WriteInput::render_*) can be written: all three or
+// none, RMAP as long as RVTX, RTRI as long as TRIS, and their tags not in `sections` as well.
+// The error says which rule (missing_section, size_mismatch, duplicate_section).
+Error check_render_input(const WriteInput& input);
+
+// `input` with its render sections, when it has them, appended to `sections` (RVTX, RMAP, RTRI)
+// and the spans cleared: the one list of sections the layout and the writers below work from.
+WriteInput with_render_sections(const WriteInput& input);
+
 // Offsets and sizes for every section, in input order, each on a 4096-byte boundary.
 Layout plan_layout(const WriteInput& input);
 
