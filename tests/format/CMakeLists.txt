@@ -12,6 +12,7 @@ set(FORMAT_TEST_SOURCES
   version_test.cpp
   golden_test.cpp
   surface_sections_test.cpp
+  render_sections_test.cpp
   mapped_file_test.cpp
   large_file_test.cpp
   rule_mesh.cpp

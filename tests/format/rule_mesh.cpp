@@ -2,6 +2,7 @@
 // the bake (tools/bake/topology.cpp) and the validator (format/validate_topology.cpp).
 #include "rule_mesh.h"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -61,6 +62,54 @@ RuleMesh rule_mesh() {
              R"("crease_angle":30,"fix_orientation":false,"field":{"symmetry":4,"smoothing":0.5},"marks":3},)"
              R"("stats":{"vertices":13,"triangles":15,"seed_spacing":0.5}})";
     return m;
+}
+
+void add_flat_render_split(RuleMesh& m) {
+    using Bits = std::array<uint32_t, 3>;
+    const size_t nv = m.vertices.size();
+    std::vector<std::vector<Bits>> normals(nv);  // per welded vertex, its distinct render normals
+    std::vector<std::array<uint32_t, 3>> local(m.triangles.size());  // each corner's place in its list
+    auto place = [&](uint32_t v, const float n[3]) {
+        Bits bits;
+        std::memcpy(bits.data(), n, 12);
+        auto& list = normals[v];
+        for (size_t k = 0; k < list.size(); ++k)
+            if (list[k] == bits) return uint32_t(k);
+        list.push_back(bits);
+        return uint32_t(list.size() - 1);
+    };
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+        const uint32_t* v = m.triangles[t].v;
+        const float* p[3] = {m.vertices[v[0]].position, m.vertices[v[1]].position, m.vertices[v[2]].position};
+        double e1[3], e2[3];
+        for (int a = 0; a < 3; ++a) e1[a] = double(p[1][a]) - p[0][a], e2[a] = double(p[2][a]) - p[0][a];
+        const double c[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+        for (int k = 0; k < 3; ++k) {
+            float n[3];
+            // + 0: a -0 from the cross product would split a flat face's two triangles apart.
+            for (int a = 0; a < 3; ++a) n[a] = len > 0 ? float(c[a] / len) + 0.0f : m.vertices[v[k]].normal[a];
+            local[t][k] = place(v[k], n);
+        }
+    }
+    for (uint32_t v = 0; v < nv; ++v)
+        if (normals[v].empty()) place(v, m.vertices[v].normal);
+    std::vector<uint32_t> first(nv + 1, 0);
+    m.render_vertices.clear(), m.render_map.clear(), m.render_triangles.clear();
+    for (uint32_t v = 0; v < nv; ++v) {
+        first[v + 1] = first[v] + uint32_t(normals[v].size());
+        for (const Bits& bits : normals[v]) {
+            emesh::Vertex r;
+            std::memcpy(r.position, m.vertices[v].position, 12);
+            std::memcpy(r.normal, bits.data(), 12);
+            m.render_vertices.push_back(r);
+            m.render_map.push_back(v);
+        }
+    }
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+        const uint32_t* v = m.triangles[t].v;
+        m.render_triangles.push_back({{first[v[0]] + local[t][0], first[v[1]] + local[t][1], first[v[2]] + local[t][2]}});
+    }
 }
 
 std::vector<emesh::Edge> derive_edges(const std::vector<emesh::Triangle>& triangles) {
@@ -127,6 +176,9 @@ std::vector<uint8_t> write_rule_mesh(const RuleMesh& m) {
     if (!m.field.empty()) in.sections.push_back({emesh::kTagField, sizeof(emesh::FieldSample), m.field.size(), m.field.data()});
     if (!m.seeds.empty()) in.sections.push_back({emesh::kTagSeeds, sizeof(emesh::Seed), m.seeds.size(), m.seeds.data()});
     in.sections.insert(in.sections.end(), m.extra.begin(), m.extra.end());
+    in.render_vertices = {m.render_vertices.data(), m.render_vertices.size()};
+    in.render_map = {m.render_map.data(), m.render_map.size()};
+    in.render_triangles = {m.render_triangles.data(), m.render_triangles.size()};
     if (m.vertices.empty()) {
         std::memset(in.bbox_min, 0, 12), std::memset(in.bbox_max, 0, 12), in.radius = 0;
     } else {

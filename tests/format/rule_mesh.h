@@ -18,6 +18,11 @@ struct RuleMesh {
     std::vector<emesh::FieldSample> field;
     std::vector<emesh::Seed> seeds;
     std::string meta;
+    // The 1.2 render sections, written through WriteInput's render spans when not empty (the
+    // valid mesh has none: add_flat_render_split() makes them).
+    std::vector<emesh::Vertex> render_vertices;
+    std::vector<uint32_t> render_map;
+    std::vector<emesh::Triangle> render_triangles;
     std::vector<emesh::SectionSource> extra;  // more sections, appended as given
 
     // Hooks between the derivation steps, so a test can break EDGE or EVOS and keep the rest
@@ -30,6 +35,12 @@ struct RuleMesh {
 // (making it non-manifold, with two boundary edges), and two triangles that share an edge with
 // disagreeing windings. A unit tangent field, three seeds, and META as inkbake writes it.
 RuleMesh rule_mesh();
+
+// Flat-shaded render sections for the mesh as it is: every triangle's corners get its face
+// normal, render vertices of one welded vertex that would get the same normal bits are one, and
+// they are numbered welded vertex by welded vertex (each one's in the order its triangles first
+// reach it). A vertex no triangle uses gets one render vertex with its own normal.
+void add_flat_render_split(RuleMesh& mesh);
 
 // EDGE as SPEC.md defines it from TRIS, computed here on its own (a map from vertex pairs to the
 // triangle sides on them, in triangle order): the reference the validator is tested against.

@@ -74,10 +74,58 @@ CubeData make_cube() {
     return c;
 }
 
+const CubeData& cube_data() {
+    static const CubeData cube = make_cube();
+    return cube;
+}
+
+// The axis across which all of a triangle's corners lie on one face of the cube, and the side.
+void face_of(const CubeData& c, const emesh::Triangle& t, int& axis, float& side) {
+    for (axis = 0; axis < 3; ++axis) {
+        side = c.vertices[t.v[0]].position[axis];
+        if (c.vertices[t.v[1]].position[axis] == side && c.vertices[t.v[2]].position[axis] == side) return;
+    }
+    axis = -1;  // not a face of the cube: make_cube() makes none
+}
+
+SplitCube make_split_cube() {
+    const CubeData& c = cube_data();
+    SplitCube s;
+    for (uint32_t v = 0; v < c.vertices.size(); ++v)
+        for (int a = 0; a < 3; ++a) {
+            emesh::Vertex r{};
+            std::memcpy(r.position, c.vertices[v].position, 12);
+            r.normal[a] = c.vertices[v].position[a];  // the face across axis a lies at +-1
+            s.render_vertices.push_back(r);
+            s.render_map.push_back(v);
+        }
+    for (const emesh::Triangle& t : c.triangles) {
+        int axis;
+        float side;
+        face_of(c, t, axis, side);
+        s.render_triangles.push_back({{3 * t.v[0] + uint32_t(axis), 3 * t.v[1] + uint32_t(axis), 3 * t.v[2] + uint32_t(axis)}});
+    }
+    return s;
+}
+
+// The cube's edges with CREASE where the two faces lie on different sides of the cube.
+std::vector<emesh::Edge> crease_edges() {
+    const CubeData& c = cube_data();
+    std::vector<emesh::Edge> edges = c.edges;
+    for (emesh::Edge& e : edges) {
+        int a0, a1;
+        float s0, s1;
+        face_of(c, c.triangles[e.f0], a0, s0);
+        face_of(c, c.triangles[e.f1], a1, s1);
+        if (a0 != a1 || s0 != s1) e.flags |= emesh::kEdgeCrease;
+    }
+    return edges;
+}
+
 }  // namespace
 
-std::vector<uint8_t> cube_file_with(const std::vector<emesh::SectionSource>& extra) {
-    static const CubeData cube = make_cube();
+emesh::WriteInput cube_input(const std::vector<emesh::SectionSource>& extra) {
+    const CubeData& cube = cube_data();
     emesh::WriteInput in;
     in.sections = {
         {emesh::kTagVertices, sizeof(emesh::Vertex), cube.vertices.size(), cube.vertices.data()},
@@ -88,8 +136,34 @@ std::vector<uint8_t> cube_file_with(const std::vector<emesh::SectionSource>& ext
     };
     in.sections.insert(in.sections.end(), extra.begin(), extra.end());
     emesh::compute_bounds({cube.vertices.data(), cube.vertices.size()}, in.bbox_min, in.bbox_max, in.radius);
-    return emesh::serialize(in);
+    return in;
 }
+
+std::vector<uint8_t> cube_file_with(const std::vector<emesh::SectionSource>& extra) {
+    return emesh::serialize(cube_input(extra));
+}
+
+const SplitCube& split_cube() {
+    static const SplitCube split = make_split_cube();
+    return split;
+}
+
+emesh::WriteInput split_cube_input() {
+    static const std::vector<emesh::Edge> edges = crease_edges();
+    static const std::string meta = R"({"generator":"format_test","options":{"crease_angle":40,"crease_min_run":0.25}})";
+    emesh::WriteInput in = cube_input();
+    for (emesh::SectionSource& s : in.sections) {
+        if (s.tag == emesh::kTagEdges) s.data = edges.data();
+        if (s.tag == emesh::kTagMetadata) s.data = meta.data(), s.count = meta.size();
+    }
+    const SplitCube& split = split_cube();
+    in.render_vertices = {split.render_vertices.data(), split.render_vertices.size()};
+    in.render_map = {split.render_map.data(), split.render_map.size()};
+    in.render_triangles = {split.render_triangles.data(), split.render_triangles.size()};
+    return in;
+}
+
+std::vector<uint8_t> split_cube_file() { return emesh::serialize(split_cube_input()); }
 
 std::vector<uint8_t> cube_file() { return cube_file_with({}); }
 

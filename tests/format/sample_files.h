@@ -14,6 +14,24 @@ std::vector<uint8_t> cube_file();
 
 // The same cube, with extra sections appended to the writer's input (for unknown-tag tests).
 std::vector<uint8_t> cube_file_with(const std::vector<emesh::SectionSource>& extra);
+// The writer's input for cube_file_with(extra); it points into data that lives as long as the
+// program.
+emesh::WriteInput cube_input(const std::vector<emesh::SectionSource>& extra = {});
+
+// The cube's normals split (1.2 render sections): each of the 8 corners touches one face per
+// axis, so it becomes 3 render vertices, render vertex 3 v + a with corner v's position and the
+// normal of its face across axis a; RTRI gives every triangle its face's three.
+struct SplitCube {
+    std::vector<emesh::Vertex> render_vertices;    // 24
+    std::vector<uint32_t> render_map;              // 0, 0, 0, 1, 1, 1, ...
+    std::vector<emesh::Triangle> render_triangles; // 12
+};
+const SplitCube& split_cube();
+// cube_file() with split_cube()'s sections, written through WriteInput's render spans, CREASE on
+// the 12 cube edges (the hard normal edges) and META naming crease_angle and crease_min_run: a
+// valid 1.2 file.
+emesh::WriteInput split_cube_input();
+std::vector<uint8_t> split_cube_file();
 
 // Bytes copied into 8-byte aligned storage, as a mapping would give them.
 struct AlignedBytes {

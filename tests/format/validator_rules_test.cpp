@@ -51,6 +51,21 @@ std::vector<uint8_t> with_edges(const std::function<void(std::vector<emesh::Edge
 std::vector<uint8_t> with_meta(const std::string& meta) {
     return with_mesh([&](RuleMesh& m) { m.meta = meta; });
 }
+// The 1.2 rule mesh: its normals split flat, then `edit` breaks one thing.
+std::vector<uint8_t> with_render(const std::function<void(RuleMesh&)>& edit) {
+    return with_mesh([&](RuleMesh& m) {
+        format_test::add_flat_render_split(m);
+        edit(m);
+    });
+}
+// Render vertices a and b trade places, with their map entries, and the render triangles follow:
+// everything stays consistent except RMAP's order when a and b belong to different vertices.
+void swap_render_vertices(RuleMesh& m, uint32_t a, uint32_t b) {
+    std::swap(m.render_vertices[a], m.render_vertices[b]);
+    std::swap(m.render_map[a], m.render_map[b]);
+    for (emesh::Triangle& t : m.render_triangles)
+        for (uint32_t& v : t.v) v = v == a ? b : v == b ? a : v;
+}
 
 emesh::Header header_of(const std::vector<uint8_t>& bytes) {
     emesh::Header h;
@@ -77,6 +92,8 @@ struct RuleCase {
     const char* name;
     ErrorCode code;
     std::function<std::vector<uint8_t>()> make;
+    // A second code the break must give too, for a rule no file can break alone (ok: none).
+    ErrorCode also = ErrorCode::ok;
 };
 
 std::vector<RuleCase> rule_cases() {
@@ -241,6 +258,55 @@ std::vector<RuleCase> rule_cases() {
         {"seed phase 1", ErrorCode::seed_bad_phase, [] { return with_mesh([](RuleMesh& m) { m.seeds[0].phase = 1.0f; }); }},
         {"seed id repeated", ErrorCode::seed_bad_id, [] { return with_mesh([](RuleMesh& m) { m.seeds[2].id = 2; }); }},
         {"seed id past the count", ErrorCode::seed_bad_id, [] { return with_mesh([](RuleMesh& m) { m.seeds[2].id = 3; }); }},
+        {"META crease_min_run a string", ErrorCode::metadata_type,
+         [] { return with_meta(R"({"options":{"crease_min_run":"long"}})"); }},
+        {"minor 1 with render sections", ErrorCode::wrong_minor, [] {
+             std::vector<uint8_t> b = with_render([](RuleMesh&) {});
+             put(b, offsetof(emesh::Header, minor), uint16_t(1));
+             format_test::rehash_all(b);
+             return b;
+         }},
+        {"minor 2 without render sections", ErrorCode::wrong_minor,
+         [] { return with_bytes([](auto& b) { put(b, offsetof(emesh::Header, minor), uint16_t(2)); }); }},
+        {"header reserved0 in a 1.2 file", ErrorCode::reserved_not_zero, [] {
+             std::vector<uint8_t> b = with_render([](RuleMesh&) {});
+             put(b, offsetof(emesh::Header, reserved0), uint32_t(1));
+             format_test::rehash_all(b);
+             return b;
+         }},
+        {"CREASE on a boundary edge in a 1.2 file", ErrorCode::bad_edge_flags, [] {
+             return with_render([](RuleMesh& m) {
+                 m.edit_edges = [](E& e) { e[edge_of(e, 3, 8)].flags |= emesh::kEdgeCrease; };
+             });
+         }},
+        {"render vertex off its welded vertex's position", ErrorCode::render_position_mismatch, [] {
+             return with_render([](RuleMesh& m) {
+                 float& x = m.render_vertices[4].position[0];
+                 x = std::nextafter(x, 2.0f);
+             });
+         }},
+        {"render normal not unit", ErrorCode::bad_normal,
+         [] { return with_render([](RuleMesh& m) { for (float& c : m.render_vertices[6].normal) c *= 1.01f; }); }},
+        {"render normal NaN", ErrorCode::non_finite,
+         [] { return with_render([](RuleMesh& m) { m.render_vertices[5].normal[1] = NAN; }); }},
+        {"RMAP out of order", ErrorCode::render_map_unordered, [] {
+             // Render vertex 2 is welded vertex 0's last, 3 is vertex 1's first.
+             return with_render([](RuleMesh& m) { swap_render_vertices(m, 2, 3); });
+         }},
+        // Every welded vertex a triangle uses is reached through RTRI, so one without render
+        // vertex is either unused (here: a vertex added after the split) or a corner RTRI maps
+        // wrongly: the rule never breaks alone.
+        {"welded vertex without render vertex", ErrorCode::render_map_uncovered, [] {
+             return with_render([](RuleMesh& m) {
+                 m.vertices.push_back(m.vertices[0]);
+                 m.field.push_back(m.field[0]);
+             });
+         }, ErrorCode::unused_vertex},
+        {"two render vertices of one welded vertex with one normal", ErrorCode::render_redundant_split, [] {
+             return with_render([](RuleMesh& m) { std::memcpy(m.render_vertices[1].normal, m.render_vertices[0].normal, 12); });
+         }},
+        {"render triangle corner of another welded vertex", ErrorCode::render_triangle_mismatch,
+         [] { return with_render([](RuleMesh& m) { m.render_triangles[0].v[0] = m.render_triangles[0].v[1]; }); }},
     };
 }
 
@@ -257,6 +323,31 @@ TEST(ValidatorRules, TheRuleMeshIsValid) {
     EXPECT_EQ(all, emesh::kEdgeBoundary | emesh::kEdgeNonManifold | emesh::kEdgeInconsistent | emesh::kEdgeAlwaysDraw);
 }
 
+TEST(ValidatorRules, TheRuleMeshWithRenderVerticesIsValid) {
+    RuleMesh m = format_test::rule_mesh();
+    format_test::add_flat_render_split(m);
+    // Flat: the cube's corners get 3 normals (4 at the fin's edge), the fin's tip 1, the twisted
+    // pair's shared edge 2 each (the two triangles face opposite ways) and its tips 1.
+    EXPECT_EQ(m.render_vertices.size(), 6u * 3 + 2 * 4 + 1 + 2 * 2 + 2);
+    const std::vector<uint8_t> bytes = format_test::write_rule_mesh(m);
+    EXPECT_EQ(header_of(bytes).minor, 2);
+    const auto problems = validate_bytes(bytes);
+    EXPECT_TRUE(problems.empty()) << listing(problems);
+}
+
+// The validator checks CREASE only for "has f1" in every minor: it recomputes neither the
+// dihedral (1.0, 1.1) nor the bake's hard-edge and run decision (1.2). A CREASE on the flat
+// diagonal (0, 3) of a cube face is therefore accepted in both.
+TEST(ValidatorRules, CreaseWithASecondFaceIsAcceptedInEveryMinor) {
+    auto crease_on_flat_diagonal = [](std::vector<emesh::Edge>& e) { e[edge_of(e, 0, 3)].flags |= emesh::kEdgeCrease; };
+    const std::vector<uint8_t> v11 = with_edges(crease_on_flat_diagonal);
+    const std::vector<uint8_t> v12 = with_render([&](RuleMesh& m) { m.edit_edges = crease_on_flat_diagonal; });
+    EXPECT_EQ(header_of(v11).minor, 1);
+    EXPECT_EQ(header_of(v12).minor, 2);
+    EXPECT_TRUE(validate_bytes(v11).empty()) << listing(validate_bytes(v11));
+    EXPECT_TRUE(validate_bytes(v12).empty()) << listing(validate_bytes(v12));
+}
+
 TEST(ValidatorRules, EachBrokenRuleGivesOnlyItsOwnCode) {
     for (const RuleCase& c : rule_cases()) {
         const std::vector<uint8_t> bytes = c.make();
@@ -265,9 +356,17 @@ TEST(ValidatorRules, EachBrokenRuleGivesOnlyItsOwnCode) {
         ASSERT_FALSE(emesh::open(a.data(), a.size, view)) << c.name << ": the load path should accept it";
         const auto problems = emesh::validate(a.data(), a.size);
         ASSERT_FALSE(problems.empty()) << c.name << ": went unnoticed";
-        for (const emesh::Error& e : problems)
-            EXPECT_EQ(e.code, c.code) << c.name << ": expected only " << emesh::error_code_name(c.code) << ", got\n"
-                                      << listing(problems);
+        bool seen = false, seen_also = false;
+        for (const emesh::Error& e : problems) {
+            seen = seen || e.code == c.code;
+            seen_also = seen_also || e.code == c.also;
+            EXPECT_TRUE(e.code == c.code || e.code == c.also)
+                << c.name << ": expected only " << emesh::error_code_name(c.code)
+                << (c.also == ErrorCode::ok ? "" : std::string(" and ") + emesh::error_code_name(c.also)) << ", got\n"
+                << listing(problems);
+        }
+        EXPECT_TRUE(seen) << c.name << ": no " << emesh::error_code_name(c.code) << " in\n" << listing(problems);
+        EXPECT_TRUE(c.also == ErrorCode::ok || seen_also) << c.name << ": no " << emesh::error_code_name(c.also);
     }
 }
 
@@ -346,6 +445,6 @@ TEST(ValidatorRules, SpecTableListsEveryCodeWithTheLibrarysName) {
         EXPECT_EQ(cells[1], emesh::error_code_name(ErrorCode(code))) << "code " << code;
         ++rows;
     }
-    EXPECT_EQ(rows, int(ErrorCode::seed_bad_id));
+    EXPECT_EQ(rows, int(ErrorCode::render_triangle_mismatch));
     EXPECT_STREQ(emesh::error_code_name(ErrorCode(rows + 1)), "unknown") << "a code SPEC.md does not list";
 }
