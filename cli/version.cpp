@@ -12,7 +12,7 @@ std::string version_text(const char* program, EmeshUse use) {
     // skipped), and the writer stamps the lowest minor the file's sections need.
     std::string text = std::string(program) + " " INKFIN_VERSION " (revision " + kBuildRevision + ")\n";
     text += ".emesh format: ";
-    if (use == EmeshUse::writes) text += "writes " + newest + " (" + major + ".0 when a file has no " + newest + " section), ";
+    if (use == EmeshUse::writes) text += "writes " + major + ".0 to " + newest + " (the lowest minor a file's sections need), ";
     text += "reads " + major + ".x (" + newest + " and older in full)";
     return text;
 }

@@ -24,6 +24,18 @@ int run_dump(const std::string& path, const emesh::View& view, const std::string
             normals.push_back(vec3(v.normal));
         }
         out = {{"positions", positions}, {"normals", normals}};
+    } else if (kind == "render_vertices") {
+        // What a runtime draws: RVTX with the welded vertex of each (RMAP), or, in a file without
+        // them, the welded vertices themselves.
+        json positions = json::array(), normals = json::array(), welded = json::array();
+        const bool split = view.render_vertices.data != nullptr;
+        const emesh::Span<emesh::Vertex> drawn = split ? view.render_vertices : view.vertices;
+        for (size_t i = 0; i < drawn.size; ++i) {
+            positions.push_back(vec3(drawn[i].position));
+            normals.push_back(vec3(drawn[i].normal));
+            welded.push_back(split ? view.render_map[i] : uint32_t(i));  // open() checked RMAP.count == RVTX.count
+        }
+        out = {{"positions", positions}, {"normals", normals}, {"vertices", welded}};
     } else if (kind == "triangles") {
         json tris = json::array();
         for (const emesh::Triangle& t : view.triangles) tris.push_back({t.v[0], t.v[1], t.v[2]});

@@ -61,6 +61,12 @@ json section_table(const emesh::View& view) {
     return list;
 }
 
+// The vertices a runtime draws: the render vertices of a 1.2 file that has them, else the welded
+// ones (SPEC.md, RVTX).
+size_t render_vertex_count(const emesh::View& view) {
+    return view.render_vertices.data ? view.render_vertices.size : view.vertices.size;
+}
+
 }  // namespace
 
 int run_info(const std::string& path, const emesh::View& view, bool as_json) {
@@ -77,6 +83,7 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
             {"version", version},
             {"file_size", h.file_size},
             {"vertices", view.vertices.size},
+            {"render_vertices", render_vertex_count(view)},
             {"triangles", view.triangles.size},
             {"edges", view.edges.size},
             {"boundary_edges", c.boundary},
@@ -94,7 +101,12 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
         return inkfin::kExitOk;
     }
     printf("%s: emesh %s, %llu bytes\n", path.c_str(), version.c_str(), (unsigned long long)h.file_size);
-    printf("  vertices   %zu\n  triangles  %zu\n", view.vertices.size, view.triangles.size);
+    printf("  vertices   %zu\n", view.vertices.size);
+    if (view.render_vertices.data)
+        printf("  render     %zu vertices (RVTX: split where normals differ)\n", render_vertex_count(view));
+    else
+        printf("  render     %zu vertices (the welded ones: no RVTX)\n", render_vertex_count(view));
+    printf("  triangles  %zu\n", view.triangles.size);
     printf("  edges      %zu (boundary %llu, non-manifold %llu, crease %llu, diagonal %llu, inconsistent %llu)\n",
            view.edges.size, (unsigned long long)c.boundary, (unsigned long long)c.nonmanifold,
            (unsigned long long)c.crease, (unsigned long long)c.diagonal, (unsigned long long)c.inconsistent);

@@ -2,8 +2,8 @@
 //
 //   emesh info FILE [--json]        counts, bounds and sections
 //   emesh validate FILE [--json]    exit 0 when valid, 3 otherwise, naming every problem
-//   emesh dump FILE KIND --json     a section's contents (vertices, triangles, edges, metadata,
-//                                   field, marks)
+//   emesh dump FILE KIND --json     a section's contents (vertices, render_vertices, triangles,
+//                                   edges, metadata, field, marks)
 //   emesh export FILE OUT.obj       the mesh as a Wavefront OBJ (positions, normals, triangles);
 //                                   OUT "-" is standard output
 //
@@ -68,9 +68,11 @@ int main(int argc, char** argv) {
     validate->add_flag("--json", json, "One JSON object on stdout");
     CLI::App* dump = app.add_subcommand("dump", "Print a section's contents");
     dump->add_option("file", path, "The .emesh file")->required();
-    dump->add_option("kind", kind, "vertices, triangles, edges, metadata, field (FELD) or marks (SEED)")
+    dump->add_option("kind", kind,
+                     "vertices, render_vertices (RVTX with the welded vertex of each; the vertices without RVTX), "
+                     "triangles, edges, metadata, field (FELD) or marks (SEED)")
         ->required()
-        ->check(CLI::IsMember({"vertices", "triangles", "edges", "metadata", "field", "marks"}));
+        ->check(CLI::IsMember({"vertices", "render_vertices", "triangles", "edges", "metadata", "field", "marks"}));
     dump->add_flag("--json", json, "JSON output (the only format)");
     std::string export_path;
     CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");

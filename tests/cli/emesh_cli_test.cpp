@@ -96,6 +96,53 @@ TEST(EmeshCli, DumpGivesSectionContents) {
     EXPECT_EQ(emesh({"dump", path, "nonsense", "--json"}).exit_code, 1);
 }
 
+// The vertices a runtime draws: a 1.2 file's render vertices (the split cube in the fuzz seeds,
+// written by the format tests: 8 welded corners, 24 render vertices), otherwise the welded ones.
+TEST(EmeshCli, InfoReportsRenderVertices) {
+    const std::string split = std::string(INKFIN_TESTS_DIR) + "/fuzz/seeds/emesh/split_cube.emesh";
+    nlohmann::json j = cli_test::info_json(split);
+    EXPECT_EQ(j["version"], "1.2");
+    EXPECT_EQ(j["vertices"], 8);
+    EXPECT_EQ(j["render_vertices"], 24);
+    auto r = emesh({"info", split});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("  vertices   8\n  render     24 vertices (RVTX: split where normals differ)\n"), std::string::npos) << r.out;
+
+    const std::string baked = baked_cube(fresh_dir("render_info"));
+    j = cli_test::info_json(baked);
+    EXPECT_EQ(j["vertices"], 8);
+    EXPECT_EQ(j["render_vertices"], 8);
+    r = emesh({"info", baked});
+    EXPECT_NE(r.out.find("  render     8 vertices (the welded ones: no RVTX)\n"), std::string::npos) << r.out;
+}
+
+TEST(EmeshCli, DumpRenderVerticesGivesEachWithItsWeldedVertex) {
+    const std::string split = std::string(INKFIN_TESTS_DIR) + "/fuzz/seeds/emesh/split_cube.emesh";
+    auto r = emesh({"dump", split, "render_vertices", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    nlohmann::json d = nlohmann::json::parse(r.out);
+    ASSERT_EQ(d["positions"].size(), 24u);
+    ASSERT_EQ(d["normals"].size(), 24u);
+    ASSERT_EQ(d["vertices"].size(), 24u);
+    const nlohmann::json welded = nlohmann::json::parse(emesh({"dump", split, "vertices", "--json"}).out);
+    for (size_t i = 0; i < 24; ++i) {
+        const size_t v = d["vertices"][i].get<size_t>();
+        EXPECT_EQ(v, i / 3) << i;  // three per corner, in corner order
+        EXPECT_EQ(d["positions"][i], welded["positions"][v]) << i;
+        // Each a face's normal: one axis, unit length.
+        int nonzero = 0;
+        for (const auto& c : d["normals"][i]) nonzero += c.get<double>() != 0.0;
+        EXPECT_EQ(nonzero, 1) << d["normals"][i];
+    }
+    // Without RVTX: the welded vertices, each its own.
+    const std::string baked = baked_cube(fresh_dir("render_dump"));
+    d = nlohmann::json::parse(emesh({"dump", baked, "render_vertices", "--json"}).out);
+    const nlohmann::json plain = nlohmann::json::parse(emesh({"dump", baked, "vertices", "--json"}).out);
+    EXPECT_EQ(d["positions"], plain["positions"]);
+    EXPECT_EQ(d["normals"], plain["normals"]);
+    EXPECT_EQ(d["vertices"], nlohmann::json({0, 1, 2, 3, 4, 5, 6, 7}));
+}
+
 // export writes the mesh back as an OBJ that bakes to the same mesh: same counts, same positions
 // bit for bit (shortest exact float text), same triangles.
 TEST(EmeshCli, ExportedObjBakesBackToTheSameMesh) {
