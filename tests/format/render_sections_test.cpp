@@ -19,26 +19,12 @@
 
 using emesh::ErrorCode;
 using format_test::AlignedBytes;
+using format_test::listing;
+using format_test::open_bytes;
 using format_test::SplitCube;
+using format_test::validate_bytes;
 
 namespace {
-
-emesh::Error open_bytes(const std::vector<uint8_t>& bytes) {
-    AlignedBytes a(bytes);
-    emesh::View view;
-    return emesh::open(a.data(), a.size, view);
-}
-
-std::vector<emesh::Error> validate_bytes(const std::vector<uint8_t>& bytes) {
-    AlignedBytes a(bytes);
-    return emesh::validate(a.data(), a.size);
-}
-
-std::string listing(const std::vector<emesh::Error>& problems) {
-    std::string out;
-    for (const emesh::Error& e : problems) out += std::string("  ") + emesh::error_code_name(e.code) + ": " + e.message + "\n";
-    return out;
-}
 
 // The split cube with its render sections given as plain sections, which the writer copies
 // without the render rules of WriteInput's spans: how a test makes a file that breaks them.

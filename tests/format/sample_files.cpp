@@ -171,6 +171,23 @@ AlignedBytes::AlignedBytes(const std::vector<uint8_t>& bytes, size_t n) : size(n
     std::memcpy(storage.data(), bytes.data(), n);
 }
 
+emesh::Error open_bytes(const std::vector<uint8_t>& bytes) {
+    AlignedBytes a(bytes);
+    emesh::View view;
+    return emesh::open(a.data(), a.size, view);
+}
+
+std::vector<emesh::Error> validate_bytes(const std::vector<uint8_t>& bytes) {
+    AlignedBytes a(bytes);
+    return emesh::validate(a.data(), a.size);
+}
+
+std::string listing(const std::vector<emesh::Error>& problems) {
+    std::string out;
+    for (const emesh::Error& e : problems) out += std::string("  ") + emesh::error_code_name(e.code) + ": " + e.message + "\n";
+    return out;
+}
+
 void rehash_table(std::vector<uint8_t>& bytes) {
     const uint64_t hash = emesh::header_table_hash(bytes.data());
     std::memcpy(bytes.data() + offsetof(emesh::Header, table_hash), &hash, sizeof hash);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "emesh.h"
@@ -42,6 +43,12 @@ struct AlignedBytes {
     size_t size;
     std::vector<uint64_t> storage;
 };
+
+// open() and validate() on a copy of `bytes` in aligned storage.
+emesh::Error open_bytes(const std::vector<uint8_t>& bytes);
+std::vector<emesh::Error> validate_bytes(const std::vector<uint8_t>& bytes);
+// One "  name: message" line per problem, for test failure output.
+std::string listing(const std::vector<emesh::Error>& problems);
 
 // Rewrites the table hash after a test edits the table on purpose.
 void rehash_table(std::vector<uint8_t>& bytes);

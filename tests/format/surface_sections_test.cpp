@@ -9,6 +9,8 @@
 #include "sample_files.h"
 
 using format_test::AlignedBytes;
+using format_test::open_bytes;
+using format_test::validate_bytes;
 
 namespace {
 
@@ -49,17 +51,6 @@ std::vector<uint8_t> cube_with(const std::vector<emesh::FieldSample>& field, con
     if (!field.empty()) extra.push_back({emesh::kTagField, sizeof(emesh::FieldSample), field.size(), field.data()});
     if (!seeds.empty()) extra.push_back({emesh::kTagSeeds, sizeof(emesh::Seed), seeds.size(), seeds.data()});
     return format_test::cube_file_with(extra);
-}
-
-emesh::Error open_bytes(const std::vector<uint8_t>& bytes) {
-    AlignedBytes a(bytes);
-    emesh::View view;
-    return emesh::open(a.data(), a.size, view);
-}
-
-std::vector<emesh::Error> validate_bytes(const std::vector<uint8_t>& bytes) {
-    AlignedBytes a(bytes);
-    return emesh::validate(a.data(), a.size);
 }
 
 bool has_problem(const std::vector<emesh::Error>& problems, emesh::ErrorCode code, const std::string& part) {

@@ -16,20 +16,11 @@
 
 using emesh::ErrorCode;
 using format_test::AlignedBytes;
+using format_test::listing;
+using format_test::validate_bytes;
 using format_test::RuleMesh;
 
 namespace {
-
-std::vector<emesh::Error> validate_bytes(const std::vector<uint8_t>& bytes) {
-    AlignedBytes a(bytes);
-    return emesh::validate(a.data(), a.size);
-}
-
-std::string listing(const std::vector<emesh::Error>& problems) {
-    std::string out;
-    for (const emesh::Error& e : problems) out += std::string("  ") + emesh::error_code_name(e.code) + ": " + e.message + "\n";
-    return out;
-}
 
 // The index of the edge record of the pair (a, b) in a derived edge list.
 size_t edge_of(const std::vector<emesh::Edge>& edges, uint32_t a, uint32_t b) {
