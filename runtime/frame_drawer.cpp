@@ -71,7 +71,7 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
                                             : 0.0f);
         fill.depth_offset_px = passes.any_line() ? reach_px + 1.0f : 0.0f;
         fill.soft_edges = soft_edges;
-        fill.two_sided = bool(mesh_.triangle_boundary_edges);
+        fill.two_sided = mesh_.has_boundary;
         // Without the fill, lines still need the surface's depth to hide what it hides.
         fill_.draw(mesh_, camera, fill, /*depth_only=*/!passes.fill);
         if (passes.hatch) {

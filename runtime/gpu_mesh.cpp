@@ -52,6 +52,48 @@ std::vector<uint32_t> boundary_bits(const emesh::View& view, bool& inconsistent)
     return bits;
 }
 
+// The corner of triangle `t` (0, 1 or 2) that is welded vertex `v`; 3 when none is.
+uint32_t corner_of(const emesh::Triangle& t, uint32_t v) {
+    for (uint32_t k = 0; k < 3; ++k)
+        if (t.v[k] == v) return k;
+    return 3;
+}
+
+// Adds to the boundary bits (see GpuMesh::triangle_boundary_edges) the hard edges of a file with
+// render vertices: edges whose two triangles use different render vertices at an end (the normals
+// split there). The surface strokes end there instead of running across, as they do at a
+// boundary, since the shading on the two sides differs. Returns how many edges are hard.
+size_t add_hard_edges(const emesh::View& view, std::vector<uint32_t>& bits) {
+    size_t hard = 0;
+    for (size_t e = 0; e < view.edges.size; ++e) {
+        const emesh::Edge& edge = view.edges.data[e];
+        if (edge.f1 == emesh::kNoIndex) continue;
+        const emesh::Triangle& welded0 = view.triangles.data[edge.f0];
+        const emesh::Triangle& welded1 = view.triangles.data[edge.f1];
+        const uint32_t a0 = corner_of(welded0, edge.v0), b0 = corner_of(welded0, edge.v1);
+        const uint32_t a1 = corner_of(welded1, edge.v0), b1 = corner_of(welded1, edge.v1);
+        if (a0 == 3 || b0 == 3 || a1 == 3 || b1 == 3) continue;  // open() checked EDGE names TRIS; defensive
+        const emesh::Triangle& render0 = view.render_triangles.data[edge.f0];
+        const emesh::Triangle& render1 = view.render_triangles.data[edge.f1];
+        if (render0.v[a0] == render1.v[a1] && render0.v[b0] == render1.v[b1]) continue;
+        if (bits.empty()) bits.assign(view.triangles.size, 0);
+        // The side (v[k], v[k+1]) is edge slot k: the slot whose two corners are the edge's.
+        auto slot = [](uint32_t a, uint32_t b) { return (a + 1) % 3 == b ? a : b; };
+        bits[edge.f0] |= 1u << slot(a0, b0);
+        bits[edge.f1] |= 1u << slot(a1, b1);
+        ++hard;
+    }
+    return hard;
+}
+
+// FELD per render vertex: each takes its welded vertex's sample (the passes index the field by
+// the vertex they draw). A copy, made only for files with render vertices and a field.
+std::vector<emesh::FieldSample> field_per_render_vertex(const emesh::View& view) {
+    std::vector<emesh::FieldSample> field(view.render_map.size);
+    for (size_t i = 0; i < view.render_map.size; ++i) field[i] = view.field.data[view.render_map.data[i]];
+    return field;
+}
+
 // One bit per edge, set where the bake flagged the edge CREASE (what the outline draws by
 // default). Empty when no edge is a crease.
 std::vector<uint32_t> crease_bits(const emesh::View& view) {
@@ -92,17 +134,29 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
                       "too_large: " + std::to_string(view.triangles.size) + " triangles and " +
                           std::to_string(view.evos.size) + " edges are more than one draw call takes");
 
+    // With render vertices (format 1.2) the surface passes draw those, split where the normals
+    // are: the hard edges keep them. Topology (EDGE, EVOS) stays on the welded vertices.
+    const bool split = !view.render_vertices.empty();
     GpuMesh gpu;
-    gpu.vertex_count = uint32_t(view.vertices.size);
+    gpu.vertex_count = uint32_t(split ? view.render_vertices.size : view.vertices.size);
+    gpu.welded_vertex_count = uint32_t(view.vertices.size);
     gpu.triangle_count = uint32_t(view.triangles.size);
     gpu.edge_count = uint32_t(view.evos.size);
     gpu.center = mesh.bbox_center;
     gpu.radius = mesh.radius;
     try {
-        gpu.vertices = buffer_from_section(view.vertices, "the VERT section");
-        gpu.triangles = buffer_from_section(view.triangles, "the TRIS section");
+        gpu.vertices = split ? buffer_from_section(view.render_vertices, "the RVTX section")
+                             : buffer_from_section(view.vertices, "the VERT section");
+        gpu.triangles = split ? buffer_from_section(view.render_triangles, "the RTRI section")
+                              : buffer_from_section(view.triangles, "the TRIS section");
         gpu.evos = buffer_from_section(view.evos, "the EVOS section");
-        gpu.field = buffer_from_section(view.field, "the FELD section");
+        if (split && !view.field.empty()) {
+            const std::vector<emesh::FieldSample> field = field_per_render_vertex(view);
+            gpu.field = buffer_from_section(emesh::Span<emesh::FieldSample>{field.data(), field.size()},
+                                            "the FELD section per render vertex");
+        } else {
+            gpu.field = buffer_from_section(view.field, "the FELD section");
+        }
         gpu.seeds = buffer_from_section(view.seeds, "the SEED section");
     } catch (Failure& failure) {
         failure.set_subject_if_empty(mesh.path);
@@ -113,7 +167,9 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
                       "too_large: " + std::to_string(view.seeds.size) + " seeds are more than one draw call takes");
     gpu.seed_count = uint32_t(view.seeds.size);
     if (gpu.seed_count > 0) gpu.area_per_seed = float(surface_area(view) / double(gpu.seed_count));
-    const std::vector<uint32_t> boundary = boundary_bits(view, gpu.inconsistent_windings);
+    std::vector<uint32_t> boundary = boundary_bits(view, gpu.inconsistent_windings);
+    gpu.has_boundary = !boundary.empty();
+    if (split) gpu.hard_edge_count = uint32_t(add_hard_edges(view, boundary));
     if (!boundary.empty()) {
         gpu.triangle_boundary_edges = create_buffer();
         glNamedBufferStorage(gpu.triangle_boundary_edges.get(), GLsizeiptr(boundary.size() * sizeof(uint32_t)),

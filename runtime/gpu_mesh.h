@@ -27,9 +27,13 @@ struct GpuMesh {
     GlBuffer triangles;  // uint32 indices, 3 per triangle
     GlBuffer evos;       // one Edge Vertex Object per unique edge
     // Per triangle, a uint whose bit k says its edge (v[k], v[k+1]) is a boundary (one triangle
-    // uses it): where the surface strokes end freely. Derived from the EDGE section at load, and
-    // only made when the mesh has boundary edges (0 otherwise).
+    // uses it) or a hard edge (its two triangles use different render vertices there): where the
+    // surface strokes end freely. Derived from the EDGE section (and RTRI) at load, and only made
+    // when the mesh has such edges (0 otherwise). `two_sided` shading asks for boundaries only,
+    // so it reads has_boundary.
     GlBuffer triangle_boundary_edges;
+    bool has_boundary = false;     // some edge has one triangle: the surface is open, both sides show
+    uint32_t hard_edge_count = 0;  // edges where the render vertices split
     // One bit per edge (bit e % 32 of word e / 32): the bake flagged edge e CREASE. From the EDGE
     // section at load; 0 when no edge is a crease.
     GlBuffer crease_bits;
@@ -45,7 +49,8 @@ struct GpuMesh {
     // The surface area each seed stands for (total area / seed count, world units squared): what
     // the marks pass turns into a seed density on screen. 0 without seeds.
     float area_per_seed = 0.0f;
-    uint32_t vertex_count = 0;
+    uint32_t vertex_count = 0;         // of `vertices`: the render vertices when the file has them
+    uint32_t welded_vertex_count = 0;  // VERT's, what `emesh info` calls vertices
     uint32_t triangle_count = 0;
     uint32_t edge_count = 0;
     glm::vec3 center{0.0f};

@@ -175,11 +175,11 @@ int run_headless(const Options& options, Clock::time_point start) {
     if (options.profile) {
         std::fprintf(stderr,
                      "profile: %s, %s\n"
-                     "profile: %u vertices, %u triangles, %u edges, %zu bytes in GPU buffers\n"
+                     "profile: %u vertices (%u drawn), %u triangles, %u edges, %zu bytes in GPU buffers\n"
                      "profile: map+check %.2f ms, EGL context %.2f ms, fill program+stroke texture %.2f ms, "
                      "upload %.2f ms, fin program+layout %.2f ms (%s fins), first draw %.2f ms -> "
                      "first frame %.2f ms after start; readback+png %.2f ms\n",
-                     gl_renderer_name(), gl_version_name(), RenderInternals::drawer(renderer).mesh().vertex_count,
+                     gl_renderer_name(), gl_version_name(), renderer.info().vertices, renderer.info().render_vertices,
                      renderer.info().triangles, renderer.info().edges, RenderInternals::drawer(renderer).mesh().bytes(),
                      map_ms, context_ms, programs_ms, upload_ms, prepare_ms, fin_mode_name(settings.fins), draw_ms,
                      first_frame_ms, write_ms);

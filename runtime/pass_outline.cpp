@@ -214,7 +214,7 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
     glProgramUniform1i(program, kSoftEdges, settings.soft_edges ? 1 : 0);
     // Creases from both sides where the windings cannot tell the side the camera sees: an open
     // mesh, or one whose windings disagree somewhere (fin_common.glsl, fin_is_drawn).
-    glProgramUniform1i(program, kTwoSided, mesh.triangle_boundary_edges || mesh.inconsistent_windings ? 1 : 0);
+    glProgramUniform1i(program, kTwoSided, mesh.has_boundary || mesh.inconsistent_windings ? 1 : 0);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);

@@ -62,7 +62,8 @@ void check_ink_settings(const InkSettings& s) {
 
 ModelInfo info_of(const GpuMesh& mesh) {
     ModelInfo info;
-    info.vertices = mesh.vertex_count;
+    info.vertices = mesh.welded_vertex_count;
+    info.render_vertices = mesh.vertex_count;
     info.triangles = mesh.triangle_count;
     info.edges = mesh.edge_count;
     info.center = mesh.center;
@@ -87,6 +88,7 @@ Model Model::open(const std::string& path, bool check_hashes) {
     const emesh::View& view = model.mesh_->view;
     model.path_ = path;
     model.info_.vertices = uint32_t(view.vertices.size);
+    model.info_.render_vertices = uint32_t(view.render_vertices.empty() ? view.vertices.size : view.render_vertices.size);
     model.info_.triangles = uint32_t(view.triangles.size);
     model.info_.edges = uint32_t(view.edges.size);
     model.info_.center = model.mesh_->bbox_center;

@@ -98,7 +98,8 @@ struct CameraMatrices {
 
 // What a baked file holds, for framing and for a status line.
 struct ModelInfo {
-    uint32_t vertices = 0;
+    uint32_t vertices = 0;         // welded by position, as `emesh info` counts them
+    uint32_t render_vertices = 0;  // drawn: more than `vertices` where hard edges split the normals
     uint32_t triangles = 0;
     uint32_t edges = 0;
     glm::vec3 center{0.0f};  // the bounding box's center

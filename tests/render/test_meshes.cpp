@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -209,6 +210,61 @@ TestMesh make_tilted_tube(int segments, int rings, double half_length, double ti
     return mesh;
 }
 
+TestMesh make_flat_cube() {
+    TestMesh cube = make_cube();
+    for (const emesh::Triangle& t : cube.triangles) {
+        const float* a = cube.vertices[t.v[0]].position;
+        const float* b = cube.vertices[t.v[1]].position;
+        const float* c = cube.vertices[t.v[2]].position;
+        const float e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        std::array<float, 3> n = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                  e1[0] * e2[1] - e1[1] * e2[0]};
+        const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (float& x : n) x /= length;  // an axis: exactly unit
+        cube.corner_normals.push_back({n, n, n});
+    }
+    return cube;
+}
+
+namespace {
+
+// The render vertices of `mesh` (SPEC.md, format 1.2): per welded vertex in order, one per
+// distinct corner normal (bit for bit), first seen first. False when no vertex has two.
+bool render_vertices_of(const TestMesh& mesh, std::vector<emesh::Vertex>& vertices, std::vector<uint32_t>& map,
+                        std::vector<emesh::Triangle>& triangles) {
+    if (mesh.corner_normals.empty()) return false;
+    std::vector<std::vector<std::pair<std::array<float, 3>, uint32_t>>> normals_of(mesh.vertices.size());
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            auto& seen = normals_of[mesh.triangles[t].v[k]];
+            const std::array<float, 3>& n = mesh.corner_normals[t][k];
+            bool known = false;
+            for (const auto& s : seen) known = known || std::memcmp(s.first.data(), n.data(), sizeof n) == 0;
+            if (!known) seen.push_back({n, 0});
+        }
+    bool split = false;
+    for (uint32_t v = 0; v < normals_of.size(); ++v) {
+        split = split || normals_of[v].size() > 1;
+        for (auto& [normal, id] : normals_of[v]) {
+            id = uint32_t(vertices.size());
+            emesh::Vertex rv = mesh.vertices[v];
+            std::copy(normal.begin(), normal.end(), rv.normal);
+            vertices.push_back(rv);
+            map.push_back(v);
+        }
+    }
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+        emesh::Triangle rt{};
+        for (int k = 0; k < 3; ++k)
+            for (const auto& [normal, id] : normals_of[mesh.triangles[t].v[k]])
+                if (std::memcmp(normal.data(), mesh.corner_normals[t][k].data(), sizeof normal) == 0) rt.v[k] = id;
+        triangles.push_back(rt);
+    }
+    return split;
+}
+
+}  // namespace
+
 std::vector<uint8_t> to_emesh_bytes(const TestMesh& input_mesh, float crease_angle_deg) {
     // Only the vertices some triangle uses, in their order (SPEC.md: one per position used).
     TestMesh mesh;
@@ -225,6 +281,7 @@ std::vector<uint8_t> to_emesh_bytes(const TestMesh& input_mesh, float crease_ang
             for (uint32_t& v : t.v) v = renumbered[v];
             mesh.triangles.push_back(t);
         }
+        mesh.corner_normals = input_mesh.corner_normals;
     }
     // Every triangle side by its unordered pair of vertices: the map keeps the pairs sorted by
     // (smaller, larger), the order SPEC.md asks of EDGE, and each pair's sides in triangle order,
@@ -307,6 +364,14 @@ std::vector<uint8_t> to_emesh_bytes(const TestMesh& input_mesh, float crease_ang
     };
     emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max,
                           input.radius);
+    std::vector<emesh::Vertex> render_vertices;
+    std::vector<uint32_t> render_map;
+    std::vector<emesh::Triangle> render_triangles;
+    if (render_vertices_of(mesh, render_vertices, render_map, render_triangles)) {
+        input.render_vertices = {render_vertices.data(), render_vertices.size()};
+        input.render_map = {render_map.data(), render_map.size()};
+        input.render_triangles = {render_triangles.data(), render_triangles.size()};
+    }
     std::vector<uint8_t> bytes = emesh::serialize(input);
     // A test file is a valid file: anything the validator finds is a mistake here.
     const std::vector<emesh::Error> problems = emesh::validate(bytes.data(), bytes.size());

@@ -2,6 +2,7 @@
 // (no inkbake needed): their images are known from geometry alone.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@ namespace inkfin_test {
 struct TestMesh {
     std::vector<emesh::Vertex> vertices;
     std::vector<emesh::Triangle> triangles;  // counter-clockwise seen from outside
+    // Empty, or per triangle the normal each corner shades with (hard edges where they differ
+    // between triangles at one vertex): the file then holds render vertices (format 1.2).
+    std::vector<std::array<std::array<float, 3>, 3>> corner_normals;
 };
 
 // The unit sphere about the origin: `segments` around the Y axis, `rings` from pole to pole;
@@ -24,6 +28,8 @@ TestMesh make_uv_sphere(int segments, int rings);
 TestMesh make_icosphere(int levels);
 // The cube [-1, 1]^3, 8 shared corners, 12 triangles; normals point out of the corners.
 TestMesh make_cube();
+// make_cube() with hard edges: every corner shades with its face's normal (24 render vertices).
+TestMesh make_flat_cube();
 // make_cube() plus a cube half its size centered at (0, 0, -3): seen from +Z it lies wholly
 // behind the first, so none of its edges may show.
 TestMesh make_cube_hiding_a_cube();
