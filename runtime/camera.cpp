@@ -21,12 +21,33 @@ Camera make_camera(const CameraInput& in) {
     const float aspect = float(in.width) / float(in.height);
     const glm::vec3 target = in.target + (in.pan.x * right + in.pan.y * up) * r;
 
+    // Framing::box: the bounding box's eight corners, relative to its center, in the camera's
+    // axes (right, up, toward the viewer). A box of no size falls back to the sphere.
+    glm::vec3 corners[8];
+    const bool box = in.framing == Framing::box && glm::length(in.box_half) > 0.0f;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 c((i & 1 ? 1.0f : -1.0f) * in.box_half.x, (i & 2 ? 1.0f : -1.0f) * in.box_half.y,
+                          (i & 4 ? 1.0f : -1.0f) * in.box_half.z);
+        corners[i] = glm::vec3(glm::dot(c, right), glm::dot(c, up), glm::dot(c, toward_viewer));
+    }
+
     glm::mat4 projection;
     float distance;
     if (in.ortho) {
-        // Half the shorter side covers radius / fit world units.
-        const float half_short = r / in.fit;
-        const float half_h = in.width >= in.height ? half_short : half_short / aspect;
+        // Sphere: half the shorter side covers radius / fit world units. Box: the box's extent
+        // on screen is fit of the picture on the side that binds.
+        float half_h;
+        if (box) {
+            float extent_x = 0.0f, extent_y = 0.0f;
+            for (const glm::vec3& c : corners) {
+                extent_x = std::max(extent_x, std::abs(c.x));
+                extent_y = std::max(extent_y, std::abs(c.y));
+            }
+            half_h = std::max(extent_y, extent_x / aspect) / in.fit;
+        } else {
+            const float half_short = r / in.fit;
+            half_h = in.width >= in.height ? half_short : half_short / aspect;
+        }
         const float half_w = half_h * aspect;
         distance = 3.0f * r;
         projection = glm::ortho(-half_w, half_w, -half_h, half_h, distance - 1.5f * r,
@@ -36,8 +57,15 @@ Camera make_camera(const CameraInput& in) {
         const float tan_half_fovy =
             in.width >= in.height ? std::tan(half_fov_short) : std::tan(half_fov_short) / aspect;
         // Along the shorter side the frustum's half angle is half_fov_short: a sphere of radius
-        // r / fit at this distance touches it.
+        // r / fit at this distance touches it. A box: the nearest distance at which every
+        // corner's |x| / (distance - z) is within fit of the frustum's tangent (and |y| too).
         distance = (r / in.fit) / std::sin(half_fov_short);
+        if (box) {
+            const float tan_x = in.fit * tan_half_fovy * aspect, tan_y = in.fit * tan_half_fovy;
+            distance = 0.0f;
+            for (const glm::vec3& c : corners)
+                distance = std::max({distance, c.z + std::abs(c.x) / tan_x, c.z + std::abs(c.y) / tan_y});
+        }
         const float near_plane = std::max(distance - 1.01f * r, 0.01f * r);
         projection = glm::perspective(2.0f * std::atan(tan_half_fovy), aspect, near_plane,
                                              distance + 1.01f * r);
@@ -46,7 +74,7 @@ Camera make_camera(const CameraInput& in) {
 }
 
 CameraInput orbit_input(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width, int height,
-                        bool ortho, float fit) {
+                        bool ortho, float fit, Framing framing) {
     CameraInput input;
     input.target = model.center;
     input.radius = model.radius;
@@ -56,12 +84,15 @@ CameraInput orbit_input(const ModelInfo& model, float azimuth_deg, float elevati
     input.fit = fit;
     input.width = width;
     input.height = height;
+    input.framing = framing;
+    input.box_half = model.half_extent;
     return input;
 }
 
 CameraMatrices orbit_camera(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width, int height,
-                            bool ortho, float fit) {
-    const Camera camera = make_camera(orbit_input(model, azimuth_deg, elevation_deg, width, height, ortho, fit));
+                            bool ortho, float fit, Framing framing) {
+    const Camera camera =
+        make_camera(orbit_input(model, azimuth_deg, elevation_deg, width, height, ortho, fit, framing));
     return {camera.view, camera.projection};
 }
 

@@ -24,6 +24,9 @@ struct CameraInput {
     int width = 1;
     int height = 1;
     glm::vec2 pan{0.0f};     // window panning, in model radii along the camera's right and up
+    // Framing::box: fit the bounding box (target +- box_half) instead of the sphere of `radius`.
+    Framing framing = Framing::sphere;
+    glm::vec3 box_half{0.0f};
 };
 
 struct Camera {
@@ -42,7 +45,7 @@ Camera make_camera(const CameraInput& input);
 
 // The orbit around a model that inkfin::orbit_camera() and inkview's view share (no panning).
 CameraInput orbit_input(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width, int height,
-                        bool ortho, float fit);
+                        bool ortho, float fit, Framing framing);
 
 // The camera the passes need from a view and a projection matrix alone (what a program embedding
 // the renderer gives): the eye and the direction toward the viewer come out of the inverse view,

@@ -143,6 +143,7 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
     gpu.triangle_count = uint32_t(view.triangles.size);
     gpu.edge_count = uint32_t(view.evos.size);
     gpu.center = mesh.bbox_center;
+    gpu.bbox_half = mesh.bbox_half;
     gpu.radius = mesh.radius;
     try {
         gpu.vertices = split ? buffer_from_section(view.render_vertices, "the RVTX section")

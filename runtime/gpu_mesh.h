@@ -54,6 +54,7 @@ struct GpuMesh {
     uint32_t triangle_count = 0;
     uint32_t edge_count = 0;
     glm::vec3 center{0.0f};
+    glm::vec3 bbox_half{0.0f};  // half the bounding box's extent per axis
     float radius = 1.0f;
 
     size_t bytes() const {

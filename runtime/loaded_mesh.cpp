@@ -31,6 +31,7 @@ LoadedMesh& LoadedMesh::operator=(LoadedMesh&& other) noexcept {
     file = std::move(other.file);
     view = other.view;
     bbox_center = other.bbox_center;
+    bbox_half = other.bbox_half;
     radius = other.radius;
     hashes = std::move(other.hashes);
     hash_wait_ms = other.hash_wait_ms;
@@ -72,6 +73,8 @@ LoadedMesh load_mesh(const std::string& path, bool check_hashes) {
                       "bad_value: header radius is " + std::to_string(header.radius));
     mesh.bbox_center = 0.5f * (glm::vec3(header.bbox_min[0], header.bbox_min[1], header.bbox_min[2]) +
                                glm::vec3(header.bbox_max[0], header.bbox_max[1], header.bbox_max[2]));
+    mesh.bbox_half = 0.5f * (glm::vec3(header.bbox_max[0], header.bbox_max[1], header.bbox_max[2]) -
+                             glm::vec3(header.bbox_min[0], header.bbox_min[1], header.bbox_min[2]));
     // A single point (or an empty mesh) still gets a camera.
     mesh.radius = header.radius > 0.0f ? header.radius : 1.0f;
     truncate_for_test(mesh);

@@ -17,6 +17,7 @@ struct LoadedMesh {
     emesh::MappedFile file;  // owns the bytes the view points into
     emesh::View view;        // checked by emesh::open(): sizes, strides, every index in range
     glm::vec3 bbox_center{0.0f};
+    glm::vec3 bbox_half{0.0f};  // half the bounding box's extent on each axis
     float radius = 1.0f;     // largest distance of a vertex from bbox_center (never 0)
     // The section and table hashes, being checked on other threads since the file was mapped
     // (null with --ignore-hashes, or once finish_hash_check() has its answer). Declared after

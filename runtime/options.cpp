@@ -162,7 +162,7 @@ ParseResult parse_options(int argc, char** argv) {
     using cli::number_check;
 
     std::string size_text, view_text, light_text, passes_text, background_text, fins_text, ragged_text,
-        creases_text = "on";
+        creases_text = "on", frame_text = "sphere";
     std::optional<float> crease;
 
     app.add_option("file", options.input, "A .emesh file (made by inkbake)")->required();
@@ -188,8 +188,14 @@ ParseResult parse_options(int argc, char** argv) {
     app.add_flag("--ortho", render.ortho, "Orthographic projection (default: perspective)")
         ->group(view_group);
     app.add_option("--fit", render.fit,
-                   "The model's radius spans F of half the shorter side (default: 0.9; F > 0)")
+                   "The model spans F of the picture: its radius F of half the shorter side (--frame sphere), or its "
+                   "bounding box F of the side it binds (--frame box) (default: 0.9; F > 0)")
         ->check(cli::number_above(0))
+        ->group(view_group);
+    app.add_option("--frame", frame_text,
+                   "sphere: the bounding sphere fits, the same size from every view; box: the bounding box as "
+                   "seen fills the picture (a wide model fills a wide picture) (default: sphere)")
+        ->check(CLI::IsMember({"sphere", "box"}))
         ->group(view_group);
 
     auto* look_group = "Look";
@@ -335,6 +341,7 @@ ParseResult parse_options(int argc, char** argv) {
             throw UsageError{"--dump-segments is for --headless"};
         render.crease_angle_deg = crease;
         render.creases = creases_text == "on";
+        render.framing = frame_text == "box" ? Framing::box : Framing::sphere;
         if (!render.creases && crease)
             throw UsageError{"--crease-angle draws creases, --creases off draws none: give one of them"};
         if (options.headless && options.output.empty())

@@ -19,6 +19,7 @@ struct RenderSettings : InkSettings {
     float elevation_deg = 0.0f;
     bool ortho = false;
     float fit = 0.9f;
+    Framing framing = Framing::sphere;  // --frame sphere|box
     // Samples per pixel of inkview's target; 0: one sample, hard-edged ink, the same pixels on
     // every run (tests). With 2 or more, strokes and the shadow line get soft edges.
     int msaa = 0;

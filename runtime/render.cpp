@@ -67,6 +67,7 @@ ModelInfo info_of(const GpuMesh& mesh) {
     info.triangles = mesh.triangle_count;
     info.edges = mesh.edge_count;
     info.center = mesh.center;
+    info.half_extent = mesh.bbox_half;
     info.radius = mesh.radius;
     info.has_field = bool(mesh.field);
     info.has_marks = mesh.seed_count > 0;
@@ -92,6 +93,7 @@ Model Model::open(const std::string& path, bool check_hashes) {
     model.info_.triangles = uint32_t(view.triangles.size);
     model.info_.edges = uint32_t(view.edges.size);
     model.info_.center = model.mesh_->bbox_center;
+    model.info_.half_extent = model.mesh_->bbox_half;
     model.info_.radius = model.mesh_->radius;
     model.info_.has_field = !view.field.empty();
     model.info_.has_marks = !view.seeds.empty();

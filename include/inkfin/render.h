@@ -103,16 +103,22 @@ struct ModelInfo {
     uint32_t triangles = 0;
     uint32_t edges = 0;
     glm::vec3 center{0.0f};  // the bounding box's center
+    glm::vec3 half_extent{0.0f};  // half the bounding box's size on each axis
     float radius = 1.0f;     // the largest distance of a vertex from center (never 0)
     bool has_field = false;  // FELD: hatch and marks can draw
     bool has_marks = false;  // SEED: marks can draw
 };
 
+// How a camera frames the model: Framing::sphere, its bounding sphere spans `fit` of half the
+// shorter side (the same size from every direction: turntables keep their scale);
+// Framing::box, its bounding box as seen from the camera fills `fit` of the picture on the side
+// it binds (a wide model fills the width of a wide picture).
+enum class Framing { sphere, box };
+
 // inkview's camera: looking at the model's center from azimuth (about +Y, from +Z toward +X) and
-// elevation (toward +Y), the model's radius spanning `fit` of half the shorter side of a
-// width x height picture (docs/conventions.md).
+// elevation (toward +Y), framed in a width x height picture (docs/conventions.md).
 CameraMatrices orbit_camera(const ModelInfo& model, float azimuth_deg, float elevation_deg, int width,
-                            int height, bool ortho = false, float fit = 0.9f);
+                            int height, bool ortho = false, float fit = 0.9f, Framing framing = Framing::sphere);
 
 // What the renderer says, once, when asked for something it cannot give: the hatch pass on a
 // file without a field, more stroke segments than this GL can store. Not errors: the picture is

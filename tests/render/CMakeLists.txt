@@ -13,6 +13,7 @@ inkfin_add_gtest(test_render
     program_matches_library_test.cpp
     library_api_test.cpp
     hard_edges_test.cpp
+    framing_test.cpp
     sphere_test.cpp
     outline_test.cpp
     fin_modes_test.cpp

@@ -47,7 +47,8 @@ Picture draw_in_process(const std::string& mesh, const std::vector<std::string>&
         inkfin::OffscreenFramebuffer target(settings.width, settings.height, settings.msaa);
         target.bind();
         renderer.draw(settings, inkfin::orbit_camera(renderer.info(), settings.azimuth_deg, settings.elevation_deg,
-                                                     settings.width, settings.height, settings.ortho, settings.fit));
+                                                     settings.width, settings.height, settings.ortho, settings.fit,
+                                                     settings.framing));
         // --dump-segments as the program writes it, from the same frame.
         const std::string& dump = parsed.options.dump_segments;
         if (!dump.empty()) {
