@@ -37,6 +37,9 @@ add_library(inkbake_core STATIC
   bake/diagonals.cpp
   bake/normals.cpp
   bake/topology.cpp
+  bake/crease_runs.cpp
+  bake/corner_normals.cpp
+  bake/creases.cpp
   bake/orientation.cpp
   bake/evo.cpp
   bake/subdivide.cpp

@@ -53,6 +53,14 @@ void print_stats(const std::string& output, const inkbake::BakedMesh& m, double 
            (unsigned long long)s.flipped_triangles, (unsigned long long)s.inconsistent_edges);
     printf("  normals     %llu given, %llu computed, %llu fallback\n", (unsigned long long)s.given_normals_used,
            (unsigned long long)s.computed_normals, (unsigned long long)s.fallback_normals);
+    printf("  creases     %llu above the angle, %llu of them on long runs, %llu hard normal edges\n",
+           (unsigned long long)s.angle_crease_edges, (unsigned long long)s.run_crease_edges,
+           (unsigned long long)s.hard_normal_edges);
+    if (m.render_vertices.empty())
+        printf("  render      none: every vertex has one normal (CREASE is the plain angle rule)\n");
+    else
+        printf("  render      %zu vertices: %llu welded vertices have more than one normal\n", m.render_vertices.size(),
+               (unsigned long long)s.split_vertices);
     if (s.subdivision_input_faces)
         printf("  subdivision %llu faces -> %llu faces, %llu edges kept sharp (creases, non-manifold) besides the "
                "boundary; %llu given normals dropped (recomputed on the refined surface)\n",
@@ -96,9 +104,16 @@ int run(int argc, char** argv) {
         ->check(CLI::IsMember({"y", "z"}))
         ->group("Geometry");
     app.add_option("--crease-angle", options.crease_angle_deg,
-                   "Flag edges with a dihedral angle above DEG as creases (default: 40, range 0 to 180)")
+                   "Edges with a dihedral angle above DEG may be creases (default: 40, range 0 to 180): hard "
+                   "edges of the shading, sharp under --subdivide")
         ->check(inkfin::cli::number_from(0, 180))
         ->type_name("DEG")
+        ->group("Geometry");
+    app.add_option("--crease-min-run", options.crease_min_run,
+                   "...if they lie on a roughly straight run of such edges at least R model radii long "
+                   "(default: 0.2; 0: every edge above the angle), which keeps scan noise smooth")
+        ->check(inkfin::cli::number_at_least(0))
+        ->type_name("R")
         ->group("Geometry");
     app.add_flag("--keep-orientation", keep_orientation,
                  "Keep the input's triangle winding (default: make it consistent, outward when closed)")

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "corner_normals.h"
+#include "creases.h"
 #include "curvature.h"
 #include "diagonals.h"
 #include "direction_field.h"
@@ -184,10 +186,12 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     }
     release(weld.positions);
     release(weld.remap);
+    // The model's radius, as the header stores it: the crease runs are measured in it. A model
+    // whose radius overflows floats (coordinates near 3.4e38) could only be written with an
+    // infinity, which never is.
+    float radius;
     {
-        // The header stores bounds and radius as floats: a model whose radius overflows them
-        // (coordinates near 3.4e38) could only be written with an infinity, which never is.
-        float lo[3], hi[3], radius;
+        float lo[3], hi[3];
         emesh::compute_bounds({out.vertices.data(), out.vertices.size()}, lo, hi, radius);
         if (!std::isfinite(radius)) return {"coordinates too large: the model's radius overflows 32-bit floats"};
     }
@@ -219,6 +223,17 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     run_concurrently(
         [&] { compute_vertex_normals(out.vertices, out.triangles, tris, soup.normals, st); },
         [&] { out.edges = build_edges(groups, out.triangles, input_edges, out.vertices, options.crease_angle_deg, st); });
+
+    // Creases and the render vertices they split (creases.h). Needs the edges' angle flags.
+    stage("creases", 0.75);
+    {
+        const std::vector<uint32_t> corner_given = corner_given_normals(out.triangles, tris);
+        RenderVertices render = decide_creases(out.edges, groups, out.vertices, out.triangles, corner_given, soup.normals,
+                                               double(options.crease_min_run) * double(radius), st);
+        out.render_vertices = std::move(render.vertices);
+        out.render_map = std::move(render.map);
+        out.render_triangles = std::move(render.triangles);
+    }
 
     if (st.inconsistent_edges_found) {
         std::string what = plural(st.inconsistent_edges_found, "edge joins", "edges join") +

@@ -17,7 +17,11 @@ enum class SubdivisionScheme { catmark, loop, bilinear };
 struct BakeOptions {
     float weld_epsilon = 0.0f;       // 0: weld bit-identical positions only (-0 equals +0)
     UpAxis up = UpAxis::y;           // z: the input is Z-up and is turned to inkfin's Y-up
-    float crease_angle_deg = 40.0f;  // edges whose dihedral angle exceeds this get kEdgeCrease
+    // Creases (creases.h): edges above the angle on a run of at least crease_min_run model radii,
+    // and hard normal edges. They are also auto smooth's hard edges and the edges subdivision
+    // keeps sharp.
+    float crease_angle_deg = 40.0f;
+    float crease_min_run = 0.2f;     // 0: every edge above the angle (the plain angle rule)
     bool fix_orientation = true;     // make triangle winding consistent (and outward when closed)
     // Uniform subdivision (OpenSubdiv) of the welded polygons before anything else is built.
     int subdivide_levels = 0;
@@ -40,6 +44,11 @@ struct BakeStats {
     uint64_t given_normals_used = 0, computed_normals = 0, fallback_normals = 0;
     uint64_t unusable_given_normals = 0;    // corners whose given normal is zero, NaN or infinite
     uint64_t boundary_edges = 0, nonmanifold_edges = 0, crease_edges = 0, diagonal_edges = 0;
+    uint64_t angle_crease_edges = 0;        // edges above the crease angle (the plain angle rule)
+    uint64_t run_crease_edges = 0;          // of those, on a run of at least crease_min_run radii
+    uint64_t hard_normal_edges = 0;         // edges whose faces use different render vertices
+    uint64_t render_vertices = 0;           // 0 when the mesh needs none (every vertex one normal)
+    uint64_t split_vertices = 0;            // welded vertices with two or more render vertices
     uint64_t inconsistent_edges_found = 0;  // before orientation repair
     uint64_t inconsistent_edges = 0;        // after (non-orientable parts keep some)
     uint64_t flipped_triangles = 0;
@@ -70,6 +79,11 @@ struct BakedMesh {
     // No EVOs: they are derived from edges and vertices as the file is written (evo.h).
     std::vector<emesh::FieldSample> field;  // empty unless BakeOptions::field
     std::vector<emesh::Seed> seeds;         // empty unless BakeOptions::marks
+    // Format 1.2's render vertices (corner_normals.h): all three empty for a smooth mesh, whose
+    // corners all shade with VERT's normals.
+    std::vector<emesh::Vertex> render_vertices;
+    std::vector<uint32_t> render_map;
+    std::vector<emesh::Triangle> render_triangles;
     BakeStats stats;
     std::vector<StageTime> stage_times;
     std::vector<std::string> warnings;

@@ -72,6 +72,13 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
     j += std::string(",\"up\":\"") + (o.up == UpAxis::z ? "z" : "y") + "\"";
     snprintf(buf, sizeof buf, "%.9g", double(o.crease_angle_deg));
     j += std::string(",\"crease_angle\":") + buf;
+    // Only a 1.2 file (one with render vertices) carries the run rule's CREASE flags; a 1.0 or
+    // 1.1 file's are the plain angle rule, and its META stays as it was.
+    const bool render = !m.render_vertices.empty();
+    if (render) {
+        snprintf(buf, sizeof buf, "%.9g", double(o.crease_min_run));
+        j += std::string(",\"crease_min_run\":") + buf;
+    }
     j += std::string(",\"fix_orientation\":") + (o.fix_orientation ? "true" : "false");
     if (o.subdivide_levels > 0) {
         const char* scheme = o.scheme == SubdivisionScheme::loop ? "loop" : o.scheme == SubdivisionScheme::bilinear ? "bilinear" : "catmark";
@@ -97,6 +104,10 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
         j += "," + field("subdivision_input_faces", s.subdivision_input_faces) + "," +
              field("subdivision_output_faces", s.subdivision_output_faces) + "," + field("sharp_edges", s.sharp_edges) +
              "," + field("dropped_given_normals", s.dropped_given_normals);
+    if (render)
+        j += "," + field("render_vertices", m.render_vertices.size()) + "," + field("split_vertices", s.split_vertices) +
+             "," + field("angle_crease_edges", s.angle_crease_edges) + "," + field("run_crease_edges", s.run_crease_edges) +
+             "," + field("hard_normal_edges", s.hard_normal_edges);
     if (!m.field.empty()) j += "," + field("field_undirected_vertices", s.field_undirected_vertices);
     if (!m.seeds.empty()) {
         snprintf(buf, sizeof buf, "%.9g", s.seed_spacing);

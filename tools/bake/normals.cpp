@@ -7,6 +7,23 @@
 
 namespace inkbake {
 
+unsigned angle_weighted_corners(const Vec3d p[3], Vec3d out[3]) {
+    const Vec3d n = cross(p[1] - p[0], p[2] - p[0]);
+    const double nl = length(n);
+    if (!(nl > 0)) return 0;  // zero area: no direction to contribute
+    unsigned used = 0;
+    for (int k = 0; k < 3; ++k) {
+        const Vec3d e1 = p[(k + 1) % 3] - p[k], e2 = p[(k + 2) % 3] - p[k];
+        const double l1 = length(e1), l2 = length(e2);
+        if (!(l1 > 0 && l2 > 0)) continue;
+        const double c = std::fmax(-1.0, std::fmin(1.0, dot(e1, e2) / (l1 * l2)));
+        const double w = std::acos(c) / nl;  // angle times the unit normal
+        out[k] = {n.x * w, n.y * w, n.z * w};
+        used |= 1u << k;
+    }
+    return used;
+}
+
 void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vector<emesh::Triangle>& triangles,
                             const std::vector<SoupTriangle>& corner_normals, const std::vector<Vec3f>& given,
                             BakeStats& stats) {
@@ -45,20 +62,10 @@ void compute_vertex_normals(std::vector<emesh::Vertex>& vertices, const std::vec
             const emesh::Triangle& tri = triangles[t];
             const Vec3d p[3] = {position_of(vertices, tri.v[0]), position_of(vertices, tri.v[1]),
                                 position_of(vertices, tri.v[2])};
-            Vec3d n = cross(p[1] - p[0], p[2] - p[0]);
-            const double nl = length(n);
-            if (!(nl > 0)) continue;  // zero area: no direction to contribute
-            for (int k = 0; k < 3; ++k) {
-                Vec3d e1 = p[(k + 1) % 3] - p[k], e2 = p[(k + 2) % 3] - p[k];
-                const double l1 = length(e1), l2 = length(e2);
-                if (!(l1 > 0 && l2 > 0)) continue;
-                const double c = std::fmax(-1.0, std::fmin(1.0, dot(e1, e2) / (l1 * l2)));
-                const double w = std::acos(c) / nl;  // angle times the unit normal
-                Vec3d& sum = computed_sum[tri.v[k]];
-                sum.x += n.x * w;
-                sum.y += n.y * w;
-                sum.z += n.z * w;
-            }
+            Vec3d share[3];
+            const unsigned used = angle_weighted_corners(p, share);
+            for (int k = 0; k < 3; ++k)
+                if (used & (1u << k)) computed_sum[tri.v[k]] += share[k];
         }
     }
     for (size_t i = 0; i < nv; ++i) {

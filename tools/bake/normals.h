@@ -5,8 +5,16 @@
 
 #include "baked_mesh.h"
 #include "triangulate.h"
+#include "vec3d.h"
 
 namespace inkbake {
+
+// Each corner's share of an angle-weighted vertex normal (Thuermer & Wuethrich 1998): the
+// triangle's unit normal times the corner's angle, in out[k]. Returns a bit mask of the corners
+// that contribute (none for a zero-area triangle, not corner k when a side leaving it has zero
+// length). The welded normals below and the corner normals of auto smooth (corner_normals.h) both
+// sum these, so a smooth vertex gets the same normal from either.
+unsigned angle_weighted_corners(const Vec3d p[3], Vec3d out[3]);
 
 // Given normals win: a vertex with at least one finite given normal on a kept triangle gets the
 // normalized sum of those (corners that split a vertex's normals are averaged, since the file has

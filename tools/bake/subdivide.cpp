@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 
+#include "crease_runs.h"
 #include "triangulate.h"
 #include "vec3d.h"
 
@@ -96,10 +97,11 @@ CoarseMesh coarse_mesh(const PolygonSoup& soup, const WeldResult& weld, bool tri
     return m;
 }
 
-// Edges to keep infinitely sharp: interior edges whose two faces meet at a dihedral angle above
-// the crease angle (the same test build_edges uses for kEdgeCrease, on the polygons' Newell
-// normals) and non-manifold edges. Boundary edges are left to the boundary interpolation rule.
-std::vector<Far::Index> sharp_edges(const CoarseMesh& m, float crease_angle_deg) {
+// Edges to keep infinitely sharp: the creases of the coarse mesh by the bake's rule (b) (their
+// two faces meet at a dihedral angle above the crease angle, on the polygons' Newell normals, and
+// they lie on a long enough run, crease_runs.h) and non-manifold edges. Boundary edges are left
+// to the boundary interpolation rule.
+std::vector<Far::Index> sharp_edges(const CoarseMesh& m, const BakeOptions& options) {
     std::vector<Vec3d> normals(m.face_sizes.size());
     std::vector<size_t> first(m.face_sizes.size() + 1, 0);
     for (size_t f = 0; f < m.face_sizes.size(); ++f) first[f + 1] = first[f] + size_t(m.face_sizes[f]);
@@ -126,23 +128,53 @@ std::vector<Far::Index> sharp_edges(const CoarseMesh& m, float crease_angle_deg)
     std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
         return a.lo != b.lo ? a.lo < b.lo : a.hi != b.hi ? a.hi < b.hi : a.face < b.face;
     });
-    const double cos_crease = std::cos(double(crease_angle_deg) * M_PI / 180.0);
+    const double cos_crease = std::cos(double(options.crease_angle_deg) * M_PI / 180.0);
+    auto position = [&](Far::Index v) {
+        const Vec3f& p = m.positions[size_t(v)];
+        return Vec3d{p.x, p.y, p.z};
+    };
+    auto centroid = [&](uint32_t f) {
+        Vec3d c;
+        for (size_t k = first[f]; k < first[f + 1]; ++k) c += position(m.corners[k]);
+        return (1.0 / double(first[f + 1] - first[f])) * c;
+    };
     std::vector<Far::Index> pairs;
+    std::vector<CreaseCandidate> candidates;
     for (size_t i = 0; i < sides.size();) {
         size_t j = i;
         while (j < sides.size() && sides[j].lo == sides[i].lo && sides[j].hi == sides[i].hi) ++j;
-        bool sharp = j - i > 2;
-        if (j - i == 2) {
-            double c = dot(normals[sides[i].face], normals[sides[i + 1].face]);
-            if (sides[i].forward == sides[i + 1].forward) c = -c;  // windings disagree
-            sharp = c < cos_crease;
-        }
-        if (sharp) {
+        if (j - i > 2) {
             pairs.push_back(sides[i].lo);
             pairs.push_back(sides[i].hi);
+        } else if (j - i == 2) {
+            const Side& a = sides[i];
+            const Side& b = sides[i + 1];
+            double c = dot(normals[a.face], normals[b.face]);
+            if (a.forward == b.forward) c = -c;  // windings disagree
+            if (c < cos_crease) {
+                // A ridge when the other face lies below this one's plane, as build_edges' records say.
+                const Vec3d p0 = position(a.lo), p1 = position(a.hi);
+                const bool ridge = dot(normals[a.face], centroid(b.face) - p0) < 0;
+                candidates.push_back({uint32_t(a.lo), uint32_t(a.hi), p0, p1, ridge});
+            }
         }
         i = j;
     }
+    // Measured in the coarse mesh's radius, as the file's header measures the baked one.
+    Vec3d lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (const Vec3f& p : m.positions) {
+        lo = {std::min(lo.x, double(p.x)), std::min(lo.y, double(p.y)), std::min(lo.z, double(p.z))};
+        hi = {std::max(hi.x, double(p.x)), std::max(hi.y, double(p.y)), std::max(hi.z, double(p.z))};
+    }
+    const Vec3d center = 0.5 * (lo + hi);
+    double radius = 0;
+    for (const Vec3f& p : m.positions) radius = std::max(radius, length(Vec3d{p.x, p.y, p.z} - center));
+    const std::vector<uint8_t> kept = select_crease_runs(candidates, double(options.crease_min_run) * radius);
+    for (size_t i = 0; i < candidates.size(); ++i)
+        if (kept[i]) {
+            pairs.push_back(Far::Index(candidates[i].v0));
+            pairs.push_back(Far::Index(candidates[i].v1));
+        }
     return pairs;
 }
 
@@ -184,7 +216,7 @@ std::string subdivide_soup(PolygonSoup& soup, const WeldResult& weld, const Bake
     const bool loop = options.scheme == SubdivisionScheme::loop;
     CoarseMesh coarse = coarse_mesh(soup, weld, loop, stats);
     if (coarse.face_sizes.empty()) return {};  // nothing to refine: the bake reports "no triangles"
-    const std::vector<Far::Index> creases = sharp_edges(coarse, options.crease_angle_deg);
+    const std::vector<Far::Index> creases = sharp_edges(coarse, options);
     const std::vector<float> crease_weights(creases.size() / 2, Sdc::Crease::SHARPNESS_INFINITE);
     stats.sharp_edges = creases.size() / 2;
     stats.subdivision_input_faces = coarse.face_sizes.size();
