@@ -38,6 +38,7 @@ add_library(inkbake_core STATIC
   bake/normals.cpp
   bake/topology.cpp
   bake/crease_runs.cpp
+  bake/crease_candidates.cpp
   bake/corner_normals.cpp
   bake/creases.cpp
   bake/orientation.cpp

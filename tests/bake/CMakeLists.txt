@@ -10,4 +10,6 @@ inkfin_add_gtest(test_bake
     subdivide_test.cpp
     field_test.cpp
     seeds_test.cpp
+    crease_runs_test.cpp
+    corner_normals_test.cpp
   LIBS inkbake_core)

@@ -78,6 +78,56 @@ inkbake::PolygonSoup uv_sphere(int rings, int segments) {
     return soup(p, faces);
 }
 
+inkbake::PolygonSoup cube_quads_with_face_normals() {
+    inkbake::PolygonSoup s;
+    s.positions = cube_corners();
+    // The outward normal of each of kCubeQuads, read off its corners: the first quad's corners
+    // all have bit 2 clear (z = -1), and so on.
+    s.normals = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {-1, 0, 0}, {1, 0, 0}};
+    for (uint32_t f = 0; f < kCubeQuads.size(); ++f) {
+        const uint32_t n[4] = {f, f, f, f};
+        s.add_polygon(kCubeQuads[f].data(), n, 4);
+    }
+    return s;
+}
+
+inkbake::PolygonSoup cylinder(int segments, bool with_normals) {
+    inkbake::PolygonSoup s;
+    const uint32_t n = uint32_t(segments);
+    for (int ring = 0; ring < 2; ++ring)
+        for (int i = 0; i < segments; ++i) {
+            const double a = 2 * M_PI * i / segments;
+            s.positions.push_back({float(std::cos(a)), ring ? 1.f : -1.f, float(std::sin(a))});
+            if (ring == 0) s.normals.push_back({float(std::cos(a)), 0.f, float(std::sin(a))});
+        }
+    s.positions.push_back({0, -1, 0});
+    s.positions.push_back({0, 1, 0});
+    s.normals.push_back({0, -1, 0});
+    s.normals.push_back({0, 1, 0});
+    const uint32_t bottom = 2 * n, top = 2 * n + 1;
+    for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t j = (i + 1) % n;
+        const uint32_t side[4] = {i, n + i, n + j, j};
+        const uint32_t side_normals[4] = {i, i, j, j};
+        s.add_polygon(side, with_normals ? side_normals : nullptr, 4);
+        const uint32_t low[3] = {bottom, i, j}, low_normals[3] = {n, n, n};
+        s.add_polygon(low, with_normals ? low_normals : nullptr, 3);
+        const uint32_t high[3] = {top, n + j, n + i}, high_normals[3] = {n + 1, n + 1, n + 1};
+        s.add_polygon(high, with_normals ? high_normals : nullptr, 3);
+    }
+    if (!with_normals) s.normals.clear();
+    return s;
+}
+
+Vec3f cube_face_normal(const inkbake::BakedMesh& m, const emesh::Triangle& t) {
+    float n[3] = {0, 0, 0};
+    for (int a = 0; a < 3; ++a) {
+        const float c = m.vertices[t.v[0]].position[a];
+        if (m.vertices[t.v[1]].position[a] == c && m.vertices[t.v[2]].position[a] == c) n[a] = c > 0 ? 1.f : -1.f;
+    }
+    return {n[0], n[1], n[2]};
+}
+
 inkbake::BakedMesh bake_ok(inkbake::PolygonSoup s, const inkbake::BakeOptions& options) {
     inkbake::BakedMesh m;
     inkbake::BakeError e = inkbake::bake(std::move(s), options, m);

@@ -10,10 +10,11 @@
 namespace inkbake {
 namespace {
 
-// A vertex where more candidates meet than this is the apex of a fan of lines (a cone's tip), not
-// a point on a line: it links none of them, which also keeps the pairing below from growing
-// quadratically.
-constexpr size_t kMaxPairedAtVertex = 64;
+// A point on crease lines has two candidates (a line passing), three (a box's corner) or four (two
+// lines crossing). More is a spike or a cone's tip: a scan's noisy vertex pushed out makes all of
+// its fan's edges candidates, and in a regular triangulation opposite ones continue straight. Such
+// a vertex links none of them (on the bunny.ply scan this halves the noise runs kept).
+constexpr size_t kMaxPairedAtVertex = 4;
 
 uint32_t find_root(std::vector<uint32_t>& parent, uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -24,7 +25,8 @@ uint32_t find_root(std::vector<uint32_t>& parent, uint32_t x) {
 
 std::vector<uint8_t> select_crease_runs(const std::vector<CreaseCandidate>& candidates, double min_length) {
     const size_t n = candidates.size();
-    std::vector<uint8_t> kept(n, 1);
+    std::vector<uint8_t> kept(n);
+    for (size_t i = 0; i < n; ++i) kept[i] = !candidates[i].noise;
     if (!(min_length > 0) || n == 0) return kept;
 
     // Each candidate at both of its ends, grouped by vertex (ties in candidate order).
@@ -54,7 +56,7 @@ std::vector<uint8_t> select_crease_runs(const std::vector<CreaseCandidate>& cand
                 for (size_t b = a + 1; b < last; ++b) {
                     const CreaseCandidate& ca = candidates[ends[a].second];
                     const CreaseCandidate& cb = candidates[ends[b].second];
-                    if (ca.ridge != cb.ridge) continue;
+                    if (ca.noise || cb.noise || ca.ridge != cb.ridge) continue;
                     // Arriving at v along a, leaving along b.
                     const Vec3d in = ca.v0 == v ? ca.p0 - ca.p1 : ca.p1 - ca.p0;
                     const Vec3d out = cb.v0 == v ? cb.p1 - cb.p0 : cb.p0 - cb.p1;
@@ -82,7 +84,7 @@ std::vector<uint8_t> select_crease_runs(const std::vector<CreaseCandidate>& cand
     std::vector<double> run_length(n, 0.0);
     for (uint32_t i = 0; i < n; ++i)
         run_length[find_root(parent, i)] += length(candidates[i].p1 - candidates[i].p0);
-    for (uint32_t i = 0; i < n; ++i) kept[i] = run_length[find_root(parent, i)] >= min_length;
+    for (uint32_t i = 0; i < n; ++i) kept[i] = !candidates[i].noise && run_length[find_root(parent, i)] >= min_length;
 
     // Bridges: judged against the kept runs alone, so the order of candidates does not matter.
     std::vector<uint32_t> on_kept;  // vertices with a kept candidate, sorted
@@ -91,28 +93,9 @@ std::vector<uint8_t> select_crease_runs(const std::vector<CreaseCandidate>& cand
     auto touches_kept = [&](uint32_t v) { return std::binary_search(on_kept.begin(), on_kept.end(), v); };
     std::vector<uint8_t> result = kept;
     for (uint32_t i = 0; i < n; ++i)
-        if (!kept[i] && touches_kept(candidates[i].v0) && touches_kept(candidates[i].v1)) result[i] = 1;
+        if (!kept[i] && !candidates[i].noise && touches_kept(candidates[i].v0) && touches_kept(candidates[i].v1))
+            result[i] = 1;
     return result;
-}
-
-std::vector<uint8_t> select_edge_crease_runs(const EdgeList& edges, const std::vector<emesh::Vertex>& vertices,
-                                             double min_length) {
-    std::vector<CreaseCandidate> candidates;
-    std::vector<uint32_t> edge_of;
-    for (uint32_t e = 0; e < edges.size(); ++e) {
-        const emesh::Edge& edge = edges[e];
-        if (!(edge.flags & emesh::kEdgeCrease)) continue;
-        const Vec3d p0 = position_of(vertices, edge.v0), p1 = position_of(vertices, edge.v1);
-        // f0 is (v0, v1, v2) in its own winding; f1's third vertex below f0's plane is a ridge.
-        const Vec3d n0 = cross(p1 - p0, position_of(vertices, edge.v2) - p0);
-        const bool ridge = dot(n0, position_of(vertices, edge.v3) - p0) < 0;
-        candidates.push_back({edge.v0, edge.v1, p0, p1, ridge});
-        edge_of.push_back(e);
-    }
-    const std::vector<uint8_t> kept = select_crease_runs(candidates, min_length);
-    std::vector<uint8_t> per_edge(edges.size(), 0);
-    for (size_t i = 0; i < kept.size(); ++i) per_edge[edge_of[i]] = kept[i];
-    return per_edge;
 }
 
 }  // namespace inkbake

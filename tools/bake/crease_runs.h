@@ -10,21 +10,20 @@
 //    direction turns by at most kMaxRunTurnDeg from one edge to the next, and both bend the same
 //    way (both ridges or both valleys). Noise edges zigzag and alternate ridge and valley, so they
 //    form short runs even where they touch each other in large connected networks; a cylinder rim
-//    of n segments turns by 360/n degrees per vertex and stays one run (n >= 8).
+//    of n segments turns by 360/n degrees per vertex and stays one run (n >= 8). A vertex where
+//    more than four candidates meet (a spike, a cone's tip) is no point of a line and links none.
 //  - A run is kept when its total length is at least `min_length` (--crease-min-run model radii).
 //  - A short candidate whose two ends both lie on kept runs is kept too: the short side of a thin
 //    plate joins its long edges at right angles, so it is no continuation of them, and yet it is
 //    the same designed edge network.
 //
-// The bake uses this for the CREASE flags, for the hard edges of auto smooth (corner_normals.h)
-// and for the edges subdivision keeps sharp (subdivide.h), so the three agree.
+// The bake uses this for the CREASE flags and the hard edges of auto smooth (on the candidates of
+// crease_candidates.h), and for the edges subdivision keeps sharp (subdivide.h), so they agree.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include "baked_mesh.h"
-#include "topology.h"
 #include "vec3d.h"
 
 namespace inkbake {
@@ -37,17 +36,14 @@ struct CreaseCandidate {
     uint32_t v0, v1;  // endpoints
     Vec3d p0, p1;     // their positions
     bool ridge;       // the faces bend away from their normals across it (convex); else a valley
+    // Above the angle on its faces alone, not on a wider look (crease_candidates.h): never kept,
+    // but it still counts towards kMaxPairedAtVertex, since a spike is a spike however it is judged.
+    bool noise = false;
 };
 
 // Per candidate, 1 when it lies on a kept run (or joins two), else 0. min_length <= 0 keeps every
-// candidate: the plain angle rule. Deterministic: depends on the candidates' order only through
+// candidate but the noise ones: the plain angle rule. Deterministic: depends on the candidates' order only through
 // ties, which are broken by index.
 std::vector<uint8_t> select_crease_runs(const std::vector<CreaseCandidate>& candidates, double min_length);
-
-// The same rule on the bake's edge records: the candidates are the manifold edges that
-// build_edges flagged kEdgeCrease (their dihedral exceeds the crease angle), and the result has one
-// entry per edge, 1 for the candidates that are kept.
-std::vector<uint8_t> select_edge_crease_runs(const EdgeList& edges, const std::vector<emesh::Vertex>& vertices,
-                                             double min_length);
 
 }  // namespace inkbake

@@ -2,7 +2,7 @@
 // then rule (a) from them.
 #include "creases.h"
 
-#include "crease_runs.h"
+#include "crease_candidates.h"
 
 namespace inkbake {
 namespace {
@@ -18,8 +18,10 @@ uint32_t render_corner(const std::vector<emesh::Triangle>& triangles, const Rend
 
 RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const std::vector<emesh::Vertex>& vertices,
                               const std::vector<emesh::Triangle>& triangles, const std::vector<uint32_t>& corner_given,
-                              const std::vector<Vec3f>& given, double min_length, BakeStats& stats) {
-    const std::vector<uint8_t> on_run = select_edge_crease_runs(edges, vertices, min_length);
+                              const std::vector<Vec3f>& given, float crease_angle_deg, double min_length,
+                              BakeStats& stats) {
+    const std::vector<uint8_t> on_run =
+        select_edge_creases(edges, groups, triangles, vertices, crease_angle_deg, min_length);
     std::vector<uint8_t> hard(edges.size());
     for (size_t e = 0; e < edges.size(); ++e) {
         stats.angle_crease_edges += (edges[e].flags & emesh::kEdgeCrease) != 0;

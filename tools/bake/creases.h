@@ -4,7 +4,8 @@
 // An edge (with two faces) is a crease when
 //  (a) its two faces' corners at the edge use different render vertices (a hard normal edge:
 //      given normals that differ there, or an auto smooth split), or
-//  (b) its dihedral angle exceeds --crease-angle and it lies on a run of such edges at least
+//  (b) its dihedral angle exceeds --crease-angle, on its faces and on side planes a little away
+//      from it (crease_candidates.h), and it lies on a run of such edges at least
 //      --crease-min-run model radii long (crease_runs.h).
 // Rule (b) also decides the hard edges of auto smooth (corner_normals.h), with non-manifold
 // and inconsistently wound edges, so shading and lines agree.
@@ -29,6 +30,7 @@ namespace inkbake {
 // Fills the crease and render counts of `stats`.
 RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const std::vector<emesh::Vertex>& vertices,
                               const std::vector<emesh::Triangle>& triangles, const std::vector<uint32_t>& corner_given,
-                              const std::vector<Vec3f>& given, double min_length, BakeStats& stats);
+                              const std::vector<Vec3f>& given, float crease_angle_deg, double min_length,
+                              BakeStats& stats);
 
 }  // namespace inkbake
