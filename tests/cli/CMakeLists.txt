@@ -15,6 +15,7 @@ inkfin_add_gtest(test_cli
     kill_during_write_test.cpp
     usage_messages_test.cpp
     depfile_test.cpp
+    hard_edges_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli inkbake emesh)
 # The git the build's revision came from (empty when there was none), to check --version against.

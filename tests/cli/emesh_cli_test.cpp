@@ -19,6 +19,13 @@ std::string baked_cube(const std::string& dir) {
     return dir + "/cube.emesh";
 }
 
+// The cube baked as one smooth surface (no edge above the crease angle): a file without RVTX.
+std::string baked_smooth_cube(const std::string& dir) {
+    write_file(dir + "/cube.obj", inkfin_test::kCubeObj);
+    EXPECT_EQ(cli_test::inkbake({dir + "/cube.obj", "-o", dir + "/cube.emesh", "--crease-angle", "95"}).exit_code, 0);
+    return dir + "/cube.emesh";
+}
+
 }  // namespace
 
 TEST(EmeshCli, ValidFileValidates) {
@@ -108,7 +115,7 @@ TEST(EmeshCli, InfoReportsRenderVertices) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("  vertices   8\n  render     24 vertices (RVTX: split where normals differ)\n"), std::string::npos) << r.out;
 
-    const std::string baked = baked_cube(fresh_dir("render_info"));
+    const std::string baked = baked_smooth_cube(fresh_dir("render_info"));
     j = cli_test::info_json(baked);
     EXPECT_EQ(j["vertices"], 8);
     EXPECT_EQ(j["render_vertices"], 8);
@@ -135,7 +142,7 @@ TEST(EmeshCli, DumpRenderVerticesGivesEachWithItsWeldedVertex) {
         EXPECT_EQ(nonzero, 1) << d["normals"][i];
     }
     // Without RVTX: the welded vertices, each its own.
-    const std::string baked = baked_cube(fresh_dir("render_dump"));
+    const std::string baked = baked_smooth_cube(fresh_dir("render_dump"));
     d = nlohmann::json::parse(emesh({"dump", baked, "render_vertices", "--json"}).out);
     const nlohmann::json plain = nlohmann::json::parse(emesh({"dump", baked, "vertices", "--json"}).out);
     EXPECT_EQ(d["positions"], plain["positions"]);

@@ -47,12 +47,13 @@ uint32_t u32_at(const std::string& b, size_t at) {
 }
 void put_u64(std::string& b, size_t at, uint64_t v) { std::memcpy(&b[at], &v, 8); }
 
-// The baked cube with its META, the last section inkbake writes, replaced by `meta` of any
-// length: the entry's size and count and the file size follow (SPEC.md's offsets), the hashes
-// do not (`info` and `dump` do not check them).
+// The baked cube with its META, the last section inkbake writes (for a file without render
+// vertices: the cube baked smooth), replaced by `meta` of any length: the entry's size and count
+// and the file size follow (SPEC.md's offsets), the hashes do not (`info` and `dump` do not
+// check them).
 std::string cube_with_meta(const std::string& dir, const std::string& meta) {
     write_file(dir + "/cube.obj", inkfin_test::kCubeObj);
-    EXPECT_EQ(cli_test::inkbake({dir + "/cube.obj", "-o", dir + "/cube.emesh"}).exit_code, 0);
+    EXPECT_EQ(cli_test::inkbake({dir + "/cube.obj", "-o", dir + "/cube.emesh", "--crease-angle", "95"}).exit_code, 0);
     std::string bytes = read_file(dir + "/cube.emesh");
     const uint64_t table = u64_at(bytes, 24);
     const uint32_t count = u32_at(bytes, 32), entry_size = u32_at(bytes, 36);

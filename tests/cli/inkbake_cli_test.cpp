@@ -17,15 +17,16 @@ TEST(InkbakeCli, BakesAQuadCubeWithTheContractCounts) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err, "");
     nlohmann::json info = cli_test::info_json(dir + "/cube.emesh");
-    EXPECT_EQ(info["version"], "1.0");
+    EXPECT_EQ(info["version"], "1.2");  // its hard edges split the corners: render vertices
     EXPECT_EQ(info["vertices"], 8);
+    EXPECT_EQ(info["render_vertices"], 24);
     EXPECT_EQ(info["triangles"], 12);
     EXPECT_EQ(info["edges"], 18);
     EXPECT_EQ(info["boundary_edges"], 0);
     EXPECT_EQ(info["nonmanifold_edges"], 0);
     EXPECT_EQ(info["bbox_min"], nlohmann::json({-1.0, -1.0, -1.0}));
     EXPECT_EQ(info["bbox_max"], nlohmann::json({1.0, 1.0, 1.0}));
-    ASSERT_EQ(info["sections"].size(), 5u);
+    ASSERT_EQ(info["sections"].size(), 8u);  // VERT TRIS EDGE EVOS META, RVTX RMAP RTRI
     for (const auto& s : info["sections"]) {
         EXPECT_EQ(s["offset"].get<uint64_t>() % 4096, 0u);
         EXPECT_EQ(s["size"].get<uint64_t>(), s["count"].get<uint64_t>() * s["stride"].get<uint64_t>());
@@ -103,6 +104,12 @@ TEST(InkbakeCli, VerbosePrintsStatistics) {
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_NE(r.out.find("triangles   12"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("edges       18: 0 boundary, 0 non-manifold, 12 crease, 6 diagonal"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("creases     12 above the angle, 12 of them on long runs, 12 hard normal edges"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("render      24 vertices: 8 welded vertices have more than one normal"), std::string::npos) << r.out;
+    // Above the cube's 90 degrees nothing is a crease: one smooth surface, no render vertices.
+    r = inkbake({dir + "/cube.obj", "-o", dir + "/cube.emesh", "-v", "--crease-angle", "95"});
+    EXPECT_NE(r.out.find("render      none: every vertex has one normal"), std::string::npos) << r.out;
 }
 
 TEST(InkbakeCli, UpZTurnsTheModel) {

@@ -61,7 +61,7 @@ TEST(SurfaceCli, SubdividedCubeWithFieldAndMarksDumpsTheContract) {
     EXPECT_EQ(r.err, "");
     EXPECT_EQ(emesh({"validate", dir + "/a.emesh"}).exit_code, 0);
     nlohmann::json info = cli_test::info_json(dir + "/a.emesh");
-    EXPECT_EQ(info["version"], "1.1");  // the 1.1 sections are in it
+    EXPECT_EQ(info["version"], "1.2");  // the 1.1 sections are in it, and the flat faces' render vertices
     EXPECT_EQ(info["vertices"], 98);
     EXPECT_EQ(info["triangles"], 192);
     std::map<std::string, nlohmann::json> sections;
@@ -107,7 +107,8 @@ TEST(SurfaceCli, BakesWithFieldAndMarksAreByteIdentical) {
 TEST(SurfaceCli, PlainBakeStaysVersion10WithoutNewSections) {
     const std::string dir = fresh_dir("plain");
     write_file(dir + "/cube.obj", kCubeObj);
-    ASSERT_EQ(inkbake({dir + "/cube.obj", "-o", dir + "/c.emesh"}).exit_code, 0);
+    // Smooth (no edge above 95 degrees), so no render vertices either.
+    ASSERT_EQ(inkbake({dir + "/cube.obj", "-o", dir + "/c.emesh", "--crease-angle", "95"}).exit_code, 0);
     EXPECT_EQ(cli_test::info_json(dir + "/c.emesh")["version"], "1.0");
     auto r = emesh({"dump", dir + "/c.emesh", "field", "--json"});
     EXPECT_EQ(r.exit_code, 3);

@@ -31,6 +31,8 @@ TEST(InkbakeUsage, BadNumbersGetShortOneLineMessages) {
         {"--crease-angle", "abc", "--crease-angle: expected a number, got 'abc'"},
         {"--crease-angle", "181", "--crease-angle: must be from 0 to 180, got 181"},
         {"--crease-angle", "nan", "--crease-angle: expected a number, got 'nan'"},
+        {"--crease-min-run", "-1", "--crease-min-run: must be >= 0, got -1"},
+        {"--crease-min-run", "abc", "--crease-min-run: expected a number, got 'abc'"},
         {"--subdivide", "1.5", "--subdivide: expected a whole number, got '1.5'"},
         {"--subdivide", "9", "--subdivide: must be from 0 to 8, got 9"},
         {"--field-symmetry", "3", "--field-symmetry: must be 2 or 4, got 3"},
@@ -45,7 +47,7 @@ TEST(InkbakeUsage, BadNumbersGetShortOneLineMessages) {
     }
     // The limits themselves are accepted.
     for (const auto& [option, value] : {std::pair<const char*, const char*>{"--weld", "0"},
-                                        {"--crease-angle", "180"}, {"--subdivide", "0"},
+                                        {"--crease-angle", "180"}, {"--crease-min-run", "0"}, {"--subdivide", "0"},
                                         {"--field-symmetry", "4"}, {"--marks", "0"}}) {
         auto r = bake_with(option, value);
         EXPECT_EQ(r.exit_code, 0) << option << " " << value << ": " << r.err;

@@ -278,11 +278,15 @@ emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const s
          }},
         {emesh::kTagMetadata, 1, metadata.size(), metadata.data()},
     };
-    // Optional sections only when baked: a plain bake stays a 1.0 file.
+    // Optional sections only when baked: a plain bake of a smooth mesh stays a 1.0 file.
     if (!mesh.field.empty())
         input.sections.push_back({emesh::kTagField, sizeof(emesh::FieldSample), mesh.field.size(), mesh.field.data()});
     if (!mesh.seeds.empty())
         input.sections.push_back({emesh::kTagSeeds, sizeof(emesh::Seed), mesh.seeds.size(), mesh.seeds.data()});
+    // A smooth mesh has none, and stays a 1.0 or 1.1 file byte for byte; with them it is 1.2.
+    input.render_vertices = {mesh.render_vertices.data(), mesh.render_vertices.size()};
+    input.render_map = {mesh.render_map.data(), mesh.render_map.size()};
+    input.render_triangles = {mesh.render_triangles.data(), mesh.render_triangles.size()};
     emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max, input.radius);
     input.threads = bake_threads();  // INKFIN_THREADS holds for the write too
     return emesh::write_file_atomic(path, input);

@@ -33,13 +33,14 @@ bool usable_given(const std::vector<uint32_t>& corner_given, const std::vector<V
     return true;
 }
 
-// Whether two corners bring the same given normal, bit for bit (both unusable counts as same).
+// Whether two corners surely bring the same given normal: the same index, or bit-identical
+// values. (Anything else, two unusable ones included, is left to split_vertex to sort out.) The
+// index test first: it decides nearly every corner of a smooth exported mesh without a look-up.
 bool same_given(const std::vector<uint32_t>& corner_given, const std::vector<Vec3f>& given, size_t a, size_t b) {
-    Vec3d na, nb;
-    const bool ua = usable_given(corner_given, given, a, na), ub = usable_given(corner_given, given, b, nb);
-    if (ua != ub) return false;
-    if (!ua || corner_given[a] == corner_given[b]) return true;
-    return std::memcmp(&given[corner_given[a]], &given[corner_given[b]], sizeof(Vec3f)) == 0;
+    const uint32_t ia = corner_given[a], ib = corner_given[b];
+    if (ia == ib) return true;
+    if (ia >= given.size() || ib >= given.size()) return false;
+    return std::memcmp(&given[ia], &given[ib], sizeof(Vec3f)) == 0;
 }
 
 uint32_t find_root(std::vector<uint32_t>& parent, uint32_t x) {

@@ -1,6 +1,7 @@
 // metadata.cpp — the JSON of the META section. Deterministic: no time stamps, so the same input
 // and options always give the same bytes.
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "bake.h"
@@ -57,6 +58,17 @@ std::string sanitize_utf8(const std::string& s) {
     return out;
 }
 
+// The shortest decimal text that reads back as `v` ("0.2", not "0.200000003"). The keys older
+// than crease_min_run keep their %.9g text, so their files keep their bytes.
+std::string shortest_float(float v) {
+    char buf[32];
+    for (int digits = 1; digits <= 9; ++digits) {
+        snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+        if (std::strtof(buf, nullptr) == v) break;
+    }
+    return buf;
+}
+
 std::string field(const char* name, uint64_t v) { return std::string("\"") + name + "\":" + std::to_string(v); }
 
 }  // namespace
@@ -76,8 +88,7 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
     // 1.1 file's are the plain angle rule, and its META stays as it was.
     const bool render = !m.render_vertices.empty();
     if (render) {
-        snprintf(buf, sizeof buf, "%.9g", double(o.crease_min_run));
-        j += std::string(",\"crease_min_run\":") + buf;
+        j += ",\"crease_min_run\":" + shortest_float(o.crease_min_run);
     }
     j += std::string(",\"fix_orientation\":") + (o.fix_orientation ? "true" : "false");
     if (o.subdivide_levels > 0) {
