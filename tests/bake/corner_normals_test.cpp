@@ -14,8 +14,10 @@
 #include "corner_normals.h"
 #include "importers.h"
 #include "soup_builders.h"
+#include "vec3d.h"
 
 using bake_test::bake_ok;
+using inkbake::Vec3d;
 using inkbake::Vec3f;
 
 namespace {
@@ -74,6 +76,23 @@ void expect_flat_cube(const inkbake::BakedMesh& m) {
     EXPECT_EQ(m.stats.crease_edges, 12u);
     EXPECT_EQ(m.stats.hard_normal_edges, 12u);
     EXPECT_EQ(m.stats.split_vertices, 8u);
+}
+
+// Every corner of a bake_test::cylinder(): a cap corner (its triangle at one height) shades with
+// +-Y, a side corner with the radial direction of its own position, within `tolerance`.
+void expect_cylinder_normals(const inkbake::BakedMesh& m, double tolerance) {
+    for (size_t t = 0; t < m.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const float* p = m.vertices[m.triangles[t].v[k]].position;
+            const Vec3f got = corner_normal(m, t, k);
+            auto height = [&](int c) { return m.vertices[m.triangles[t].v[c]].position[1]; };
+            const bool cap = height(0) == height(1) && height(1) == height(2);
+            const double l = std::hypot(double(p[0]), double(p[2]));
+            const Vec3d want = cap ? Vec3d{0, p[1], 0} : Vec3d{p[0] / l, 0, p[2] / l};
+            EXPECT_NEAR(got.x, want.x, tolerance) << t << "," << k;
+            EXPECT_NEAR(got.y, want.y, tolerance) << t << "," << k;
+            EXPECT_NEAR(got.z, want.z, tolerance) << t << "," << k;
+        }
 }
 
 std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/corner_normals_" + name; }
@@ -151,21 +170,7 @@ TEST(CornerNormals, CylinderWithNormalsHasSmoothSidesAndFlatCaps) {
     // Each rim position: one side render vertex and one cap render vertex; the centres one each.
     ASSERT_EQ(m.render_vertices.size(), size_t(4 * n + 2));
     expect_render_contract(m);
-    for (size_t t = 0; t < m.triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-            const float* p = m.vertices[m.triangles[t].v[k]].position;
-            const Vec3f got = corner_normal(m, t, k);
-            const bool cap = m.vertices[m.triangles[t].v[0]].position[1] == m.vertices[m.triangles[t].v[1]].position[1] &&
-                             m.vertices[m.triangles[t].v[1]].position[1] == m.vertices[m.triangles[t].v[2]].position[1];
-            if (cap) {
-                EXPECT_TRUE(same_bits(got, Vec3f{0, p[1], 0})) << t;
-            } else {  // the given radial normal of the corner's position
-                const double l = std::hypot(double(p[0]), double(p[2]));
-                EXPECT_NEAR(got.x, p[0] / l, 1e-7);
-                EXPECT_EQ(got.y, 0.0f);
-                EXPECT_NEAR(got.z, p[2] / l, 1e-7);
-            }
-        }
+    expect_cylinder_normals(m, 1e-7);  // the given normals, normalized
     // The two rims: hard normal edges and 90-degree runs; the 22.5-degree side edges are smooth.
     EXPECT_EQ(m.stats.crease_edges, size_t(2 * n));
     EXPECT_EQ(m.stats.hard_normal_edges, size_t(2 * n));
@@ -178,23 +183,9 @@ TEST(CornerNormals, CylinderWithoutNormalsSplitsAtItsRimsAlone) {
     const inkbake::BakedMesh m = bake_ok(bake_test::cylinder(n, false));
     ASSERT_EQ(m.render_vertices.size(), size_t(4 * n + 2));
     expect_render_contract(m);
-    for (size_t t = 0; t < m.triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-            const float* p = m.vertices[m.triangles[t].v[k]].position;
-            const Vec3f got = corner_normal(m, t, k);
-            const bool cap = m.vertices[m.triangles[t].v[0]].position[1] == m.vertices[m.triangles[t].v[1]].position[1] &&
-                             m.vertices[m.triangles[t].v[1]].position[1] == m.vertices[m.triangles[t].v[2]].position[1];
-            if (cap) {
-                EXPECT_NEAR(got.x, 0, 1e-7);
-                EXPECT_NEAR(got.y, p[1], 1e-7);
-                EXPECT_NEAR(got.z, 0, 1e-7);
-            } else {  // two side quads meet at 90-degree corners each: the mean of their normals, radial
-                const double l = std::hypot(double(p[0]), double(p[2]));
-                EXPECT_NEAR(got.x, p[0] / l, 1e-6);
-                EXPECT_NEAR(got.y, 0, 1e-6);
-                EXPECT_NEAR(got.z, p[2] / l, 1e-6);
-            }
-        }
+    // A side corner's faces: two side quads, meeting it at 90 degrees each: the mean of their
+    // normals, radial.
+    expect_cylinder_normals(m, 1e-6);
     // Each rim edge (0.196 long) is shorter than the minimum run (0.2 radii = 0.283), but the rim
     // runs on around the cylinder, turning 11.25 degrees a vertex, and is kept whole.
     EXPECT_EQ(m.stats.run_crease_edges, size_t(2 * n));

@@ -21,7 +21,8 @@ uint64_t predicted_subdivided_triangles(const std::vector<uint32_t>& face_offset
 // Replaces `soup` by `options.subdivide_levels` levels of `options.scheme` applied to its welded
 // polygons (loop first triangulates them). Kept sharp: boundary edges and corners (OpenSubdiv's
 // boundary interpolation), the coarse mesh's creases by the bake's angle-and-run rule (see
-// crease_runs.h) and non-manifold edges (infinitely sharp creases). Polygons using non-finite positions are dropped
+// crease_runs.h; on the polygons' own dihedral angles, without crease_candidates.h's side planes,
+// which need the triangle mesh) and non-manifold edges (infinitely sharp creases). Polygons using non-finite positions are dropped
 // (counted in stats.nonfinite_faces_dropped). Given normals are dropped: they describe the coarse
 // surface, not the refined one, so the bake recomputes them (stats.dropped_given_normals).
 // Returns an error message (empty on success), before allocating when the result is too large.
