@@ -354,3 +354,26 @@ TEST(CornerNormals, RenderVerticesDoNotDependOnTheThreadCount) {
                              bakes[0].render_triangles.size() * sizeof(emesh::Triangle)));
     EXPECT_EQ(0, std::memcmp(bakes[0].edges.data(), bakes[1].edges.data(), bakes[0].edges.size() * sizeof(emesh::Edge)));
 }
+
+TEST(CornerNormals, KeptDisagreeingWindingsGetTheRepairedCreasesAndNormals) {
+    // --keep-orientation keeps a reversed quad's winding in TRIS (its edges INCONSISTENT), but
+    // creases and corner normals are decided on the faces wound alike: the cube's, outward.
+    inkbake::PolygonSoup s = bake_test::cube_quads();
+    std::swap(s.corner_position[1], s.corner_position[3]);
+    inkbake::BakeOptions keep;
+    keep.fix_orientation = false;
+    inkbake::PolygonSoup copy = s;
+    const inkbake::BakedMesh kept = bake_ok(std::move(s), keep);
+    const inkbake::BakedMesh repaired = bake_ok(std::move(copy));
+    EXPECT_EQ(kept.stats.inconsistent_edges, 4u);
+    expect_render_contract(kept);
+    EXPECT_EQ(render_set(kept), render_set(repaired));
+    ASSERT_EQ(kept.edges.size(), repaired.edges.size());
+    for (size_t e = 0; e < kept.edges.size(); ++e)
+        EXPECT_EQ(kept.edges[e].flags & emesh::kEdgeCrease, repaired.edges[e].flags & emesh::kEdgeCrease) << e;
+    for (size_t t = 0; t < kept.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {  // each corner its face's outward normal, whichever way TRIS winds it
+            const Vec3f want = bake_test::cube_face_normal(kept, kept.triangles[t]);
+            EXPECT_TRUE(same_bits(corner_normal(kept, t, k), want)) << t << "," << k;
+        }
+}

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "corner_normals.h"
 #include "creases.h"
 #include "curvature.h"
 #include "diagonals.h"
@@ -227,10 +226,9 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     // Creases and the render vertices they split (creases.h). Needs the edges' angle flags.
     stage("creases", 0.75);
     {
-        const std::vector<uint32_t> corner_given = corner_given_normals(out.triangles, tris);
-        RenderVertices render =
-            decide_creases(out.edges, groups, out.vertices, out.triangles, corner_given, soup.normals,
-                           options.crease_angle_deg, double(options.crease_min_run) * double(radius), st);
+        RenderVertices render = decide_creases(out.edges, groups, out.vertices, out.triangles, orient.reversed,
+                                               input_edges, tris, soup.normals, options.crease_angle_deg,
+                                               double(options.crease_min_run) * double(radius), st);
         out.render_vertices = std::move(render.vertices);
         out.render_map = std::move(render.map);
         out.render_triangles = std::move(render.triangles);

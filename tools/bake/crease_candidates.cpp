@@ -73,6 +73,10 @@ std::vector<uint8_t> select_edge_creases(const EdgeList& edges, const EdgeGroups
     }
     std::vector<uint8_t> per_edge(edges.size(), 0);
     if (!any) return per_edge;
+    if (!(min_length > 0)) {  // the plain angle rule
+        for (size_t e = 0; e < edges.size(); ++e) per_edge[e] = (edges[e].flags & emesh::kEdgeCrease) != 0;
+        return per_edge;
+    }
 
     SideWalk sides{groups, triangles, vertices, candidate_sides, std::vector<uint32_t>(triangles.size(), 0), 0, {}};
     const double cos_crease = std::cos(double(crease_angle_deg) * M_PI / 180.0);

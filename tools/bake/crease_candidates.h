@@ -27,7 +27,8 @@ constexpr size_t kMaxSideFaces = 64;
 // Per edge, 1 when it is a crease by rule (b): build_edges flagged it kEdgeCrease, its side planes
 // also meet at more than `crease_angle_deg` (inconsistently wound edges, whose sides disagree
 // about which way is out, are taken on their faces' angle alone), and it lies on a run at least
-// `min_length` long. `groups` are the groups the edges were built from.
+// `min_length` long. min_length <= 0 is the plain angle rule: every flagged edge, no side planes.
+// `groups` are the groups the edges were built from.
 std::vector<uint8_t> select_edge_creases(const EdgeList& edges, const EdgeGroups& groups,
                                          const std::vector<emesh::Triangle>& triangles,
                                          const std::vector<emesh::Vertex>& vertices, float crease_angle_deg,

@@ -37,13 +37,14 @@ struct CreaseCandidate {
     Vec3d p0, p1;     // their positions
     bool ridge;       // the faces bend away from their normals across it (convex); else a valley
     // Above the angle on its faces alone, not on a wider look (crease_candidates.h): never kept,
-    // but it still counts towards kMaxPairedAtVertex, since a spike is a spike however it is judged.
+    // but it still counts among the candidates meeting at its ends (more than four: a spike), since
+    // a spike is a spike however its edges are judged.
     bool noise = false;
 };
 
-// Per candidate, 1 when it lies on a kept run (or joins two), else 0. min_length <= 0 keeps every
-// candidate but the noise ones: the plain angle rule. Deterministic: depends on the candidates' order only through
-// ties, which are broken by index.
+// Per candidate, 1 when it lies on a kept run (or joins two), else 0; min_length <= 0 keeps every
+// candidate that is not noise. Deterministic: the candidates' order matters only where ties are
+// broken, by index.
 std::vector<uint8_t> select_crease_runs(const std::vector<CreaseCandidate>& candidates, double min_length);
 
 }  // namespace inkbake

@@ -14,12 +14,11 @@ uint32_t render_corner(const std::vector<emesh::Triangle>& triangles, const Rend
     return render.triangles[t].v[tri.v[0] == v ? 0 : tri.v[1] == v ? 1 : 2];
 }
 
-}  // namespace
-
-RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const std::vector<emesh::Vertex>& vertices,
-                              const std::vector<emesh::Triangle>& triangles, const std::vector<uint32_t>& corner_given,
-                              const std::vector<Vec3f>& given, float crease_angle_deg, double min_length,
-                              BakeStats& stats) {
+// decide_creases() on triangles that are wound alike wherever the surface is orientable.
+RenderVertices decide_on_oriented(EdgeList& edges, const EdgeGroups& groups, const std::vector<emesh::Vertex>& vertices,
+                                  const std::vector<emesh::Triangle>& triangles, const std::vector<uint32_t>& corner_given,
+                                  const std::vector<Vec3f>& given, float crease_angle_deg, double min_length,
+                                  BakeStats& stats) {
     const std::vector<uint8_t> on_run =
         select_edge_creases(edges, groups, triangles, vertices, crease_angle_deg, min_length);
     std::vector<uint8_t> hard(edges.size());
@@ -38,8 +37,10 @@ RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const s
         emesh::Edge& edge = edges[e];
         edge.flags &= ~uint32_t(emesh::kEdgeCrease);
         if (edge.face_count != 2) continue;  // CREASE compares f0 with f1 (none: boundary; more: non-manifold)
-        const bool split = render_corner(triangles, render, edge.f0, edge.v0) != render_corner(triangles, render, edge.f1, edge.v0) ||
-                           render_corner(triangles, render, edge.f0, edge.v1) != render_corner(triangles, render, edge.f1, edge.v1);
+        auto differ_at = [&](uint32_t v) {
+            return render_corner(triangles, render, edge.f0, v) != render_corner(triangles, render, edge.f1, v);
+        };
+        const bool split = differ_at(edge.v0) || differ_at(edge.v1);
         stats.hard_normal_edges += split;
         if (split || on_run[e]) {
             edge.flags |= emesh::kEdgeCrease;
@@ -47,6 +48,43 @@ RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const s
         }
     }
     stats.crease_edges = creases;
+    return render;
+}
+
+}  // namespace
+
+RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const std::vector<emesh::Vertex>& vertices,
+                              const std::vector<emesh::Triangle>& triangles, const std::vector<uint8_t>& reversed,
+                              const std::vector<uint8_t>& input_edge_mask,
+                              const std::vector<SoupTriangle>& soup_triangles, const std::vector<Vec3f>& given,
+                              float crease_angle_deg, double min_length, BakeStats& stats) {
+    if (reversed.empty())
+        return decide_on_oriented(edges, groups, vertices, triangles, corner_given_normals(triangles, soup_triangles),
+                                  given, crease_angle_deg, min_length, stats);
+    // --keep-orientation with windings that disagree: decide on a copy wound alike (the repair's),
+    // so that ridges are ridges and smooth regions smooth whatever the file keeps, then carry the
+    // result back to the file's own windings.
+    std::vector<emesh::Triangle> oriented = triangles;
+    std::vector<uint8_t> oriented_mask = input_edge_mask;
+    for (size_t t = 0; t < oriented.size(); ++t)
+        if (reversed[t]) {
+            std::swap(oriented[t].v[1], oriented[t].v[2]);
+            const uint8_t m = oriented_mask[t];  // as orient_triangles swaps it
+            oriented_mask[t] = uint8_t((m & 2) | ((m & 1) << 2) | ((m & 4) >> 2));
+        }
+    const EdgeGroups oriented_groups = group_edges(oriented, vertices.size());
+    BakeStats unused;  // the file's edge counts are the file's edges'
+    EdgeList oriented_edges =
+        build_edges(oriented_groups, oriented, oriented_mask, vertices, crease_angle_deg, unused);
+    RenderVertices render =
+        decide_on_oriented(oriented_edges, oriented_groups, vertices, oriented,
+                           corner_given_normals(oriented, soup_triangles), given, crease_angle_deg, min_length, stats);
+    if (render.empty()) return render;
+    // Both edge lists are sorted by their vertex pairs: edge e is the same edge in both.
+    for (size_t e = 0; e < edges.size(); ++e)
+        edges[e].flags = (edges[e].flags & ~uint32_t(emesh::kEdgeCrease)) | (oriented_edges[e].flags & emesh::kEdgeCrease);
+    for (size_t t = 0; t < render.triangles.size(); ++t)
+        if (reversed[t]) std::swap(render.triangles[t].v[1], render.triangles[t].v[2]);
     return render;
 }
 

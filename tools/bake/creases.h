@@ -24,13 +24,18 @@ namespace inkbake {
 // and, when there are any, rewrites the edges' kEdgeCrease flags by rules (a) and (b). Without
 // render vertices the file is a 1.0 or 1.1 file, whose CREASE means the plain angle rule, so the
 // flags are left as build_edges set them (the writer stamps 1.2 only on files with the render
-// sections). `edges`
-// come from build_edges, whose kEdgeCrease flags are the plain angle rule; `groups` are the
-// groups they were built from. `min_length` is crease_min_run times the model's radius.
-// Fills the crease and render counts of `stats`.
+// sections).
+//
+// `edges` come from build_edges (kEdgeCrease: the plain angle rule) over `groups`; `reversed` is
+// OrientationResult::reversed (the rule looks at the faces wound alike, so a file that keeps
+// disagreeing windings gets the creases and normals of the repaired one); `input_edge_mask`,
+// `soup_triangles` and `given` are the triangulation's and the soup's, for the corners' given
+// normals. `min_length` is crease_min_run times the model's radius. Fills the crease and render
+// counts of `stats`.
 RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const std::vector<emesh::Vertex>& vertices,
-                              const std::vector<emesh::Triangle>& triangles, const std::vector<uint32_t>& corner_given,
-                              const std::vector<Vec3f>& given, float crease_angle_deg, double min_length,
-                              BakeStats& stats);
+                              const std::vector<emesh::Triangle>& triangles, const std::vector<uint8_t>& reversed,
+                              const std::vector<uint8_t>& input_edge_mask,
+                              const std::vector<SoupTriangle>& soup_triangles, const std::vector<Vec3f>& given,
+                              float crease_angle_deg, double min_length, BakeStats& stats);
 
 }  // namespace inkbake

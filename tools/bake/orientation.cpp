@@ -70,7 +70,14 @@ OrientationResult orient_triangles(const EdgeGroups& groups, std::vector<emesh::
         if (invert)
             for (uint32_t t : queue) flip[t] ^= 1;
     }
-    if (!repair) return result;
+    if (!repair) {
+        for (size_t t = 0; t < n; ++t)
+            if (flip[t]) {
+                result.reversed.resize(n, 0);
+                result.reversed[t] = 1;
+            }
+        return result;
+    }
     for (size_t t = 0; t < n; ++t) {
         if (!flip[t]) continue;
         std::swap(triangles[t].v[1], triangles[t].v[2]);

@@ -12,6 +12,10 @@ struct OrientationResult {
     size_t components = 0;           // connected through manifold edges
     size_t inconsistent_edges = 0;   // manifold edges whose two faces disagreed, before repair
     size_t flipped = 0;              // triangles whose winding was reversed
+    // Without repair: per triangle, 1 where the repair would have reversed it; empty when it
+    // would reverse none (and always after a repair). What the crease rule looks through, so that
+    // it compares faces oriented alike whatever windings the file keeps.
+    std::vector<uint8_t> reversed;
 };
 
 // Counts inconsistently wound manifold edges and, when `repair` is set, flips triangles so that
