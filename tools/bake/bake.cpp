@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "creases.h"
 #include "curvature.h"
 #include "diagonals.h"
 #include "direction_field.h"
@@ -184,10 +185,12 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     }
     release(weld.positions);
     release(weld.remap);
+    // The model's radius, as the header stores it: the crease runs are measured in it. A model
+    // whose radius overflows floats (coordinates near 3.4e38) could only be written with an
+    // infinity, which never is.
+    float radius;
     {
-        // The header stores bounds and radius as floats: a model whose radius overflows them
-        // (coordinates near 3.4e38) could only be written with an infinity, which never is.
-        float lo[3], hi[3], radius;
+        float lo[3], hi[3];
         emesh::compute_bounds({out.vertices.data(), out.vertices.size()}, lo, hi, radius);
         if (!std::isfinite(radius)) return {"coordinates too large: the model's radius overflows 32-bit floats"};
     }
@@ -219,6 +222,17 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     run_concurrently(
         [&] { compute_vertex_normals(out.vertices, out.triangles, tris, soup.normals, st); },
         [&] { out.edges = build_edges(groups, out.triangles, input_edges, out.vertices, options.crease_angle_deg, st); });
+
+    // Creases and the render vertices they split (creases.h). Needs the edges' angle flags.
+    stage("creases", 0.75);
+    {
+        RenderVertices render = decide_creases(out.edges, groups, out.vertices, out.triangles, orient.reversed,
+                                               input_edges, tris, soup.normals, options.crease_angle_deg,
+                                               double(options.crease_min_run) * double(radius), st);
+        out.render_vertices = std::move(render.vertices);
+        out.render_map = std::move(render.map);
+        out.render_triangles = std::move(render.triangles);
+    }
 
     if (st.inconsistent_edges_found) {
         std::string what = plural(st.inconsistent_edges_found, "edge joins", "edges join") +
@@ -262,11 +276,15 @@ emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const s
          }},
         {emesh::kTagMetadata, 1, metadata.size(), metadata.data()},
     };
-    // Optional sections only when baked: a plain bake stays a 1.0 file.
+    // Optional sections only when baked: a plain bake of a smooth mesh stays a 1.0 file.
     if (!mesh.field.empty())
         input.sections.push_back({emesh::kTagField, sizeof(emesh::FieldSample), mesh.field.size(), mesh.field.data()});
     if (!mesh.seeds.empty())
         input.sections.push_back({emesh::kTagSeeds, sizeof(emesh::Seed), mesh.seeds.size(), mesh.seeds.data()});
+    // A smooth mesh has none, and stays a 1.0 or 1.1 file byte for byte; with them it is 1.2.
+    input.render_vertices = {mesh.render_vertices.data(), mesh.render_vertices.size()};
+    input.render_map = {mesh.render_map.data(), mesh.render_map.size()};
+    input.render_triangles = {mesh.render_triangles.data(), mesh.render_triangles.size()};
     emesh::compute_bounds({mesh.vertices.data(), mesh.vertices.size()}, input.bbox_min, input.bbox_max, input.radius);
     input.threads = bake_threads();  // INKFIN_THREADS holds for the write too
     return emesh::write_file_atomic(path, input);
