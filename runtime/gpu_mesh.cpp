@@ -176,7 +176,10 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
         glNamedBufferStorage(gpu.triangle_boundary_edges.get(), GLsizeiptr(boundary.size() * sizeof(uint32_t)),
                              boundary.data(), 0);
     }
-    const std::vector<uint32_t> creases = crease_bits(view);
+    // From 1.2 on, CREASE is the bake's decision of what to draw (SPEC.md); in a 1.0 or 1.1 file
+    // it only says an edge is sharper than the bake's crease angle, which on a scan flags its
+    // noise: those are drawn only when asked for (--crease-angle).
+    const std::vector<uint32_t> creases = view.header->minor >= 2 ? crease_bits(view) : std::vector<uint32_t>{};
     if (!creases.empty()) {
         gpu.crease_bits = create_buffer();
         glNamedBufferStorage(gpu.crease_bits.get(), GLsizeiptr(creases.size() * sizeof(uint32_t)), creases.data(), 0);

@@ -35,7 +35,8 @@ struct GpuMesh {
     bool has_boundary = false;     // some edge has one triangle: the surface is open, both sides show
     uint32_t hard_edge_count = 0;  // edges where the render vertices split
     // One bit per edge (bit e % 32 of word e / 32): the bake flagged edge e CREASE. From the EDGE
-    // section at load; 0 when no edge is a crease.
+    // section at load, in files of minor 2 or later (where CREASE is the bake's decision); 0 when
+    // no edge is a crease or the file is older.
     GlBuffer crease_bits;
     // Some edge is INCONSISTENT (its two triangles run it the same way: inkbake
     // --keep-orientation, a non-orientable surface): the windings do not say which side of the

@@ -66,7 +66,8 @@ struct InkSettings {
     glm::vec3 background{1.0f, 1.0f, 1.0f};
     FinMode fins = FinMode::pulled;
     // Creases: by default the edges the bake flagged (hard edges and long sharp folds: inkbake's
-    // --crease-angle and --crease-min-run), where one of their faces is lit (a crease between two
+    // --crease-angle and --crease-min-run; files of format 1.2 or later, where CREASE is that
+    // decision), where one of their faces is lit (a crease between two
     // black faces adds nothing to the black). crease_angle_deg set: instead every edge whose
     // faces differ by more than that angle, lit or not (the paper's rule). creases false: none.
     bool creases = true;

@@ -126,7 +126,9 @@ bool have_inkview() { return file_exists(inkfin_test::program("inkview")); }
 std::vector<Tool> tools_in(const std::string& dir) {
     const std::string obj = dir + "/cube.obj", baked = dir + "/cube.emesh";
     write_file(obj, inkfin_test::kCubeObj);
-    const Outcome bake = run_in(dir, {inkfin_test::program("inkbake"), obj, "-o", baked, "--quiet"});
+    // Smooth (no hard edges at 95 degrees): its shadow line crosses the faces, so inkview's
+    // segment dump below has segments to write.
+    const Outcome bake = run_in(dir, {inkfin_test::program("inkbake"), obj, "-o", baked, "--quiet", "--crease-angle", "95"});
     EXPECT_EQ(bake.exit_code, 0) << bake.err;
     std::vector<Tool> tools;
     tools.push_back({"inkbake", obj, ".emesh", [obj](const std::string& out) {

@@ -109,12 +109,23 @@ TEST(OutlineAlone, CreasesShowOnlyWhereVisible) {
     for (Vec3 far_end : kFarEnds) EXPECT_EQ(spoke_ink(p, project, far_end), 0);
 }
 
-// By default the outline draws the creases the file flags (the cube's twelve edges, flagged by
-// the test writer at 40 degrees): corner-on, the hexagon and the three near edges, 9 edges, and
-// nothing of the 3 hidden ones. The light comes from the viewer, so all three faces are lit.
+// The cube with hard edges (24 render vertices: a 1.2 file, whose CREASE flags are the bake's
+// decision; the test writer flags all twelve edges).
+const std::string& flat_cube_file() {
+    static const std::string path = [] {
+        const std::string file = scratch_dir() + "flat_cube.emesh";
+        write_emesh(file, make_flat_cube());
+        return file;
+    }();
+    return path;
+}
+
+// By default the outline draws the creases the file flags: corner-on, the hexagon and the three
+// near edges, 9 edges, and nothing of the 3 hidden ones. The light comes from the viewer, so all
+// three faces are lit.
 TEST(OutlineAlone, BakedCreasesAreDrawnByDefault) {
     const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
-    const Picture p = render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
+    const Picture p = render(flat_cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
                                            "0,0,1"},
                              "cube_baked_creases.png");
     ASSERT_EQ(p.width, 256);
@@ -133,10 +144,21 @@ TEST(OutlineAlone, BakedCreasesAreDrawnByDefault) {
 
 // A baked crease between two black faces draws nothing: the black already says where the form
 // turns. With alpha 0.9 the three faces (n.l = 0.577 toward the viewer) are all black.
-TEST(OutlineAlone, BakedCreaseBetweenBlackFacesDrawsNothing) {
+// A 1.0 file's CREASE flags say only that an edge is sharper than the bake's angle (on a scan,
+// its noise): not drawn unless asked for. The smooth cube is such a file.
+TEST(OutlineAlone, AnOlderFilesCreaseFlagsAreNotDrawnByDefault) {
     const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
     const Picture p = render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
-                                           "0,0,1", "--alpha", "0.9"},
+                                           "0,0,1"},
+                             "cube_old_creases.png");
+    ASSERT_EQ(p.width, 256);
+    for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, project, near_end), 0);
+}
+
+TEST(OutlineAlone, BakedCreaseBetweenBlackFacesDrawsNothing) {
+    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
+    const Picture p = render(flat_cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
+                                                "0,0,1", "--alpha", "0.9"},
                              "cube_black_creases.png");
     ASSERT_EQ(p.width, 256);
     for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, project, near_end), 0);
