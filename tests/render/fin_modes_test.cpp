@@ -72,18 +72,8 @@ TEST(FinModes, EachModeDrawsTheAnalyticOutline) {
         cube.insert(cube.end(), {"--crease-angle", "45"});
         const Picture creases = draw_256(cube_file(), cube);
         ASSERT_EQ(creases.width, 256);
-        const Pixel center = project({0, 0, 0});
-        auto spoke_ink = [&](Vec3 end) {
-            const Pixel e = project(end);
-            int found = 0;
-            for (int s = 8; s < 32; ++s) {
-                const double t = s / 40.0;
-                found += creases.is_ink(int(center.x + t * (e.x - center.x)), int(center.y + t * (e.y - center.y)));
-            }
-            return found;
-        };
-        for (Vec3 near_end : {Vec3{-1, 1, 1}, Vec3{1, -1, 1}, Vec3{1, 1, -1}}) EXPECT_GE(spoke_ink(near_end), 22);
-        for (Vec3 far_end : {Vec3{1, -1, -1}, Vec3{-1, 1, -1}, Vec3{-1, -1, 1}}) EXPECT_EQ(spoke_ink(far_end), 0);
+        for (Vec3 near_end : kNearEnds) EXPECT_GE(spoke_ink(creases, project, near_end), 22);
+        for (Vec3 far_end : kFarEnds) EXPECT_EQ(spoke_ink(creases, project, far_end), 0);
     }
 }
 

@@ -42,6 +42,25 @@ inline const Vec3 kHexagon[6] = {{1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, 1, 1
 
 // Seen along (1, 1, 1), the cube's silhouette is the hexagon of the six edges that join the
 // corners other than (1, 1, 1) and (-1, -1, -1).
+// Ink along the middle of the spoke from the cube's center to `end` (corner-on view: the spokes
+// to the near corner's neighbours are its three visible edges), away from the hexagon and the
+// center: 24 samples.
+inline int spoke_ink(const Picture& p, const ViewProjector& project, Vec3 end) {
+    const Pixel center = project({0, 0, 0});
+    const Pixel e = project(end);
+    int found = 0;
+    for (int s = 8; s < 32; ++s) {
+        const double t = s / 40.0;
+        found += p.is_ink(int(center.x + t * (e.x - center.x)), int(center.y + t * (e.y - center.y)));
+    }
+    return found;
+}
+
+// The cube [-1, 1]^3 seen corner-on from (1, 1, 1): the ends of the three edges at the near
+// corner, and of the three at the far corner.
+inline const Vec3 kNearEnds[3] = {{-1, 1, 1}, {1, -1, 1}, {1, 1, -1}};
+inline const Vec3 kFarEnds[3] = {{1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+
 inline void expect_cube_silhouette(const Picture& p, const ViewProjector& project, double line_width = 3.0) {
     ASSERT_EQ(p.width, 256);
     Pixel corners[6];

@@ -80,23 +80,6 @@ TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesPerspective) {
                            project);
 }
 
-// Ink along the middle of the spoke from the cube's center to `end` (corner-on view: the spokes
-// to the near corner's neighbours are its three visible edges), away from the hexagon and the
-// center: 24 samples.
-int spoke_ink(const Picture& p, const ViewProjector& project, Vec3 end) {
-    const Pixel center = project({0, 0, 0});
-    const Pixel e = project(end);
-    int found = 0;
-    for (int s = 8; s < 32; ++s) {
-        const double t = s / 40.0;
-        found += p.is_ink(int(center.x + t * (e.x - center.x)), int(center.y + t * (e.y - center.y)));
-    }
-    return found;
-}
-
-constexpr Vec3 kNearEnds[3] = {{-1, 1, 1}, {1, -1, 1}, {1, 1, -1}};
-constexpr Vec3 kFarEnds[3] = {{1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
-
 // With creases on, the three edges at the near corner appear; the three at the far corner are
 // creases too, but facing away, so their spokes stay empty.
 TEST(OutlineAlone, CreasesShowOnlyWhereVisible) {
@@ -142,8 +125,6 @@ TEST(OutlineAlone, BakedCreasesAreDrawnByDefault) {
     EXPECT_GE(hexagon_ink, 28);
 }
 
-// A baked crease between two black faces draws nothing: the black already says where the form
-// turns. With alpha 0.9 the three faces (n.l = 0.577 toward the viewer) are all black.
 // A 1.0 file's CREASE flags say only that an edge is sharper than the bake's angle (on a scan,
 // its noise): not drawn unless asked for. The smooth cube is such a file.
 TEST(OutlineAlone, AnOlderFilesCreaseFlagsAreNotDrawnByDefault) {
@@ -155,6 +136,8 @@ TEST(OutlineAlone, AnOlderFilesCreaseFlagsAreNotDrawnByDefault) {
     for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, project, near_end), 0);
 }
 
+// A baked crease between two black faces draws nothing: the black already says where the form
+// turns. With alpha 0.9 the three faces (n.l = 0.577 toward the viewer) are all black.
 TEST(OutlineAlone, BakedCreaseBetweenBlackFacesDrawsNothing) {
     const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
     const Picture p = render(flat_cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
