@@ -100,6 +100,11 @@ Model Model::open(const std::string& path, bool check_hashes) {
     return model;
 }
 
+void Model::verify() {
+    if (!mesh_) throw Failure(kExitUsage, "", "this Model was moved from; use the one it was moved to");
+    finish_hash_check(*mesh_);
+}
+
 LoadedMesh& RenderInternals::mesh(Model& model) { return *model.mesh_; }
 
 // ---- Renderer

@@ -145,6 +145,10 @@ public:
 
     const std::string& path() const { return path_; }
     ModelInfo info() const { return info_; }
+    // Waits for the hash check open() started and throws HashMismatch when a hash differs: a
+    // damaged file found before there is a window or a context. Optional (a Renderer waits for
+    // the check itself), and at once when open() was told not to check.
+    void verify();
 
 private:
     Model();

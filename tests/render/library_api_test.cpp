@@ -1,19 +1,34 @@
 // The render library as a program embedding it uses it (inkfin/render.h): its own framebuffers,
 // a viewport inside the target, a model drawn into a scene already there, and the mistakes it
 // must refuse with a Failure instead of drawing something wrong.
+#include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include "framebuffer.h"
 #include "in_process.h"
+#include "emesh.h"
 #include "inkfin/render.h"
 #include "render_harness.h"
 #include "test_meshes.h"
 
 namespace inkfin_test {
 namespace {
+
+std::vector<uint8_t> read_file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_file_bytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
 
 Picture read_target(int width, int height) {
     const inkfin::Image image = inkfin::read_pixels(width, height);
@@ -165,6 +180,35 @@ TEST(RenderLibrary, MovedFromObjectsAndASecondUploadAreRefused) {
     inkfin::Model taken = std::move(model);
     EXPECT_EQ(code_of([&] { inkfin::Renderer from_moved(model); }), inkfin::kExitUsage);
     EXPECT_EQ(taken.path(), sphere_file());
+}
+
+// verify(): a damaged file is found before any GL (a hash, not the structure, is wrong: a low
+// bit of one position flipped), and a sound one passes and still draws.
+TEST(RenderLibrary, VerifyFindsADamagedFileWithoutGl) {
+    std::vector<uint8_t> bytes = read_file_bytes(sphere_file());
+    emesh::View view;
+    ASSERT_FALSE(emesh::open(bytes.data(), bytes.size(), view));
+    const size_t offset = size_t(reinterpret_cast<const uint8_t*>(view.vertices.data) - bytes.data());
+    bytes[offset] ^= 1u;  // the lowest mantissa bit of the first x: still a finite float
+    const std::string damaged = scratch_dir() + "damaged_sphere.emesh";
+    write_file_bytes(damaged, bytes);
+    inkfin::Model bad = inkfin::Model::open(damaged);  // the structure is fine
+    try {
+        bad.verify();
+        ADD_FAILURE() << "a flipped payload bit passed verify()";
+    } catch (const inkfin::HashMismatch& mismatch) {
+        EXPECT_EQ(mismatch.code(), inkfin::kExitInvalidFile);
+        EXPECT_EQ(mismatch.subject(), damaged);
+        EXPECT_NE(std::string(mismatch.what()).find("VERT"), std::string::npos) << mismatch.what();
+    }
+    inkfin::Model unchecked = inkfin::Model::open(damaged, /*check_hashes=*/false);
+    EXPECT_NO_THROW(unchecked.verify()) << "without the check there is nothing to wait for";
+
+    inkfin::Model good = inkfin::Model::open(sphere_file());
+    EXPECT_NO_THROW(good.verify());
+    make_test_context_current();
+    inkfin::Renderer renderer(good);
+    EXPECT_EQ(renderer.info().triangles, good.info().triangles);
 }
 
 }  // namespace
