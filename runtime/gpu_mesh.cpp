@@ -139,11 +139,9 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
     const bool split = !view.render_vertices.empty();
     GpuMesh gpu;
     gpu.vertex_count = uint32_t(split ? view.render_vertices.size : view.vertices.size);
-    gpu.welded_vertex_count = uint32_t(view.vertices.size);
     gpu.triangle_count = uint32_t(view.triangles.size);
     gpu.edge_count = uint32_t(view.evos.size);
     gpu.center = mesh.bbox_center;
-    gpu.bbox_half = mesh.bbox_half;
     gpu.radius = mesh.radius;
     try {
         gpu.vertices = split ? buffer_from_section(view.render_vertices, "the RVTX section")

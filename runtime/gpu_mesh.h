@@ -50,12 +50,10 @@ struct GpuMesh {
     // The surface area each seed stands for (total area / seed count, world units squared): what
     // the marks pass turns into a seed density on screen. 0 without seeds.
     float area_per_seed = 0.0f;
-    uint32_t vertex_count = 0;         // of `vertices`: the render vertices when the file has them
-    uint32_t welded_vertex_count = 0;  // VERT's, what `emesh info` calls vertices
+    uint32_t vertex_count = 0;  // of `vertices`: the render vertices when the file has them
     uint32_t triangle_count = 0;
     uint32_t edge_count = 0;
     glm::vec3 center{0.0f};
-    glm::vec3 bbox_half{0.0f};  // half the bounding box's extent per axis
     float radius = 1.0f;
 
     size_t bytes() const {

@@ -60,19 +60,6 @@ void check_ink_settings(const InkSettings& s) {
     if (s.crease_angle_deg) finite("crease_angle_deg", *s.crease_angle_deg);
 }
 
-ModelInfo info_of(const GpuMesh& mesh) {
-    ModelInfo info;
-    info.vertices = mesh.welded_vertex_count;
-    info.render_vertices = mesh.vertex_count;
-    info.triangles = mesh.triangle_count;
-    info.edges = mesh.edge_count;
-    info.center = mesh.center;
-    info.half_extent = mesh.bbox_half;
-    info.radius = mesh.radius;
-    info.has_field = bool(mesh.field);
-    info.has_marks = mesh.seed_count > 0;
-    return info;
-}
 
 }  // namespace
 
@@ -105,14 +92,13 @@ void Model::verify() {
     finish_hash_check(*mesh_);
 }
 
-LoadedMesh& RenderInternals::mesh(Model& model) { return *model.mesh_; }
-
 // ---- Renderer
 
 struct Renderer::State {
     FrameDrawer drawer;
     int x = 0, y = 0, width = 1, height = 1;  // the viewport
     UploadTimings timings;
+    ModelInfo info;  // the Model's, from its header and section sizes
 };
 
 Renderer::Renderer(Model& model) {
@@ -127,6 +113,7 @@ Renderer::Renderer(Model& model) {
     auto step = Clock::now();
     state_ = std::make_unique<State>();  // the fill program and the stroke texture
     state_->timings.programs_ms = since(step);
+    state_->info = model.info_;
     step = Clock::now();
     LoadedMesh& mesh = *model.mesh_;
     state_->drawer.set_mesh(upload_mesh(mesh));
@@ -167,9 +154,9 @@ void Renderer::draw(const InkSettings& settings, const CameraMatrices& camera, C
                       {state.x, state.y, state.width, state.height}, clear == Clear::target);
 }
 
-ModelInfo Renderer::info() const { return info_of(const_cast<Renderer*>(this)->checked_state().drawer.mesh()); }
+ModelInfo Renderer::info() const { return checked_state().info; }
 
-Renderer::State& Renderer::checked_state() {
+Renderer::State& Renderer::checked_state() const {
     if (!state_) throw Failure(kExitUsage, "", "this Renderer was moved from; use the one it was moved to");
     return *state_;
 }

@@ -1,5 +1,5 @@
 // What inkview reaches beneath the library's face (inkfin/render.h) for its diagnostics: the
-// frame drawer (--dump-segments, --bench), the upload's timings (--profile) and the loaded mesh.
+// frame drawer (--dump-segments, --bench) and the upload's timings (--profile).
 // Not installed: a program embedding the renderer has no use for these.
 #pragma once
 
@@ -19,7 +19,6 @@ struct UploadTimings {
 struct RenderInternals {
     static FrameDrawer& drawer(Renderer& renderer);
     static const UploadTimings& timings(const Renderer& renderer);
-    static LoadedMesh& mesh(Model& model);
 };
 
 }  // namespace inkfin

@@ -198,7 +198,7 @@ public:
 private:
     friend struct RenderInternals;
     struct State;
-    State& checked_state();  // throws Failure kExitUsage on a moved-from Renderer
+    State& checked_state() const;  // throws Failure kExitUsage on a moved-from Renderer
     std::unique_ptr<State> state_;
 };
 

@@ -54,9 +54,7 @@ FaceTones tones_of_face(const Picture& p, Vec3 n) {
 }
 
 TEST(HardEdges, EachFlatFaceIsOneToneBlackExactlyBelowAlpha) {
-    const std::string file = scratch_dir() + "flat_cube.emesh";
-    write_emesh(file, make_flat_cube());
-    const Picture p = draw_cube(file, "flat_cube.png");
+    const Picture p = draw_cube(flat_cube_file(), "flat_cube.png");
     ASSERT_EQ(p.width, 256);
     const Vec3 v = toward_viewer();
     for (Vec3 n : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {  // the three faces the view sees

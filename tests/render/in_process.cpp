@@ -21,6 +21,15 @@ using NoSegments = std::vector<inkfin::ContourSegment>;
 
 }  // namespace
 
+Picture read_bound_picture(int width, int height) {
+    inkfin::Image image = inkfin::read_pixels(width, height);
+    Picture picture;
+    picture.width = image.width;
+    picture.height = image.height;
+    picture.rgba = std::move(image.rgba);
+    return picture;
+}
+
 // One context for the whole test process, made on first use and current from then on.
 void make_test_context_current() {
     static const std::unique_ptr<inkfin::EglContext> context = std::make_unique<inkfin::EglContext>();
@@ -57,13 +66,9 @@ Picture draw_in_process(const std::string& mesh, const std::vector<std::string>&
                                        settings.passes.smooth_silhouette ? drawer.silhouette_segments() : NoSegments{});
         }
         target.resolve();
-        const inkfin::Image image = inkfin::read_pixels(settings.width, settings.height);
+        const Picture picture = read_bound_picture(settings.width, settings.height);
         if (const char* folder = std::getenv("INKFIN_TEST_PICTURES"); folder && !keep_as.empty())
-            inkfin::write_png_atomic(std::string(folder) + "/" + keep_as, image);
-        Picture picture;
-        picture.width = image.width;
-        picture.height = image.height;
-        picture.rgba = image.rgba;
+            inkfin::write_png_atomic(std::string(folder) + "/" + keep_as, {picture.width, picture.height, picture.rgba});
         return picture;
     } catch (const inkfin::Failure& failure) {
         ADD_FAILURE() << mesh << ": " << failure.what();

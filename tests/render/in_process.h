@@ -15,6 +15,9 @@ namespace inkfin_test {
 // Makes the test process's one EGL context current (made on first use).
 void make_test_context_current();
 
+// The picture in the framebuffer bound for reading, top row first (as a PNG holds it).
+Picture read_bound_picture(int width, int height);
+
 // Draws `mesh` with inkview's words `look` (e.g. {"--size", "256x256", "--passes", "fill"});
 // a failure (a bad word, a refused file, GL) fails the test and hands back an empty Picture.
 // With INKFIN_TEST_PICTURES=DIR in the environment the picture is also saved as DIR/keep_as (when

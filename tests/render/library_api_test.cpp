@@ -2,10 +2,7 @@
 // a viewport inside the target, a model drawn into a scene already there, and the mistakes it
 // must refuse with a Failure instead of drawing something wrong.
 #include <cstdint>
-#include <fstream>
-#include <iterator>
 #include <string>
-#include <vector>
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
@@ -19,25 +16,6 @@
 
 namespace inkfin_test {
 namespace {
-
-std::vector<uint8_t> read_file_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_file_bytes(const std::string& path, const std::vector<uint8_t>& bytes) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
-
-Picture read_target(int width, int height) {
-    const inkfin::Image image = inkfin::read_pixels(width, height);
-    Picture p;
-    p.width = image.width;
-    p.height = image.height;
-    p.rgba = image.rgba;
-    return p;
-}
 
 bool is_color(const Picture& p, int x, int y, uint8_t r, uint8_t g, uint8_t b) {
     const uint8_t* c = p.at(x, y);
@@ -68,7 +46,7 @@ TEST(RenderLibrary, DrawsIntoItsViewportAndLeavesTheRestOfTheTarget) {
     renderer.set_viewport(64, 0, 64, 64);
     renderer.draw(inkfin::InkSettings{}, inkfin::orbit_camera(renderer.info(), 0, 0, 64, 64));
     target.resolve();
-    const Picture p = read_target(128, 64);
+    const Picture p = read_bound_picture(128, 64);
     long red_left = 0, red_right = 0, ink_right = 0;
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 128; ++x) {
@@ -97,18 +75,18 @@ TEST(RenderLibrary, ClearNothingDrawsIntoTheSceneAlreadyThere) {
     const inkfin::InkSettings look;
     cube.draw(look, camera);
     target.resolve();
-    const Picture cube_alone = read_target(96, 96);
+    const Picture cube_alone = read_bound_picture(96, 96);
     target.bind();
     cube.draw(look, camera);
     sphere.draw(look, camera, inkfin::Renderer::Clear::nothing);
     target.resolve();
-    const Picture both = read_target(96, 96);
+    const Picture both = read_bound_picture(96, 96);
     EXPECT_EQ(count_differing(cube_alone, both, 0), 0) << "the hidden sphere shows through the cube";
     // And drawn alone (Clear::target) the sphere is there: the check above can fail.
     target.bind();
     sphere.draw(look, camera);
     target.resolve();
-    EXPECT_GT(count_differing(cube_alone, read_target(96, 96), 0), 500);
+    EXPECT_GT(count_differing(cube_alone, read_bound_picture(96, 96), 0), 500);
 }
 
 TEST(RenderLibrary, ATargetWithoutDepthIsRefused) {
@@ -185,13 +163,14 @@ TEST(RenderLibrary, MovedFromObjectsAndASecondUploadAreRefused) {
 // verify(): a damaged file is found before any GL (a hash, not the structure, is wrong: a low
 // bit of one position flipped), and a sound one passes and still draws.
 TEST(RenderLibrary, VerifyFindsADamagedFileWithoutGl) {
-    std::vector<uint8_t> bytes = read_file_bytes(sphere_file());
+    std::string bytes = inkfin_test::read_file(sphere_file());
+    ASSERT_EQ(reinterpret_cast<uintptr_t>(bytes.data()) % 8, 0u) << "emesh::open wants 8-byte aligned bytes";
     emesh::View view;
     ASSERT_FALSE(emesh::open(bytes.data(), bytes.size(), view));
-    const size_t offset = size_t(reinterpret_cast<const uint8_t*>(view.vertices.data) - bytes.data());
-    bytes[offset] ^= 1u;  // the lowest mantissa bit of the first x: still a finite float
+    const size_t offset = size_t(reinterpret_cast<const char*>(view.vertices.data) - bytes.data());
+    bytes[offset] ^= 1;  // the lowest mantissa bit of the first x: still a finite float
     const std::string damaged = scratch_dir() + "damaged_sphere.emesh";
-    write_file_bytes(damaged, bytes);
+    inkfin_test::write_file(damaged, bytes);
     inkfin::Model bad = inkfin::Model::open(damaged);  // the structure is fine
     try {
         bad.verify();

@@ -65,12 +65,16 @@ TEST(OutlineAlone, WidthInPixelsWhateverTheDistanceOrSize) {
 
 const double kCornerOnElevation = std::atan(1.0 / std::sqrt(2.0)) * 180 / kPi;  // 35.26 degrees
 
+// The cube [-1, 1]^3 corner-on from (1, 1, 1), orthographic, 256 x 256: as the tests below
+// project it, and as inkview draws it with `extra`.
+const ViewProjector kCornerOnOrtho{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
+Picture render_corner_on(const std::string& cube, std::vector<std::string> extra, const std::string& name) {
+    extra.insert(extra.begin(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation)});
+    return render(cube, extra, name);
+}
+
 TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesOrtho) {
-    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
-    expect_cube_silhouette(render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation),
-                                                "--creases", "off"},
-                                  "cube_ortho.png"),
-                           project);
+    expect_cube_silhouette(render_corner_on(cube_file(), {"--creases", "off"}, "cube_ortho.png"), kCornerOnOrtho);
 }
 
 TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesPerspective) {
@@ -83,34 +87,19 @@ TEST(OutlineAlone, CubeCornerOnShowsTheSixSilhouetteEdgesPerspective) {
 // With creases on, the three edges at the near corner appear; the three at the far corner are
 // creases too, but facing away, so their spokes stay empty.
 TEST(OutlineAlone, CreasesShowOnlyWhereVisible) {
-    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
-    const Picture p = render(cube_file(),
-                             {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--crease-angle", "45"},
-                             "cube_creases.png");
+    const ViewProjector& project = kCornerOnOrtho;
+    const Picture p = render_corner_on(cube_file(), {"--crease-angle", "45"}, "cube_creases.png");
     ASSERT_EQ(p.width, 256);
     for (Vec3 near_end : kNearEnds) EXPECT_GE(spoke_ink(p, project, near_end), 22);
     for (Vec3 far_end : kFarEnds) EXPECT_EQ(spoke_ink(p, project, far_end), 0);
-}
-
-// The cube with hard edges (24 render vertices: a 1.2 file, whose CREASE flags are the bake's
-// decision; the test writer flags all twelve edges).
-const std::string& flat_cube_file() {
-    static const std::string path = [] {
-        const std::string file = scratch_dir() + "flat_cube.emesh";
-        write_emesh(file, make_flat_cube());
-        return file;
-    }();
-    return path;
 }
 
 // By default the outline draws the creases the file flags: corner-on, the hexagon and the three
 // near edges, 9 edges, and nothing of the 3 hidden ones. The light comes from the viewer, so all
 // three faces are lit.
 TEST(OutlineAlone, BakedCreasesAreDrawnByDefault) {
-    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
-    const Picture p = render(flat_cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
-                                           "0,0,1"},
-                             "cube_baked_creases.png");
+    const ViewProjector& project = kCornerOnOrtho;
+    const Picture p = render_corner_on(flat_cube_file(), {"--light", "0,0,1"}, "cube_baked_creases.png");
     ASSERT_EQ(p.width, 256);
     for (Vec3 near_end : kNearEnds) EXPECT_GE(spoke_ink(p, project, near_end), 22);
     for (Vec3 far_end : kFarEnds) EXPECT_EQ(spoke_ink(p, project, far_end), 0);
@@ -128,23 +117,17 @@ TEST(OutlineAlone, BakedCreasesAreDrawnByDefault) {
 // A 1.0 file's CREASE flags say only that an edge is sharper than the bake's angle (on a scan,
 // its noise): not drawn unless asked for. The smooth cube is such a file.
 TEST(OutlineAlone, AnOlderFilesCreaseFlagsAreNotDrawnByDefault) {
-    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
-    const Picture p = render(cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
-                                           "0,0,1"},
-                             "cube_old_creases.png");
+    const Picture p = render_corner_on(cube_file(), {"--light", "0,0,1"}, "cube_old_creases.png");
     ASSERT_EQ(p.width, 256);
-    for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, project, near_end), 0);
+    for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, kCornerOnOrtho, near_end), 0);
 }
 
 // A baked crease between two black faces draws nothing: the black already says where the form
 // turns. With alpha 0.9 the three faces (n.l = 0.577 toward the viewer) are all black.
 TEST(OutlineAlone, BakedCreaseBetweenBlackFacesDrawsNothing) {
-    const ViewProjector project{{0, 0, 0}, std::sqrt(3.0), 45, kCornerOnElevation, 0.9, true, 256, 256};
-    const Picture p = render(flat_cube_file(), {"--ortho", "--view", "45," + std::to_string(kCornerOnElevation), "--light",
-                                                "0,0,1", "--alpha", "0.9"},
-                             "cube_black_creases.png");
+    const Picture p = render_corner_on(flat_cube_file(), {"--light", "0,0,1", "--alpha", "0.9"}, "cube_black_creases.png");
     ASSERT_EQ(p.width, 256);
-    for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, project, near_end), 0);
+    for (Vec3 near_end : kNearEnds) EXPECT_EQ(spoke_ink(p, kCornerOnOrtho, near_end), 0);
 }
 
 // An open mesh shows both its sides, and so its creases from both: a sheet folded by 60 degrees

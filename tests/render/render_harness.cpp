@@ -1,6 +1,5 @@
 #include "render_harness.h"
 
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -55,11 +54,6 @@ std::string inkbake_path() { return std::string(INKFIN_BIN_DIR) + "/inkbake"; }
 
 RunResult run_inkview(const std::vector<std::string>& args) { return run_program(inkview_path(), args); }
 
-bool file_exists(const std::string& path) {
-    struct stat info;
-    return ::stat(path.c_str(), &info) == 0;
-}
-
 bool program_on_path(const std::string& name) {
     return std::system(("command -v " + quote(name) + " >/dev/null 2>&1").c_str()) == 0;
 }
@@ -111,6 +105,15 @@ const std::string& cube_file() {
     static const std::string path = [] {
         std::string file = scratch_dir() + "cube.emesh";
         write_emesh(file, make_cube());
+        return file;
+    }();
+    return path;
+}
+
+const std::string& flat_cube_file() {
+    static const std::string path = [] {
+        std::string file = scratch_dir() + "flat_cube.emesh";
+        write_emesh(file, make_flat_cube());
         return file;
     }();
     return path;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "run_command.h"  // file_exists, read_file, write_file: the tests' shared helpers
+
 namespace inkfin_test {
 
 struct RunResult {
@@ -19,7 +21,6 @@ RunResult run_program(const std::string& program, const std::vector<std::string>
 RunResult run_inkview(const std::vector<std::string>& args);
 std::string inkview_path();
 std::string inkbake_path();
-bool file_exists(const std::string& path);
 bool program_on_path(const std::string& name);
 
 // A folder for this test process's files (removed by nobody: the system's temp dir).
@@ -27,6 +28,7 @@ const std::string& scratch_dir();
 // The test meshes as .emesh files, made once per process.
 const std::string& sphere_file();  // unit sphere, 128 segments x 64 rings (16128 triangles)
 const std::string& cube_file();    // [-1, 1]^3
+const std::string& flat_cube_file();  // the same with hard edges: make_flat_cube(), a 1.2 file
 const std::string& two_cubes_file();  // make_cube_hiding_a_cube()
 
 struct Picture {
