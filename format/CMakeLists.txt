@@ -8,6 +8,7 @@ add_library(inkfin_format STATIC
   errors.cpp
   xxh64.cpp
   read.cpp
+  octahedral.cpp
   validate.cpp
   validate_layout.cpp
   validate_vertices.cpp

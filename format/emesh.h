@@ -1,4 +1,4 @@
-// emesh.h — the `.emesh` edge-mesh file, version 1.2: layout, reader, writer, validator.
+// emesh.h — the `.emesh` edge-mesh file, version 1.3: layout, reader, writer, validator.
 //
 // This header is the library's documentation; format/SPEC.md is the byte-level specification
 // that it implements. The library depends on the C++ standard library (and POSIX for mmap and
@@ -21,7 +21,7 @@ namespace emesh {
 // Fixed layout. All integers and floats are little-endian; the structs below are the bytes.
 
 constexpr uint16_t kMajorVersion = 1;
-constexpr uint16_t kMinorVersion = 2;  // the newest minor this library reads in full (see SPEC.md)
+constexpr uint16_t kMinorVersion = 3;  // the newest minor this library reads in full (see SPEC.md)
 constexpr uint64_t kSectionAlignment = 4096;  // every section payload starts on this boundary
 constexpr uint32_t kNoIndex = 0xFFFFFFFFu;    // "no face" / "no vertex" in index fields
 
@@ -88,9 +88,12 @@ constexpr uint32_t kTagSeeds = make_tag('S', 'E', 'E', 'D');      // Seed, since
 constexpr uint32_t kTagRenderVertices = make_tag('R', 'V', 'T', 'X');   // Vertex
 constexpr uint32_t kTagRenderMap = make_tag('R', 'M', 'A', 'P');        // uint32_t
 constexpr uint32_t kTagRenderTriangles = make_tag('R', 'T', 'R', 'I');  // Triangle
+// Smoothed normals, since 1.3 (see View::smoothed_normals): u32, octahedral.
+constexpr uint32_t kTagSmoothedNormals = make_tag('S', 'N', 'R', 'M');
+constexpr uint32_t kMaxSmoothedLevels = 8;  // levels of SNRM a file may hold
 
 // The minor version that introduced a tag: 0 for the 1.0 sections, 1 for FELD and SEED, 2 for
-// RVTX, RMAP and RTRI. The writer stamps a file with the highest minor its sections need, so a
+// RVTX, RMAP and RTRI, 3 for SNRM. The writer stamps a file with the highest minor its sections need, so a
 // file without the later sections stays a 1.0 (or 1.1) file, byte for byte.
 uint16_t minor_version_of_tag(uint32_t tag);
 
@@ -161,6 +164,14 @@ struct Seed {
 };
 static_assert(sizeof(Seed) == 24, "Seed is 24 bytes");
 
+// A unit normal as SNRM stores it: the octahedral map (Meyer et al. 2010; Cigolle et al. 2014,
+// "A Survey of Efficient Representations for Independent Unit Vectors"), its two coordinates as
+// signed normalized 16-bit integers, x in the low half, y in the high half: the bits GLSL's
+// packSnorm2x16 makes, so a shader decodes with unpackSnorm2x16. About 0.003 degrees worst.
+// Every u32 decodes to a unit vector; encoding a zero or non-finite vector gives +Z.
+uint32_t encode_octahedral(const float normal[3]);
+void decode_octahedral(uint32_t word, float normal[3]);
+
 // ---------------------------------------------------------------------------------------------
 // Errors
 
@@ -185,7 +196,7 @@ enum class ErrorCode : uint16_t {
     bad_value = 17,            // a forbidden value no finer code names (an unaligned buffer)
     too_large = 18,            // a count the writer or reader refuses to handle
     // Finer codes of the validator (SPEC.md's table): one per rule, so a tool can tell them apart.
-    reserved_not_zero = 19,    // a flag or reserved field (header, table entry, or bytes of a longer header or entry) is not zero in a 1.0, 1.1 or 1.2 file
+    reserved_not_zero = 19,    // a flag or reserved field (header, table entry, or bytes of a longer header or entry) is not zero in a file of minor 0 to 3
     padding_not_zero = 20,     // a byte outside the header, the table and the payloads is not zero
     wrong_minor = 21,          // the minor version is not the lowest that the file's sections need
     file_size_unaligned = 22,  // file_size is not a multiple of 4096
@@ -257,6 +268,17 @@ struct View {
     Span<Vertex> render_vertices;
     Span<uint32_t> render_map;
     Span<Triangle> render_triangles;
+    // Smoothed normals (1.3): the drawn vertices' normals smoothed over the surface at one or
+    // more scales, for a runtime's shape simplification. The drawn vertices are RVTX when the
+    // file has it, else VERT; smoothed_normals.size is smoothed_levels() times their count, level
+    // by level (level l of drawn vertex v is element l * count + v), each an encode_octahedral()
+    // word. The scales, in model radii, are META "options"."simplify_scales" (coarser levels
+    // later). Empty without SNRM.
+    Span<uint32_t> smoothed_normals;
+    size_t drawn_vertex_count() const { return render_vertices.data ? render_vertices.size : vertices.size; }
+    size_t smoothed_levels() const {
+        return drawn_vertex_count() ? smoothed_normals.size / drawn_vertex_count() : 0;
+    }
 
     // Locates a section by tag; nullptr when absent.
     const SectionEntry* find(uint32_t tag) const;
@@ -269,7 +291,8 @@ struct View {
 // Checks the header, the table, every known section's stride and size, and every index (triangle
 // and edge vertex and face indices, seed faces, render triangle corners and render map entries in
 // range; FELD as long as VERT; the render sections all three or none, RMAP as long as RVTX and
-// RTRI as TRIS), then fills `out`. Hashes, float finiteness, padding and the render sections'
+// RTRI as TRIS; SNRM 1 to kMaxSmoothedLevels times as long as the drawn vertices), then fills
+// `out`. Hashes, float finiteness, padding and the render sections'
 // agreement with VERT and TRIS are left to validate(): this is the fast load path. `data` must
 // be 8-byte aligned.
 Error open(const void* data, size_t size, View& out);
@@ -365,6 +388,8 @@ struct WriteInput {
     // none, render_map as long as render_vertices, render_triangles as long as a TRIS section in
     // `sections`, and none of their tags in `sections` too: otherwise the write is refused
     // (missing_section, size_mismatch, duplicate_section). Not copied: alive until the write returns.
+    // An SNRM section in `sections` must be 1 to kMaxSmoothedLevels times as long as the drawn
+    // vertices (the render vertices when given, else VERT), or the write is refused (size_mismatch).
     Span<Vertex> render_vertices;
     Span<uint32_t> render_map;
     Span<Triangle> render_triangles;

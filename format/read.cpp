@@ -22,6 +22,7 @@ constexpr KnownSection kKnown[] = {
     {kTagRenderVertices, sizeof(Vertex), false, 2},
     {kTagRenderMap, sizeof(uint32_t), false, 2},
     {kTagRenderTriangles, sizeof(Triangle), false, 2},
+    {kTagSmoothedNormals, sizeof(uint32_t), false, 3},
 };
 
 // The render sections mean something only together (a render triangle indexes RVTX, and a
@@ -187,6 +188,7 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
     span_of(kTagRenderVertices, view.render_vertices);
     span_of(kTagRenderMap, view.render_map);
     span_of(kTagRenderTriangles, view.render_triangles);
+    span_of(kTagSmoothedNormals, view.smoothed_normals);
     out = view;
 }
 
@@ -206,6 +208,13 @@ void check_counts(const View& view, Problems& problems) {
     if (view.render_vertices.data && view.render_triangles.size != view.triangles.size)
         problems.add(ErrorCode::size_mismatch, "RTRI has " + num(view.render_triangles.size) + " entries, TRIS has " +
                                                    num(view.triangles.size) + " (one render triangle per triangle)");
+    if (view.smoothed_normals.data) {
+        const size_t drawn = view.drawn_vertex_count(), levels = view.smoothed_levels();
+        if (!drawn || view.smoothed_normals.size % drawn != 0 || levels < 1 || levels > kMaxSmoothedLevels)
+            problems.add(ErrorCode::size_mismatch,
+                         "SNRM has " + num(view.smoothed_normals.size) + " entries, not 1 to " + num(kMaxSmoothedLevels) +
+                             " levels of the " + num(drawn) + (view.render_vertices.data ? " render vertices" : " vertices"));
+    }
 }
 
 // Whether every index is in range, as one branch-free pass (the compiler vectorizes it): the

@@ -48,7 +48,7 @@ void check_hashes(const View& view, Problems& problems) {
     }
 }
 
-// Minors this library knows (1.0 to 1.2) have nothing in their flags and reserved fields, and
+// Minors this library knows (1.0 to 1.3) have nothing in their flags and reserved fields, and
 // nothing in the bytes of a header or an entry longer than the fields they define; a later
 // minor may use all of these (SPEC.md, version policy).
 void check_reserved(const View& view, Problems& problems) {

@@ -8,10 +8,10 @@
 namespace emesh::detail {
 namespace {
 
-enum class Kind { string, number, count, boolean, object, symmetry, numbers };
+enum class Kind { string, number, count, boolean, object, symmetry, numbers, number_list };
 
 // The keys SPEC.md defines, by path. `count`: a non-negative integer; `symmetry`: 2 or 4;
-// `numbers`: an object whose every member is a number.
+// `numbers`: an object whose every member is a number; `number_list`: an array of numbers.
 struct DefinedKey {
     const char* path[3];
     Kind kind;
@@ -31,6 +31,7 @@ constexpr DefinedKey kDefinedKeys[] = {
     {{"options", "field", "symmetry"}, Kind::symmetry},
     {{"options", "field", "smoothing"}, Kind::number},
     {{"options", "marks"}, Kind::count},
+    {{"options", "simplify_scales"}, Kind::number_list},
     {{"stats"}, Kind::numbers},
 };
 
@@ -43,6 +44,7 @@ const char* kind_text(Kind kind) {
         case Kind::object: return "an object";
         case Kind::symmetry: return "2 or 4";
         case Kind::numbers: return "an object of numbers";
+        case Kind::number_list: return "an array of numbers";
     }
     return "?";
 }
@@ -60,6 +62,11 @@ bool has_kind(const JsonValue& v, Kind kind) {
             if (v.type != T::object) return false;
             for (const auto& m : v.members)
                 if (m.second.type != T::number) return false;
+            return true;
+        case Kind::number_list:
+            if (v.type != T::array) return false;
+            for (const JsonValue& e : v.items)
+                if (e.type != T::number) return false;
             return true;
     }
     return false;

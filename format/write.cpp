@@ -19,7 +19,23 @@ const SectionSource* section_without_payload(const WriteInput& input) {
     return nullptr;
 }
 
+// SNRM holds whole levels of the drawn vertices (emesh.h, View::smoothed_normals).
+Error check_smoothed_input(const WriteInput& input) {
+    uint64_t drawn = input.render_vertices.size;
+    for (const SectionSource& s : input.sections)
+        if (s.tag == kTagVertices && !drawn) drawn = s.count;
+    for (const SectionSource& s : input.sections) {
+        if (s.tag != kTagSmoothedNormals) continue;
+        if (!drawn || s.count % drawn != 0 || s.count / drawn < 1 || s.count / drawn > kMaxSmoothedLevels)
+            return {ErrorCode::size_mismatch, "SNRM has " + std::to_string(s.count) + " entries, not 1 to " +
+                                                  std::to_string(kMaxSmoothedLevels) + " levels of " +
+                                                  std::to_string(drawn) + " drawn vertices"};
+    }
+    return {};
+}
+
 Error check_render_input(const WriteInput& input) {
+    if (Error e = check_smoothed_input(input)) return e;
     const size_t nr = input.render_vertices.size, nm = input.render_map.size, nt = input.render_triangles.size;
     if (!nr && !nm && !nt) return {};
     if (!nr || !nm || !nt)
@@ -57,7 +73,7 @@ Layout plan_layout(const WriteInput& input) {
     std::memset(&h, 0, sizeof h);
     std::memcpy(h.magic, kMagic, 8);
     h.major = kMajorVersion;
-    // The lowest minor that describes every section written: files without the 1.1 or 1.2
+    // The lowest minor that describes every section written: files without the 1.1, 1.2 or 1.3
     // sections stay 1.0 (or 1.1) files, so old readers' validators and the golden file's bytes
     // are unaffected.
     h.minor = 0;

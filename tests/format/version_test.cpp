@@ -12,7 +12,7 @@ using format_test::AlignedBytes;
 
 namespace {
 
-// The cube as a hypothetical version 1.3 writer would lay it out: a 256-byte header with new
+// The cube as a hypothetical writer of the next minor (1.4) would lay it out: a 256-byte header with new
 // fields, 64-byte table entries with new fields, a new header flag, and a section v1.0 lacks.
 std::vector<uint8_t> future_minor_file() {
     const std::string future_payload = "data of a section that version 1.0 does not know";
@@ -24,7 +24,7 @@ std::vector<uint8_t> future_minor_file() {
 
     std::vector<uint8_t> out(v10.size(), 0);
     emesh::Header h = *view.header;
-    h.minor = 3;
+    h.minor = emesh::kMinorVersion + 1;
     h.header_size = 256;
     h.table_offset = 256;
     h.entry_size = 64;
@@ -50,7 +50,7 @@ TEST(VersionPolicy, NewerMinorWithLongerHeaderEntriesAndUnknownSectionIsRead) {
     emesh::View view;
     emesh::Error e = emesh::open(file.data(), file.size, view);
     ASSERT_FALSE(e) << e.message;
-    EXPECT_EQ(view.header->minor, 3);
+    EXPECT_EQ(view.header->minor, emesh::kMinorVersion + 1);
     EXPECT_EQ(view.vertices.size, 8u);
     EXPECT_EQ(view.triangles.size, 12u);
     EXPECT_EQ(view.edges.size, 18u);
