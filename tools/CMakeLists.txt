@@ -47,6 +47,7 @@ add_library(inkbake_core STATIC
   bake/mesh_measures.cpp
   bake/curvature.cpp
   bake/direction_field.cpp
+  bake/smoothed_normals.cpp
   bake/poisson_seeds.cpp
   bake/bake.cpp
   bake/metadata.cpp

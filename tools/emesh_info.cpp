@@ -84,6 +84,7 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
             {"file_size", h.file_size},
             {"vertices", view.vertices.size},
             {"render_vertices", render_vertex_count(view)},
+            {"smoothed_levels", view.smoothed_levels()},
             {"triangles", view.triangles.size},
             {"edges", view.edges.size},
             {"boundary_edges", c.boundary},
@@ -106,6 +107,8 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
         printf("  render     %zu vertices (RVTX: split where normals differ)\n", render_vertex_count(view));
     else
         printf("  render     %zu vertices (the welded ones: no RVTX)\n", render_vertex_count(view));
+    if (view.smoothed_levels())
+        printf("  simplify   %zu levels of smoothed normals (SNRM: inkview --simplify)\n", view.smoothed_levels());
     printf("  triangles  %zu\n", view.triangles.size);
     printf("  edges      %zu (boundary %llu, non-manifold %llu, crease %llu, diagonal %llu, inconsistent %llu)\n",
            view.edges.size, (unsigned long long)c.boundary, (unsigned long long)c.nonmanifold,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bake.h"
+#include "smoothed_normals.h"
 #include "depfile.h"
 #include "fail.h"
 #include "gltf_buffer_inputs.h"
@@ -56,8 +57,12 @@ void print_stats(const std::string& output, const inkbake::BakedMesh& m, double 
     printf("  creases     %llu above the angle, %llu of them on long runs, %llu hard normal edges\n",
            (unsigned long long)s.angle_crease_edges, (unsigned long long)s.run_crease_edges,
            (unsigned long long)s.hard_normal_edges);
+    if (!m.smoothed_normals.empty())
+        printf("  simplify    %zu levels of smoothed normals (SNRM)\n", m.smoothed_normals.size() /
+                                                                        (m.render_vertices.empty() ? m.vertices.size() : m.render_vertices.size()));
     if (m.render_vertices.empty())
-        printf("  render      none: every vertex has one normal (CREASE is the plain angle rule)\n");
+        printf("  render      none: every vertex has one normal (%s)\n",
+               m.smoothed_normals.empty() ? "CREASE is the plain angle rule" : "CREASE is the run rule: a 1.3 file");
     else
         printf("  render      %zu vertices: %llu welded vertices have more than one normal\n", m.render_vertices.size(),
                (unsigned long long)s.split_vertices);
@@ -147,6 +152,17 @@ int run(int argc, char** argv) {
         ->check(inkfin::cli::whole_from(0, 1000000))
         ->type_name("COUNT")
         ->group("Surface analysis");
+    bool simplify = false;
+    std::string simplify_scales_text;
+    app.add_flag("--simplify", simplify,
+                 "Bake normals smoothed over the surface (SNRM section), for inkview --simplify: large, simple "
+                 "black shapes on noisy scans; hard edges stay hard (default scales: 0.02,0.05,0.12 model radii)")
+        ->group("Surface analysis");
+    app.add_option("--simplify-scales", simplify_scales_text,
+                   "Comma-separated smoothing scales in model radii, increasing, 1 to 8 of them, each above 0 and "
+                   "at most 10 (implies --simplify)")
+        ->type_name("S1,S2,...")
+        ->group("Surface analysis");
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -154,6 +170,16 @@ int run(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         inkfin::fail_without_file(inkfin::kExitUsage, std::string(e.what()) + " (see --help)");
         return inkfin::kExitUsage;
+    }
+    if (!simplify_scales_text.empty()) {
+        std::string problem;
+        if (!inkbake::parse_simplify_scales(simplify_scales_text, options.simplify_scales, problem)) {
+            inkfin::fail_without_file(inkfin::kExitUsage, "--simplify-scales " + simplify_scales_text + ": " + problem +
+                                                              " (see --help)");
+            return inkfin::kExitUsage;
+        }
+    } else if (simplify) {
+        options.simplify_scales = inkbake::kDefaultSimplifyScales;
     }
     options.up = up == "z" ? inkbake::UpAxis::z : inkbake::UpAxis::y;
     options.fix_orientation = !keep_orientation;

@@ -12,4 +12,5 @@ inkfin_add_gtest(test_bake
     seeds_test.cpp
     crease_runs_test.cpp
     corner_normals_test.cpp
+    smoothed_normals_test.cpp
   LIBS inkbake_core)

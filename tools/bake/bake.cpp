@@ -10,6 +10,7 @@
 #include "curvature.h"
 #include "diagonals.h"
 #include "direction_field.h"
+#include "smoothed_normals.h"
 #include "evo.h"
 #include "normals.h"
 #include "orientation.h"
@@ -228,7 +229,8 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     {
         RenderVertices render = decide_creases(out.edges, groups, out.vertices, out.triangles, orient.reversed,
                                                input_edges, tris, soup.normals, options.crease_angle_deg,
-                                               double(options.crease_min_run) * double(radius), st);
+                                               double(options.crease_min_run) * double(radius),
+                                               /*later_minor=*/!options.simplify_scales.empty(), st);
         out.render_vertices = std::move(render.vertices);
         out.render_map = std::move(render.map);
         out.render_triangles = std::move(render.triangles);
@@ -259,6 +261,13 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
         out.seeds = std::move(placed.seeds);
         if (out.seeds.empty()) out.warnings.push_back("no mark seeds: the surface has no area");
     }
+    if (!options.simplify_scales.empty()) {
+        stage("simplify", 0.95);
+        const bool split = !out.render_vertices.empty();
+        out.smoothed_normals = smoothed_normals(split ? out.render_vertices : out.vertices,
+                                                split ? out.render_triangles : out.triangles, options.simplify_scales,
+                                                double(radius));
+    }
     stage("done", 1.0);
     return {};
 }
@@ -281,6 +290,9 @@ emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const s
         input.sections.push_back({emesh::kTagField, sizeof(emesh::FieldSample), mesh.field.size(), mesh.field.data()});
     if (!mesh.seeds.empty())
         input.sections.push_back({emesh::kTagSeeds, sizeof(emesh::Seed), mesh.seeds.size(), mesh.seeds.data()});
+    if (!mesh.smoothed_normals.empty())
+        input.sections.push_back({emesh::kTagSmoothedNormals, sizeof(uint32_t), mesh.smoothed_normals.size(),
+                                  mesh.smoothed_normals.data()});
     // A smooth mesh has none, and stays a 1.0 or 1.1 file byte for byte; with them it is 1.2.
     input.render_vertices = {mesh.render_vertices.data(), mesh.render_vertices.size()};
     input.render_map = {mesh.render_map.data(), mesh.render_map.size()};

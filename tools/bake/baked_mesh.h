@@ -32,6 +32,9 @@ struct BakeOptions {
     float field_smoothing = 0.1f;    // smoothing length as a fraction of sqrt(surface area)
     // Blue-noise mark seeds (SEED section); 0: none.
     uint32_t marks = 0;
+    // Smoothed normals for shape simplification (SNRM, smoothed_normals.h): one level per scale,
+    // in model radii, increasing; empty: none.
+    std::vector<float> simplify_scales;
 };
 
 // What the bake found and did, for -v, the metadata block and tests.
@@ -84,6 +87,9 @@ struct BakedMesh {
     std::vector<emesh::Vertex> render_vertices;
     std::vector<uint32_t> render_map;
     std::vector<emesh::Triangle> render_triangles;
+    // SNRM: the drawn vertices' normals (render_vertices when there are any, else vertices)
+    // smoothed at each of BakeOptions::simplify_scales; empty without.
+    std::vector<uint32_t> smoothed_normals;
     BakeStats stats;
     std::vector<StageTime> stage_times;
     std::vector<std::string> warnings;

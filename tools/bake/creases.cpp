@@ -18,7 +18,7 @@ uint32_t render_corner(const std::vector<emesh::Triangle>& triangles, const Rend
 RenderVertices decide_on_oriented(EdgeList& edges, const EdgeGroups& groups, const std::vector<emesh::Vertex>& vertices,
                                   const std::vector<emesh::Triangle>& triangles, const std::vector<uint32_t>& corner_given,
                                   const std::vector<Vec3f>& given, float crease_angle_deg, double min_length,
-                                  BakeStats& stats) {
+                                  bool later_minor, BakeStats& stats) {
     const std::vector<uint8_t> on_run =
         select_edge_creases(edges, groups, triangles, vertices, crease_angle_deg, min_length);
     std::vector<uint8_t> hard(edges.size());
@@ -30,7 +30,7 @@ RenderVertices decide_on_oriented(EdgeList& edges, const EdgeGroups& groups, con
         hard[e] = on_run[e] || (edges[e].flags & (emesh::kEdgeNonManifold | emesh::kEdgeInconsistent)) != 0;
     }
     RenderVertices render = split_render_vertices(vertices, triangles, groups, hard, corner_given, given, stats);
-    if (render.empty()) return render;  // a 1.0/1.1 file: CREASE stays the plain angle rule
+    if (render.empty() && !later_minor) return render;  // a 1.0/1.1 file: CREASE stays the plain angle rule
 
     uint64_t creases = 0;
     for (size_t e = 0; e < edges.size(); ++e) {
@@ -38,7 +38,7 @@ RenderVertices decide_on_oriented(EdgeList& edges, const EdgeGroups& groups, con
         edge.flags &= ~uint32_t(emesh::kEdgeCrease);
         if (edge.face_count != 2) continue;  // CREASE compares f0 with f1 (none: boundary; more: non-manifold)
         auto differ_at = [&](uint32_t v) {
-            return render_corner(triangles, render, edge.f0, v) != render_corner(triangles, render, edge.f1, v);
+            return !render.empty() && render_corner(triangles, render, edge.f0, v) != render_corner(triangles, render, edge.f1, v);
         };
         const bool split = differ_at(edge.v0) || differ_at(edge.v1);
         stats.hard_normal_edges += split;
@@ -57,10 +57,10 @@ RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const s
                               const std::vector<emesh::Triangle>& triangles, const std::vector<uint8_t>& reversed,
                               const std::vector<uint8_t>& input_edge_mask,
                               const std::vector<SoupTriangle>& soup_triangles, const std::vector<Vec3f>& given,
-                              float crease_angle_deg, double min_length, BakeStats& stats) {
+                              float crease_angle_deg, double min_length, bool later_minor, BakeStats& stats) {
     if (reversed.empty())
         return decide_on_oriented(edges, groups, vertices, triangles, corner_given_normals(triangles, soup_triangles),
-                                  given, crease_angle_deg, min_length, stats);
+                                  given, crease_angle_deg, min_length, later_minor, stats);
     // --keep-orientation with windings that disagree: decide on a copy wound alike (the repair's),
     // so that ridges are ridges and smooth regions smooth whatever the file keeps, then carry the
     // result back to the file's own windings.
@@ -78,8 +78,9 @@ RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const s
         build_edges(oriented_groups, oriented, oriented_mask, vertices, crease_angle_deg, unused);
     RenderVertices render =
         decide_on_oriented(oriented_edges, oriented_groups, vertices, oriented,
-                           corner_given_normals(oriented, soup_triangles), given, crease_angle_deg, min_length, stats);
-    if (render.empty()) return render;
+                           corner_given_normals(oriented, soup_triangles), given, crease_angle_deg, min_length,
+                           later_minor, stats);
+    if (render.empty() && !later_minor) return render;
     // Both edge lists are sorted by their vertex pairs: edge e is the same edge in both.
     for (size_t e = 0; e < edges.size(); ++e)
         edges[e].flags = (edges[e].flags & ~uint32_t(emesh::kEdgeCrease)) | (oriented_edges[e].flags & emesh::kEdgeCrease);

@@ -24,7 +24,8 @@ namespace inkbake {
 // and, when there are any, rewrites the edges' kEdgeCrease flags by rules (a) and (b). Without
 // render vertices the file is a 1.0 or 1.1 file, whose CREASE means the plain angle rule, so the
 // flags are left as build_edges set them (the writer stamps 1.2 only on files with the render
-// sections).
+// sections), unless `later_minor`: the file holds a section of 1.2 or later anyway (SNRM, 1.3), so
+// its CREASE is read as the bake's decision and gets rule (a).
 //
 // `edges` come from build_edges (kEdgeCrease: the plain angle rule) over `groups`; `reversed` is
 // OrientationResult::reversed (the rule looks at the faces wound alike, so a file that keeps
@@ -36,6 +37,6 @@ RenderVertices decide_creases(EdgeList& edges, const EdgeGroups& groups, const s
                               const std::vector<emesh::Triangle>& triangles, const std::vector<uint8_t>& reversed,
                               const std::vector<uint8_t>& input_edge_mask,
                               const std::vector<SoupTriangle>& soup_triangles, const std::vector<Vec3f>& given,
-                              float crease_angle_deg, double min_length, BakeStats& stats);
+                              float crease_angle_deg, double min_length, bool later_minor, BakeStats& stats);
 
 }  // namespace inkbake

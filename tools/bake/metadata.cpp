@@ -84,10 +84,10 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
     j += std::string(",\"up\":\"") + (o.up == UpAxis::z ? "z" : "y") + "\"";
     snprintf(buf, sizeof buf, "%.9g", double(o.crease_angle_deg));
     j += std::string(",\"crease_angle\":") + buf;
-    // Only a 1.2 file (one with render vertices) carries the run rule's CREASE flags; a 1.0 or
-    // 1.1 file's are the plain angle rule, and its META stays as it was.
+    // Only a file of 1.2 or later (one with render vertices or SNRM) carries the run rule's CREASE
+    // flags; a 1.0 or 1.1 file's are the plain angle rule, and its META stays as it was.
     const bool render = !m.render_vertices.empty();
-    if (render) {
+    if (render || !m.smoothed_normals.empty()) {
         j += ",\"crease_min_run\":" + shortest_float(o.crease_min_run);
     }
     j += std::string(",\"fix_orientation\":") + (o.fix_orientation ? "true" : "false");
@@ -100,6 +100,12 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
         j += ",\"field\":{\"symmetry\":" + std::to_string(o.field_symmetry) + ",\"smoothing\":" + buf + "}";
     }
     if (o.marks) j += ",\"marks\":" + std::to_string(o.marks);
+    if (!m.smoothed_normals.empty()) {
+        j += ",\"simplify_scales\":[";
+        for (size_t i = 0; i < o.simplify_scales.size(); ++i)
+            j += (i ? "," : "") + shortest_float(o.simplify_scales[i]);
+        j += "]";
+    }
     j += "},";
     j += "\"stats\":{" + field("input_positions", s.input_positions) + "," + field("input_polygons", s.input_polygons) +
          "," + field("vertices", m.vertices.size()) + "," + field("triangles", m.triangles.size()) + "," +
