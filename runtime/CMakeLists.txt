@@ -26,8 +26,9 @@ set(INKFIN_SHADERS
   marks.frag
   hatch.vert
   hatch.frag
+  blend_normals.comp
 )
-set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl contour_segment.glsl)
+set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl contour_segment.glsl simplify.glsl)
 
 set(INKFIN_EMBED_INPUTS)
 foreach(shader IN LISTS INKFIN_SHADERS)
@@ -81,6 +82,8 @@ add_library(inkfin_render STATIC
   pass_marks.cpp
   pass_hatch.cpp
   frame_drawer.cpp
+  normal_blend.cpp
+  edge_smoothed_normals.cpp
   embedded_lookup.cpp
   ${INKFIN_EMBEDDED_CPP}
 )

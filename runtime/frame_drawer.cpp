@@ -5,6 +5,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "notes.h"
+
 namespace inkfin {
 
 FrameDrawer::FrameDrawer() = default;
@@ -12,6 +14,7 @@ FrameDrawer::FrameDrawer() = default;
 GpuMesh FrameDrawer::set_mesh(GpuMesh mesh) {
     GpuMesh previous = std::move(mesh_);
     mesh_ = std::move(mesh);
+    told_no_smoothed_normals_ = false;
     fill_.attach(mesh_);
     outline_.attach(mesh_);
     shadow_.attach(mesh_);
@@ -20,7 +23,13 @@ GpuMesh FrameDrawer::set_mesh(GpuMesh mesh) {
     return previous;
 }
 
+float FrameDrawer::simplify_amount(const InkSettings& settings) const {
+    if (mesh_.smoothed_levels == 0) return 0.0f;
+    return settings.simplify.value_or(kDefaultSimplify);
+}
+
 void FrameDrawer::prepare(const InkSettings& settings) {
+    blend_.apply(mesh_, simplify_amount(settings));
     if (settings.passes.outline) outline_.prepare(mesh_, settings.fins);
     if (settings.passes.shadow) shadow_.prepare(mesh_);
     if (settings.passes.smooth_silhouette) silhouette_.prepare(mesh_);
@@ -47,6 +56,14 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
     }
+
+    // Simplification first: every pass below reads the vertices it rewrites.
+    if (settings.simplify.value_or(0.0f) > 0.0f && mesh_.smoothed_levels == 0 && !told_no_smoothed_normals_) {
+        note("simplify: the file has no SNRM section; the shading stays exact (bake with inkbake --simplify)");
+        told_no_smoothed_normals_ = true;
+    }
+    const float simplify = simplify_amount(settings);
+    blend_.apply(mesh_, simplify);
 
     const PassSelection& passes = settings.passes;
     // The light is given in camera space; the shading functions are evaluated on the model's
@@ -101,6 +118,7 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         outline.viewport_width = width;
         outline.viewport_height = height;
         outline.soft_edges = soft_edges;
+        outline.simplify = simplify;
         outline_.draw(mesh_, camera, outline);
     }
     ContourSettings contour;

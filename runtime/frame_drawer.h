@@ -5,6 +5,7 @@
 #include "camera.h"
 #include "gpu_mesh.h"
 #include "inkfin/render.h"
+#include "normal_blend.h"
 #include "pass_contour.h"
 #include "pass_fill.h"
 #include "pass_hatch.h"
@@ -34,8 +35,13 @@ public:
     std::vector<ContourSegment> shadow_segments() const { return shadow_.read_segments(); }
     std::vector<ContourSegment> silhouette_segments() const { return silhouette_.read_segments(); }
 
+    // The simplification `settings` draws this mesh with (InkSettings::simplify).
+    float simplify_amount(const InkSettings& settings) const;
+
 private:
     GpuMesh mesh_;
+    NormalBlend blend_;
+    bool told_no_smoothed_normals_ = false;
     FillPass fill_;
     OutlinePass outline_;
     ContourPass shadow_{ContourKind::shadow};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "inkfin/failure.h"
+#include "edge_smoothed_normals.h"
 #include "gl_check.h"
 #include "loaded_mesh.h"
 
@@ -157,6 +158,19 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
             gpu.field = buffer_from_section(view.field, "the FELD section");
         }
         gpu.seeds = buffer_from_section(view.seeds, "the SEED section");
+        if (!view.smoothed_normals.empty()) {
+            // The passes read `vertices`; the blend rewrites it from the file's copy.
+            gpu.file_vertices = std::move(gpu.vertices);
+            gpu.vertices = create_buffer();
+            const GLsizeiptr bytes = GLsizeiptr(gpu.vertex_count) * GpuMesh::kVertexStride;
+            buffer_storage_checked(gpu.vertices.get(), size_t(bytes), nullptr, 0, "the drawn vertices' copy");
+            glCopyNamedBufferSubData(gpu.file_vertices.get(), gpu.vertices.get(), 0, 0, bytes);
+            gpu.smoothed_normals = buffer_from_section(view.smoothed_normals, "the SNRM section");
+            const std::vector<uint32_t> edges = edge_smoothed_normals(view);
+            gpu.edge_smoothed_normals = buffer_from_section(emesh::Span<uint32_t>{edges.data(), edges.size()},
+                                                            "the edges' smoothed normals");
+            gpu.smoothed_levels = uint32_t(view.smoothed_levels());
+        }
     } catch (Failure& failure) {
         failure.set_subject_if_empty(mesh.path);
         throw;

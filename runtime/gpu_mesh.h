@@ -46,6 +46,15 @@ struct GpuMesh {
     // has none; the marks pass needs both.
     GlBuffer field;
     GlBuffer seeds;
+    // Shape simplification, from SNRM (0 without): the drawn vertices' smoothed normals and the
+    // edges' (edge_smoothed_normals.h), smoothed_levels levels of octahedral words each. With
+    // them `vertices` is a GPU-side copy of `file_vertices`, whose normals NormalBlend rewrites
+    // for the amount of simplification drawn (simplify_applied; 0: the file's own normals).
+    GlBuffer smoothed_normals;
+    GlBuffer edge_smoothed_normals;
+    GlBuffer file_vertices;
+    uint32_t smoothed_levels = 0;
+    float simplify_applied = 0.0f;
     uint32_t seed_count = 0;
     // The surface area each seed stands for (total area / seed count, world units squared): what
     // the marks pass turns into a seed density on screen. 0 without seeds.
@@ -59,7 +68,9 @@ struct GpuMesh {
     size_t bytes() const {
         return size_t(vertex_count) * kVertexStride + size_t(triangle_count) * 12 +
                size_t(edge_count) * kEvoStride + (field ? size_t(vertex_count) * kFieldStride : 0) +
-               size_t(seed_count) * kSeedStride + (crease_bits ? (size_t(edge_count) + 31) / 32 * 4 : 0);
+               size_t(seed_count) * kSeedStride + (crease_bits ? (size_t(edge_count) + 31) / 32 * 4 : 0) +
+               (file_vertices ? size_t(vertex_count) * kVertexStride : 0) +
+               size_t(smoothed_levels) * (size_t(vertex_count) + size_t(edge_count)) * 4;
     }
 };
 

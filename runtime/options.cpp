@@ -29,6 +29,7 @@ const char* const kWindowKeysHelp =
     "  arrow keys       move the light (turn it about the view's axes)\n"
     "  F                next fin mode (paper, pulled, geometry)\n"
     "  C                creases on / off (the baked ones, or those of --crease-angle)\n"
+    "  , / .            simplification down / up by 0.1 (files baked with --simplify)\n"
     "  O                orthographic / perspective\n"
     "  Home             back to the start view\n"
     "  S                save a screenshot (inkview-NNN.png in the current directory)\n"
@@ -164,6 +165,7 @@ ParseResult parse_options(int argc, char** argv) {
     std::string size_text, view_text, light_text, passes_text, background_text, fins_text, ragged_text,
         creases_text = "on", frame_text = "sphere";
     std::optional<float> crease;
+    std::optional<float> simplify;
 
     app.add_option("file", options.input, "A .emesh file (made by inkbake)")->required();
     app.add_flag("--ignore-hashes", options.ignore_hashes,
@@ -234,6 +236,12 @@ ParseResult parse_options(int argc, char** argv) {
         ->check(cli::number_from(0, 180))
         ->group(look_group);
 
+    app.add_option("--simplify", simplify,
+                   "Shape simplification for files baked with inkbake --simplify: the shading blended toward the "
+                   "surface's smoothed normals (big, simple black shapes; bumps' outlines on lit surfaces left out), "
+                   "0 (the paper's exact shading) to 1 (the coarsest baked scale) (default: 0.5 for such files)")
+        ->check(cli::number_from(0, 1))
+        ->group(look_group);
     app.add_option("--ragged", ragged_text,
                    "AMOUNT[,SCALE]: a ragged terminator; noise of the surface position, AMOUNT in units "
                    "of n.l, features SCALE model radii wide, added alike to the fill and the shadow "
@@ -340,6 +348,7 @@ ParseResult parse_options(int argc, char** argv) {
         if (!options.dump_segments.empty() && !options.headless)
             throw UsageError{"--dump-segments is for --headless"};
         render.crease_angle_deg = crease;
+        render.simplify = simplify;
         render.creases = creases_text == "on";
         render.framing = frame_text == "box" ? Framing::box : Framing::sphere;
         if (!render.creases && crease)

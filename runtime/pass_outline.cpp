@@ -10,6 +10,7 @@
 #include "inkfin/failure.h"
 #include "fin_mode_choice.h"
 #include "gl_check.h"
+#include "normal_blend.h"
 #include "shader_program.h"
 
 namespace inkfin {
@@ -38,6 +39,9 @@ constexpr GLint kCreaseRule = 15;
 constexpr GLint kLightWorld = 16;
 constexpr GLint kAlpha = 17;
 constexpr GLint kFirstEdge = 18;
+constexpr GLint kEdgeCount = 22;
+constexpr GLint kDropFacing = 23;
+constexpr GLuint kEdgeSmoothedBinding = 6;
 // fin_common.glsl's crease rules and the binding of its CreaseBits buffer.
 constexpr GLint kShaderNoCreases = 0, kShaderBakedCreases = 1, kShaderCreaseByAngle = 2;
 constexpr GLuint kCreaseBitsBinding = 5;
@@ -208,6 +212,15 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
     glProgramUniform1f(program, kAlpha, settings.alpha);
     glProgramUniform1ui(program, kFirstEdge, 0);
     if (crease_rule == kShaderBakedCreases) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCreaseBitsBinding, mesh.crease_bits.get());
+    // The drop rule reads every edge's smoothed normals through one binding: a GL whose storage
+    // blocks are smaller than that buffer draws every silhouette instead.
+    const bool drop = settings.simplify > 0.0f && mesh.edge_smoothed_normals &&
+                      size_t(mesh.smoothed_levels) * mesh.edge_count * 4 <= size_t(max_storage_block_bytes_);
+    glProgramUniform1f(program, kSimplifyAmountLocation, drop ? settings.simplify : 0.0f);
+    glProgramUniform1ui(program, kSimplifyLevelsLocation, drop ? mesh.smoothed_levels : 0u);
+    glProgramUniform1ui(program, kEdgeCount, mesh.edge_count);
+    glProgramUniform1f(program, kDropFacing, kSimplifyDropFacing);
+    if (drop) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeSmoothedBinding, mesh.edge_smoothed_normals.get());
     glProgramUniform1f(program, kDepthBias, kFinDepthBias);
     glProgramUniform1f(program, kStrokePeriod, stroke_.aspect * settings.line_width_px);
     glProgramUniform3fv(program, kInk, 1, glm::value_ptr(settings.ink));

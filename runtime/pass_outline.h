@@ -39,7 +39,14 @@ struct OutlineSettings {
     int viewport_width = 1;
     int viewport_height = 1;
     bool soft_edges = false;  // multisampled target: edges as coverage (alpha to coverage)
+    // Shape simplification (InkSettings::simplify, 0..1): silhouettes where the smoothed surface
+    // faces the viewer by more than kSimplifyDropFacing are left out (fin_common.glsl).
+    float simplify = 0.0f;
 };
+
+// |n.v| of the smoothed normal above which a silhouette edge is a bump's, not the form's: about
+// 73 degrees from the view line. The outer outline and real folds are near 0 there.
+constexpr float kSimplifyDropFacing = 0.3f;
 
 class OutlinePass {
 public:

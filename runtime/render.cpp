@@ -58,6 +58,8 @@ void check_ink_settings(const InkSettings& s) {
     finite("hatch_band", s.hatch_band);
     positive("hatch_spacing", s.hatch_spacing);
     if (s.crease_angle_deg) finite("crease_angle_deg", *s.crease_angle_deg);
+    if (s.simplify && !(*s.simplify >= 0.0f && *s.simplify <= 1.0f))
+        refuse("simplify", "must be from 0 to 1, got " + std::to_string(*s.simplify));
 }
 
 
@@ -77,6 +79,7 @@ Model Model::open(const std::string& path, bool check_hashes) {
     model.path_ = path;
     model.info_.vertices = uint32_t(view.vertices.size);
     model.info_.render_vertices = uint32_t(view.render_vertices.empty() ? view.vertices.size : view.render_vertices.size);
+    model.info_.simplify_levels = uint32_t(view.smoothed_levels());
     model.info_.triangles = uint32_t(view.triangles.size);
     model.info_.edges = uint32_t(view.edges.size);
     model.info_.center = model.mesh_->bbox_center;

@@ -41,7 +41,8 @@ std::optional<ControlKey> control_key_named(const std::string& name) {
         {"-", ControlKey::line_thinner}, {"=", ControlKey::line_wider},
         {"Left", ControlKey::light_left}, {"Right", ControlKey::light_right},
         {"Up", ControlKey::light_up}, {"Down", ControlKey::light_down},
-        {"F", ControlKey::next_fin_mode}, {"C", ControlKey::toggle_creases}, {"O", ControlKey::toggle_ortho},
+        {"F", ControlKey::next_fin_mode}, {"C", ControlKey::toggle_creases},
+        {",", ControlKey::simplify_less}, {".", ControlKey::simplify_more}, {"O", ControlKey::toggle_ortho},
         {"Home", ControlKey::reset_view}, {"S", ControlKey::screenshot}, {"R", ControlKey::reload},
         {"H", ControlKey::help},
     };
@@ -95,6 +96,13 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::light_down: s.light = turn(s.light, kLightStepDeg, {1, 0, 0}); break;
     case ControlKey::next_fin_mode: s.fins = next(s.fins); break;
     case ControlKey::toggle_creases: s.creases = !s.creases; break;
+    // From the amount drawn (the file's default until a key is pressed), within --simplify's range.
+    case ControlKey::simplify_less:
+        s.simplify = std::max(0.0f, s.simplify.value_or(kDefaultSimplify) - kSimplifyStep);
+        break;
+    case ControlKey::simplify_more:
+        s.simplify = std::min(1.0f, s.simplify.value_or(kDefaultSimplify) + kSimplifyStep);
+        break;
     case ControlKey::toggle_ortho: s.ortho = !s.ortho; break;
     case ControlKey::reset_view:
         s.azimuth_deg = start.azimuth_deg;

@@ -15,7 +15,7 @@ namespace inkfin {
 // Keys the window understands, named by what they do (GLFW key codes are mapped in window_app).
 enum class ControlKey {
     quit, toggle_fill, toggle_outline, toggle_shadow, toggle_smooth_silhouette, toggle_marks, toggle_hatch, toggle_ragged, alpha_down, alpha_up, line_thinner, line_wider,
-    light_left, light_right, light_up, light_down, next_fin_mode, toggle_creases,
+    light_left, light_right, light_up, light_down, next_fin_mode, toggle_creases, simplify_less, simplify_more,
     toggle_ortho, reset_view, screenshot, reload, help,
 };
 
@@ -30,6 +30,7 @@ constexpr float kZoomPerWheelStep = 1.1f;
 constexpr float kLightStepDeg = 10.0f;
 constexpr float kAlphaStep = 0.05f;
 constexpr float kLineWidthStep = 0.5f;
+constexpr float kSimplifyStep = 0.1f;
 constexpr float kDefaultRaggedAmount = 0.25f;  // G when the command line left --ragged off
 
 // The key a name stands for, as kWindowKeysHelp writes it: a printable key's character ("F" or

@@ -25,6 +25,8 @@ layout(location = 15) uniform int u_crease_rule;    // kNoCreases, kBakedCreases
 layout(location = 16) uniform vec3 u_light_world;   // unit, toward the light: the fill's
 layout(location = 17) uniform float u_alpha;        // the fill's shadow cutoff
 layout(location = 18) uniform uint u_first_edge;    // of the batch drawn (pulled fins), else 0
+layout(location = 22) uniform uint u_edge_count;    // EDGE's count: the edge normals' level size
+layout(location = 23) uniform float u_drop_facing;  // simplification: see silhouette_dropped
 
 const int kNoCreases = 0;
 const int kBakedCreases = 1;   // the EDGE section's CREASE flags, one bit per edge
@@ -33,6 +35,14 @@ const int kCreaseByAngle = 2;  // u_crease_cos
 layout(std430, binding = 5) readonly buffer CreaseBits {
     uint crease_words[];  // bit e % 32 of word e / 32: edge e is flagged CREASE
 };
+
+// Per edge, the smoothed normals of its two ends averaged, one level after another (the edge
+// analogue of SNRM, made at load: gpu_mesh.cpp); bound only when the file has SNRM.
+layout(std430, binding = 6) readonly buffer EdgeSmoothedNormals {
+    uint smoothed_words[];
+};
+
+#include "simplify.glsl"
 
 struct Evo {
     vec3 v0, v1, v2, v3, n0, n1;
@@ -68,13 +78,26 @@ bool crease_is_lit(vec3 face0, vec3 face1, vec3 to_viewer) {
     return dot(n0, u_light_world) >= u_alpha || dot(n1, u_light_world) >= u_alpha;
 }
 
+// Shape simplification (u_simplify > 0): a silhouette edge where the smoothed surface faces the
+// viewer clearly (|n.v| above u_drop_facing, n the edge's normal blended as the shading is) is
+// the rim of a bump on a lit interior, which an illustrator leaves out; the model's own outline
+// and its real folds are where the smoothed surface turns away too, and stay. Boundary edges
+// (v3 = v2) always stay: there the surface ends.
+bool silhouette_dropped(Evo e, uint edge, vec3 to_viewer) {
+    if (u_simplify_levels == 0u || u_simplify <= 0.0 || e.v3 == e.v2) return false;
+    vec3 own = e.n0 + e.n1;
+    own = dot(own, own) > 0.0 ? normalize(own) : vec3(0.0);
+    vec3 n = simplified_normal(own, edge, u_edge_count);
+    return abs(dot(n, normalize(to_viewer))) > u_drop_facing;
+}
+
 bool fin_is_drawn(Evo e, uint edge) {
     vec3 face0 = cross(e.v1 - e.v0, e.v2 - e.v0);
     vec3 face1 = cross(e.v3 - e.v0, e.v1 - e.v0);
     vec3 to_viewer = u_ortho != 0 ? u_toward_viewer : u_eye - e.v0;
     bool front0 = dot(face0, to_viewer) > 0.0;
     bool front1 = dot(face1, to_viewer) > 0.0;
-    if (front0 != front1) return true;
+    if (front0 != front1) return !silhouette_dropped(e, edge, to_viewer);
     float lengths = length(face0) * length(face1);
     if (!(lengths > 0.0)) return false;  // a boundary (v3 = v2) or a degenerate face
     bool crease = u_crease_rule == kBakedCreases ? ((crease_words[edge >> 5u] >> (edge & 31u)) & 1u) != 0u

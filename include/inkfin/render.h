@@ -87,7 +87,15 @@ struct InkSettings {
     // hatch_spacing model radii apart on the surface.
     float hatch_band = 0.15f;
     float hatch_spacing = 0.025f;
+    // Shape simplification, 0..1, for files baked with inkbake --simplify (ModelInfo::
+    // simplify_levels > 0): the shading normal blended toward the surface's normals smoothed at
+    // the baked scales (1: the coarsest), for every pass alike, and silhouettes of bumps on a
+    // surface whose smoothed normal faces the viewer left out. 0: the paper's exact shading.
+    // Unset: kDefaultSimplify for such files, 0 for others (which have nothing to blend toward).
+    std::optional<float> simplify;
 };
+
+constexpr float kDefaultSimplify = 0.5f;
 
 // The caller's camera: world to camera, and camera to clip space (OpenGL conventions, as
 // glm::lookAt and glm::perspective or glm::ortho make them). The model is drawn in the file's own
@@ -108,6 +116,7 @@ struct ModelInfo {
     float radius = 1.0f;     // the largest distance of a vertex from center (never 0)
     bool has_field = false;  // FELD: hatch and marks can draw
     bool has_marks = false;  // SEED: marks can draw
+    uint32_t simplify_levels = 0;  // SNRM's smoothing scales: InkSettings::simplify has them to blend toward
 };
 
 // How a camera frames the model: Framing::sphere, its bounding sphere spans `fit` of half the
