@@ -5,6 +5,16 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INKFIN_TEST_STB REQUIRED IMPORTED_TARGET stb)
 
+# Pictures as plain pixels (picture.h) and their shape figures (picture_shapes.h): no GL, so the
+# measuring tool and its unit tests build and run without the render library.
+add_library(inkfin_test_picture STATIC picture.cpp picture_shapes.cpp)
+target_include_directories(inkfin_test_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(inkfin_test_picture PUBLIC PkgConfig::INKFIN_TEST_STB)
+inkfin_add_gtest(test_picture_shapes SOURCES picture_shapes_test.cpp LIBS inkfin_test_picture)
+# measure_shapes: the figures of one model's renders as JSON, for scripts/measure_simplify.sh.
+add_executable(measure_shapes measure_shapes.cpp)
+target_link_libraries(measure_shapes PRIVATE inkfin_test_picture)
+
 inkfin_add_gtest(test_render
   SOURCES
     test_meshes.cpp
@@ -29,7 +39,7 @@ inkfin_add_gtest(test_render
     hatch_test.cpp
     inconsistent_windings_test.cpp
     test_meshes_test.cpp
-  LIBS inkfin_format inkview_app PkgConfig::INKFIN_TEST_STB)
+  LIBS inkfin_format inkview_app inkfin_test_picture)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 # The tests run the programs, so building the tests builds them.

@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include "in_process.h"
 #include "test_meshes.h"
@@ -126,19 +125,6 @@ const std::string& two_cubes_file() {
         return file;
     }();
     return path;
-}
-
-Picture read_png(const std::string& path) {
-    Picture picture;
-    int channels = 0;
-    stbi_uc* pixels = stbi_load(path.c_str(), &picture.width, &picture.height, &channels, 4);
-    if (!pixels) {
-        picture.width = picture.height = 0;
-        return picture;
-    }
-    picture.rgba.assign(pixels, pixels + size_t(picture.width) * picture.height * 4);
-    stbi_image_free(pixels);
-    return picture;
 }
 
 long count_differing(const Picture& a, const Picture& b, int level) {

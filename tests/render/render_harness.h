@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "picture.h"      // Picture, read_png
 #include "run_command.h"  // file_exists, read_file, write_file: the tests' shared helpers
 
 namespace inkfin_test {
@@ -31,16 +32,6 @@ const std::string& cube_file();    // [-1, 1]^3
 const std::string& flat_cube_file();  // the same with hard edges: make_flat_cube(), a 1.2 file
 const std::string& two_cubes_file();  // make_cube_hiding_a_cube()
 
-struct Picture {
-    int width = 0, height = 0;
-    std::vector<uint8_t> rgba;
-    const uint8_t* at(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
-    bool is_ink(int x, int y, int level = 64) const {
-        if (x < 0 || y < 0 || x >= width || y >= height) return false;
-        const uint8_t* p = at(x, y);
-        return p[0] < level && p[1] < level && p[2] < level;
-    }
-};
 // The program: inkview `mesh` --headless at 256x256 with `extra` into scratch_dir() + name;
 // expects exit 0, hands back stderr when asked, and reads the PNG.
 Picture render_program_256(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
@@ -48,8 +39,6 @@ Picture render_program_256(const std::string& mesh, const std::vector<std::strin
 // The library in-process (in_process.h): the same picture as render_program_256 without a
 // process or a PNG; `stderr_text` gets what the library printed (a pass's note).
 Picture draw_256(const std::string& mesh, const std::vector<std::string>& extra, std::string* stderr_text = nullptr);
-// Reads a PNG (4 channels); width 0 when it cannot.
-Picture read_png(const std::string& path);
 // Pixels differing by more than `level` in any channel; -1 when the sizes differ.
 long count_differing(const Picture& a, const Picture& b, int level);
 
