@@ -15,9 +15,16 @@ inkfin_add_gtest(test_picture_shapes SOURCES picture_shapes_test.cpp LIBS inkfin
 add_executable(measure_shapes measure_shapes.cpp)
 target_link_libraries(measure_shapes PRIVATE inkfin_test_picture)
 
+# The meshes made in code (test_meshes.h), for the render tests and write_scan_sphere.
+add_library(inkfin_test_meshes STATIC test_meshes.cpp scan_noise.cpp)
+target_include_directories(inkfin_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(inkfin_test_meshes PUBLIC inkfin_format)
+# write_scan_sphere: issue 13's noisy sphere (and the clean one) as OBJ, for scripts/measure_simplify.sh.
+add_executable(write_scan_sphere write_scan_sphere.cpp)
+target_link_libraries(write_scan_sphere PRIVATE inkfin_test_meshes)
+
 inkfin_add_gtest(test_render
   SOURCES
-    test_meshes.cpp
     render_harness.cpp
     in_process.cpp
     program_matches_library_test.cpp
@@ -39,7 +46,8 @@ inkfin_add_gtest(test_render
     hatch_test.cpp
     inconsistent_windings_test.cpp
     test_meshes_test.cpp
-  LIBS inkfin_format inkview_app inkfin_test_picture)
+    scan_sphere_test.cpp
+  LIBS inkfin_format inkview_app inkfin_test_meshes inkfin_test_picture)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 # The tests run the programs, so building the tests builds them.

@@ -35,6 +35,26 @@ void copy3(float* out, const float* in) {
     out[2] = in[2];
 }
 
+using Point = std::array<double, 3>;
+using Face = std::array<uint32_t, 3>;
+
+Point on_sphere(Point p) {
+    const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    return {p[0] / length, p[1] / length, p[2] / length};
+}
+
+// The icosahedron with its corners on the unit sphere, faces counter-clockwise seen from outside.
+std::pair<std::vector<Point>, std::vector<Face>> unit_icosahedron() {
+    const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+    std::vector<Point> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                                 {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    std::vector<Face> faces = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                               {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+                               {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    for (auto& p : points) p = on_sphere(p);
+    return {points, faces};
+}
+
 }  // namespace
 
 TestMesh make_uv_sphere(int segments, int rings) {
@@ -69,19 +89,7 @@ TestMesh make_uv_sphere(int segments, int rings) {
 }
 
 TestMesh make_icosphere(int levels) {
-    const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<std::array<double, 3>> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
-                                                 {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
-                                                 {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-    std::vector<std::array<uint32_t, 3>> faces = {
-        {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-        {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-        {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-    auto on_sphere = [](std::array<double, 3> p) {
-        const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-        return std::array<double, 3>{p[0] / length, p[1] / length, p[2] / length};
-    };
-    for (auto& p : points) p = on_sphere(p);
+    auto [points, faces] = unit_icosahedron();
     for (int level = 0; level < levels; ++level) {
         std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoint_of;
         auto midpoint = [&](uint32_t a, uint32_t b) {
@@ -90,12 +98,12 @@ TestMesh make_icosphere(int levels) {
             if (it != midpoint_of.end()) return it->second;
             const auto& pa = points[a];
             const auto& pb = points[b];
-            points.push_back(on_sphere({pa[0] + pb[0], pa[1] + pb[1], pa[2] + pb[2]}));
+            points.push_back(on_sphere(Point{pa[0] + pb[0], pa[1] + pb[1], pa[2] + pb[2]}));
             const uint32_t index = uint32_t(points.size() - 1);
             midpoint_of[{key.first, key.second}] = index;
             return index;
         };
-        std::vector<std::array<uint32_t, 3>> finer;
+        std::vector<Face> finer;
         for (const auto& f : faces) {
             const uint32_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
             finer.push_back({f[0], ab, ca});
@@ -109,6 +117,61 @@ TestMesh make_icosphere(int levels) {
     for (const auto& p : points) mesh.vertices.push_back(make_vertex(p[0], p[1], p[2], p[0], p[1], p[2]));
     for (const auto& f : faces) mesh.triangles.push_back({{f[0], f[1], f[2]}});
     return mesh;
+}
+
+TestMesh make_geodesic_sphere(int divisions) {
+    const auto [corners, faces] = unit_icosahedron();
+    const int n = std::max(divisions, 1);
+    // A point of a face's triangular grid is named by the corners it mixes with their integer
+    // weights (summing to n), sorted by corner: a point on an edge or corner gets the same name
+    // from every face that holds it, so it is made once and shared, and made from its name alone.
+    using Name = std::vector<std::pair<uint32_t, int>>;
+    std::map<Name, uint32_t> index_of;
+    TestMesh mesh;
+    auto point = [&](const Face& face, int i, int j) {
+        Name name;
+        const int weights[3] = {n - i - j, i, j};
+        for (int k = 0; k < 3; ++k)
+            if (weights[k] > 0) name.push_back({face[size_t(k)], weights[k]});
+        std::sort(name.begin(), name.end());
+        auto [it, added] = index_of.emplace(name, uint32_t(mesh.vertices.size()));
+        if (added) {
+            Point p{0, 0, 0};
+            for (const auto& [corner, weight] : name)
+                for (int c = 0; c < 3; ++c) p[size_t(c)] += corners[corner][size_t(c)] * weight;
+            p = on_sphere(p);
+            mesh.vertices.push_back(make_vertex(p[0], p[1], p[2], p[0], p[1], p[2]));
+        }
+        return it->second;
+    };
+    for (const Face& face : faces)
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; i + j < n; ++j) {
+                // The grid's triangles wind as the face does: (i, j) -> (i + 1, j) -> (i, j + 1),
+                // and the one pointing the other way beside it where there is room.
+                mesh.triangles.push_back({{point(face, i, j), point(face, i + 1, j), point(face, i, j + 1)}});
+                if (i + j + 1 < n)
+                    mesh.triangles.push_back(
+                        {{point(face, i + 1, j), point(face, i + 1, j + 1), point(face, i, j + 1)}});
+            }
+    return mesh;
+}
+
+TestMesh make_noisy_sphere(int divisions, const ScanNoise& noise) {
+    TestMesh mesh = make_geodesic_sphere(divisions);
+    for (emesh::Vertex& v : mesh.vertices) {
+        const double x = v.position[0], y = v.position[1], z = v.position[2];
+        const double radius = 1.0 + noise.amplitude * scan_noise(x, y, z, noise);
+        // The normal stays radial: it is the unit position, and the OBJ leaves it out anyway.
+        v = make_vertex(x * radius, y * radius, z * radius, x, y, z);
+    }
+    return mesh;
+}
+
+TestMesh make_scan_sphere(bool noisy) {
+    ScanNoise noise;
+    if (!noisy) noise.amplitude = 0;
+    return make_noisy_sphere(kScanSphereDivisions, noise);
 }
 
 TestMesh make_cube() {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "emesh.h"
+#include "scan_noise.h"
 
 namespace inkfin_test {
 
@@ -26,6 +27,20 @@ TestMesh make_uv_sphere(int segments, int rings);
 // the new vertices pushed out to the sphere (levels 2: 162 vertices, 320 triangles); normals are
 // the positions.
 TestMesh make_icosphere(int levels);
+// The unit sphere as a geodesic polyhedron: every face of the icosahedron cut into
+// divisions^2 triangles by a grid of its edges' `divisions` parts, the points pushed out to the
+// sphere (10 d^2 + 2 vertices, 20 d^2 triangles, more even than make_icosphere's steps of four);
+// normals are the positions.
+TestMesh make_geodesic_sphere(int divisions);
+// make_geodesic_sphere(divisions) with each vertex moved along its radius by
+// noise.amplitude * scan_noise() (scan_noise.h): the bumps of a scanned surface, the same on
+// every run. Normals stay radial (not the bumps' normals): write it with write_obj() and let
+// inkbake compute them, as it does for a scan.
+TestMesh make_noisy_sphere(int divisions, const ScanNoise& noise);
+// The sphere of issue 13's shape simplification test: make_noisy_sphere(kScanSphereDivisions,
+// ScanNoise{}), about 40k triangles; `noisy` false gives the same mesh with no noise.
+constexpr int kScanSphereDivisions = 45;  // 40500 triangles, 20252 vertices
+TestMesh make_scan_sphere(bool noisy);
 // The cube [-1, 1]^3, 8 shared corners, 12 triangles; normals point out of the corners.
 TestMesh make_cube();
 // make_cube() with hard edges: every corner shades with its face's normal (24 render vertices).
