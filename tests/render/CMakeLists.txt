@@ -22,6 +22,14 @@ target_link_libraries(inkfin_test_meshes PUBLIC inkfin_format)
 # write_scan_sphere: issue 13's noisy sphere (and the clean one) as OBJ, for scripts/measure_simplify.sh.
 add_executable(write_scan_sphere write_scan_sphere.cpp)
 target_link_libraries(write_scan_sphere PRIVATE inkfin_test_meshes)
+# scripts/measure_simplify.sh on the scan sphere at a small size, so that the script and its
+# tools cannot rot; --before-simplify until inkbake has --simplify (issue 13).
+add_test(NAME render.measure_simplify_smoke
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/measure_simplify.sh --build ${CMAKE_BINARY_DIR}
+          --before-simplify --size 256x256 scan_sphere)
+set_tests_properties(render.measure_simplify_smoke PROPERTIES
+  PASS_REGULAR_EXPRESSION "scan_sphere +exact +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+ +1\\.0000 +[01]\\.[0-9]+"
+  ${INKFIN_TEST_TMP_PROPERTIES})
 
 inkfin_add_gtest(test_render
   SOURCES
