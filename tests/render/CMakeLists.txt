@@ -5,9 +5,34 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INKFIN_TEST_STB REQUIRED IMPORTED_TARGET stb)
 
+# Pictures as plain pixels (picture.h) and their shape figures (picture_shapes.h): no GL, so the
+# measuring tool and its unit tests build and run without the render library.
+add_library(inkfin_test_picture STATIC picture.cpp picture_shapes.cpp)
+target_include_directories(inkfin_test_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(inkfin_test_picture PUBLIC PkgConfig::INKFIN_TEST_STB)
+inkfin_add_gtest(test_picture_shapes SOURCES picture_shapes_test.cpp LIBS inkfin_test_picture)
+# measure_shapes: the figures of one model's renders as JSON, for scripts/measure_simplify.sh.
+add_executable(measure_shapes measure_shapes.cpp)
+target_link_libraries(measure_shapes PRIVATE inkfin_test_picture)
+
+# The meshes made in code (test_meshes.h), for the render tests and write_scan_sphere.
+add_library(inkfin_test_meshes STATIC test_meshes.cpp scan_noise.cpp)
+target_include_directories(inkfin_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(inkfin_test_meshes PUBLIC inkfin_format)
+# write_scan_sphere: issue 13's noisy sphere (and the clean one) as OBJ, for scripts/measure_simplify.sh.
+add_executable(write_scan_sphere write_scan_sphere.cpp)
+target_link_libraries(write_scan_sphere PRIVATE inkfin_test_meshes)
+# scripts/measure_simplify.sh on the scan sphere at a small size, so that the script and its
+# tools cannot rot; --before-simplify until inkbake has --simplify (issue 13).
+add_test(NAME render.measure_simplify_smoke
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/measure_simplify.sh --build ${CMAKE_BINARY_DIR}
+          --before-simplify --size 256x256 scan_sphere)
+set_tests_properties(render.measure_simplify_smoke PROPERTIES
+  PASS_REGULAR_EXPRESSION "scan_sphere +exact +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+ +1\\.0000 +[01]\\.[0-9]+"
+  ${INKFIN_TEST_TMP_PROPERTIES})
+
 inkfin_add_gtest(test_render
   SOURCES
-    test_meshes.cpp
     render_harness.cpp
     in_process.cpp
     program_matches_library_test.cpp
@@ -29,7 +54,8 @@ inkfin_add_gtest(test_render
     hatch_test.cpp
     inconsistent_windings_test.cpp
     test_meshes_test.cpp
-  LIBS inkfin_format inkview_app PkgConfig::INKFIN_TEST_STB)
+    scan_sphere_test.cpp
+  LIBS inkfin_format inkview_app inkfin_test_meshes inkfin_test_picture)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 # The tests run the programs, so building the tests builds them.
