@@ -27,6 +27,8 @@ set(INKFIN_SHADERS
   hatch.vert
   hatch.frag
   blend_normals.comp
+  coverage.vert
+  coverage.frag
 )
 set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl contour_segment.glsl simplify.glsl)
 
@@ -83,6 +85,7 @@ add_library(inkfin_render STATIC
   pass_hatch.cpp
   frame_drawer.cpp
   normal_blend.cpp
+  coverage_mask.cpp
   edge_smoothed_normals.cpp
   embedded_lookup.cpp
   ${INKFIN_EMBEDDED_CPP}

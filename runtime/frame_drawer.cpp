@@ -20,6 +20,7 @@ GpuMesh FrameDrawer::set_mesh(GpuMesh mesh) {
     shadow_.attach(mesh_);
     silhouette_.attach(mesh_);
     hatch_.attach(mesh_);
+    coverage_.attach(mesh_);
     return previous;
 }
 
@@ -119,6 +120,10 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         outline.viewport_height = height;
         outline.soft_edges = soft_edges;
         outline.simplify = simplify;
+        if (simplify > 0.0f && mesh_.edge_smoothed_normals) {
+            coverage_.draw(mesh_, camera, width, height);
+            outline.coverage = coverage_.texture();
+        }
         outline_.draw(mesh_, camera, outline);
     }
     ContourSettings contour;

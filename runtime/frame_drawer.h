@@ -4,6 +4,7 @@
 
 #include "camera.h"
 #include "gpu_mesh.h"
+#include "coverage_mask.h"
 #include "inkfin/render.h"
 #include "normal_blend.h"
 #include "pass_contour.h"
@@ -41,6 +42,7 @@ public:
 private:
     GpuMesh mesh_;
     NormalBlend blend_;
+    CoverageMask coverage_;  // drawn only for the outline's simplification rule
     bool told_no_smoothed_normals_ = false;
     FillPass fill_;
     OutlinePass outline_;

@@ -42,6 +42,7 @@ constexpr GLint kFirstEdge = 18;
 constexpr GLint kEdgeCount = 22;
 constexpr GLint kDropFacing = 23;
 constexpr GLuint kEdgeSmoothedBinding = 6;
+constexpr GLuint kCoverageUnit = 3;  // fin_common.glsl's u_coverage
 // fin_common.glsl's crease rules and the binding of its CreaseBits buffer.
 constexpr GLint kShaderNoCreases = 0, kShaderBakedCreases = 1, kShaderCreaseByAngle = 2;
 constexpr GLuint kCreaseBitsBinding = 5;
@@ -214,13 +215,16 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
     if (crease_rule == kShaderBakedCreases) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCreaseBitsBinding, mesh.crease_bits.get());
     // The drop rule reads every edge's smoothed normals through one binding: a GL whose storage
     // blocks are smaller than that buffer draws every silhouette instead.
-    const bool drop = settings.simplify > 0.0f && mesh.edge_smoothed_normals &&
+    const bool drop = settings.simplify > 0.0f && settings.coverage && mesh.edge_smoothed_normals &&
                       size_t(mesh.smoothed_levels) * mesh.edge_count * 4 <= size_t(max_storage_block_bytes_);
     glProgramUniform1f(program, kSimplifyAmountLocation, drop ? settings.simplify : 0.0f);
     glProgramUniform1ui(program, kSimplifyLevelsLocation, drop ? mesh.smoothed_levels : 0u);
     glProgramUniform1ui(program, kEdgeCount, mesh.edge_count);
     glProgramUniform1f(program, kDropFacing, kSimplifyDropFacing);
-    if (drop) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeSmoothedBinding, mesh.edge_smoothed_normals.get());
+    if (drop) {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeSmoothedBinding, mesh.edge_smoothed_normals.get());
+        glBindTextureUnit(kCoverageUnit, settings.coverage);
+    }
     glProgramUniform1f(program, kDepthBias, kFinDepthBias);
     glProgramUniform1f(program, kStrokePeriod, stroke_.aspect * settings.line_width_px);
     glProgramUniform3fv(program, kInk, 1, glm::value_ptr(settings.ink));

@@ -39,14 +39,16 @@ struct OutlineSettings {
     int viewport_width = 1;
     int viewport_height = 1;
     bool soft_edges = false;  // multisampled target: edges as coverage (alpha to coverage)
-    // Shape simplification (InkSettings::simplify, 0..1): silhouettes where the smoothed surface
-    // faces the viewer by more than kSimplifyDropFacing are left out (fin_common.glsl).
+    // Shape simplification (InkSettings::simplify, 0..1): silhouettes inside the model's picture
+    // (CoverageMask `coverage`, this frame's) where the smoothed surface faces the viewer by more
+    // than kSimplifyDropFacing are left out (fin_common.glsl). No coverage texture: none are.
     float simplify = 0.0f;
+    GLuint coverage = 0;
 };
 
-// |n.v| of the smoothed normal above which a silhouette edge is a bump's, not the form's: about
-// 73 degrees from the view line. The outer outline and real folds are near 0 there.
-constexpr float kSimplifyDropFacing = 0.3f;
+// |n.v| of the smoothed normal above which a silhouette inside the model's picture is a bump's,
+// not the form's (about 80 degrees from the view line): real folds are near 0 there.
+constexpr float kSimplifyDropFacing = 0.15f;
 
 class OutlinePass {
 public:

@@ -78,17 +78,39 @@ bool crease_is_lit(vec3 face0, vec3 face1, vec3 to_viewer) {
     return dot(n0, u_light_world) >= u_alpha || dot(n1, u_light_world) >= u_alpha;
 }
 
-// Shape simplification (u_simplify > 0): a silhouette edge where the smoothed surface faces the
-// viewer clearly (|n.v| above u_drop_facing, n the edge's normal blended as the shading is) is
-// the rim of a bump on a lit interior, which an illustrator leaves out; the model's own outline
-// and its real folds are where the smoothed surface turns away too, and stay. Boundary edges
-// (v3 = v2) always stay: there the surface ends.
+// Shape simplification (u_simplify > 0): a silhouette inside the model's picture (the model
+// covers both sides of the fin, u_coverage) where the smoothed surface faces the viewer (|n.v|
+// above u_drop_facing, n the edge's normal blended as the shading is) is the rim of a bump,
+// which an illustrator leaves out; near the outer outline such bumps' rims lie only pixels
+// inside it, where the smoothed normal is nearly as grazing as the outline's own, so coverage,
+// not the normal, tells them apart: a fin with paper beside it is the outline and stays. Real
+// folds (an ear over the head) are where the smoothed surface turns away too, and stay.
+// Boundary edges (v3 = v2) always stay: there the surface ends.
+layout(binding = 3) uniform sampler2D u_coverage;  // 1 where the model covers the pixel
+
+bool covered(vec2 pixel) {
+    ivec2 p = ivec2(floor(pixel));
+    if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, ivec2(u_viewport)))) return false;
+    return texelFetch(u_coverage, p, 0).r > 0.5;
+}
+
 bool silhouette_dropped(Evo e, uint edge, vec3 to_viewer) {
     if (u_simplify_levels == 0u || u_simplify <= 0.0 || e.v3 == e.v2) return false;
     vec3 own = e.n0 + e.n1;
     own = dot(own, own) > 0.0 ? normalize(own) : vec3(0.0);
     vec3 n = simplified_normal(own, edge, u_edge_count);
-    return abs(dot(n, normalize(to_viewer))) > u_drop_facing;
+    if (abs(dot(n, normalize(to_viewer))) <= u_drop_facing) return false;
+    vec4 c0 = u_view_projection * vec4(e.v0, 1.0);
+    vec4 c1 = u_view_projection * vec4(e.v1, 1.0);
+    if (c0.w <= 0.0 || c1.w <= 0.0) return false;
+    vec2 s0 = (c0.xy / c0.w * 0.5 + 0.5) * u_viewport;
+    vec2 s1 = (c1.xy / c1.w * 0.5 + 0.5) * u_viewport;
+    vec2 d = s1 - s0;
+    vec2 across = length(d) > 1e-6 ? vec2(-d.y, d.x) / length(d) : vec2(1.0, 0.0);
+    // Past the line's half width and a little more on both sides of the fin's middle.
+    vec2 middle = 0.5 * (s0 + s1);
+    float reach = u_half_width + 1.0;
+    return covered(middle + reach * across) && covered(middle - reach * across);
 }
 
 bool fin_is_drawn(Evo e, uint edge) {

@@ -1,0 +1,31 @@
+// Where the model covers the picture, as a one-channel texture the size of the viewport: what
+// the outline's simplification rule (fin_common.glsl, silhouette_dropped) reads to tell the
+// model's outer outline (paper on one side) from a silhouette inside its picture (model on both
+// sides), which normals alone cannot tell apart near the rim of a bumpy scan.
+#pragma once
+
+#include "camera.h"
+#include "gl_objects.h"
+#include "gpu_mesh.h"
+
+namespace inkfin {
+
+class CoverageMask {
+public:
+    void attach(const GpuMesh& mesh);  // forgets the previous mesh's buffers
+    // Draws the attached mesh's triangles into the mask (width x height, the viewport's size) and
+    // restores the framebuffer binding and viewport it found. Compiles its program the first time.
+    void draw(const GpuMesh& mesh, const Camera& camera, int width, int height);
+    GLuint texture() const { return texture_.get(); }
+
+private:
+    void resize(int width, int height);
+
+    GlProgram program_;
+    GlVertexArray vertex_array_;
+    GlTexture texture_;
+    GlFramebuffer framebuffer_;
+    int width_ = 0, height_ = 0;
+};
+
+}  // namespace inkfin

@@ -1,0 +1,8 @@
+#version 450 core
+// The model's coverage of the picture (coverage_mask.h): its triangles, nothing else.
+
+layout(location = 0) in vec3 a_position;
+
+layout(location = 0) uniform mat4 u_view_projection;
+
+void main() { gl_Position = u_view_projection * vec4(a_position, 1.0); }
