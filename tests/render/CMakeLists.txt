@@ -50,6 +50,7 @@ inkfin_add_gtest(test_render
     logic_test.cpp
     edge_case_test.cpp
     surface_strokes_test.cpp
+    simplify_test.cpp
     marks_test.cpp
     hatch_test.cpp
     inconsistent_windings_test.cpp

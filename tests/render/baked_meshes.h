@@ -10,5 +10,7 @@ namespace inkfin_test {
 const std::string& baked_spot();
 // ../shared/testdata/real/beetle.obj (boundaries and non-manifold edges), when present.
 const std::string& baked_beetle();
+// make_scan_sphere(true) (a sphere with scan-like bumps) baked with inkbake --simplify.
+const std::string& baked_scan_sphere();
 
 }  // namespace inkfin_test

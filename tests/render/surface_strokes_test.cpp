@@ -332,6 +332,55 @@ TEST(FillAgreesWithShadow, CoarseSpherePerspectiveObliqueLight) {
                              {{0, 0, 0}, 1, 30, 20, 0.9, false, kSize, kSize}, "agree_oblique");
 }
 
+// Simplification rewrites the normals both read (issue 13). The unit sphere with its normals
+// tilted at random by about 15 degrees per vertex (positions exact, so what is visible is the
+// analytic sphere's front), baked with --simplify: the blended normals differ most from the
+// file's there, and fill and stroke still agree at every amount.
+const std::string& sphere_with_noisy_normals_file() {
+    static const std::string path = [] {
+        const TestMesh sphere = make_uv_sphere(96, 48);
+        std::string obj;
+        char line[160];
+        uint32_t state = 12345u;  // a fixed linear congruential sequence: the same file every run
+        auto jitter = [&] {
+            state = state * 1664525u + 1013904223u;
+            return (double(state >> 8) / double(1u << 24) - 0.5) * 0.5;
+        };
+        for (const emesh::Vertex& v : sphere.vertices) {
+            std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", v.position[0], v.position[1], v.position[2]);
+            obj += line;
+        }
+        for (const emesh::Vertex& v : sphere.vertices) {
+            const double n[3] = {v.normal[0] + jitter(), v.normal[1] + jitter(), v.normal[2] + jitter()};
+            std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", n[0], n[1], n[2]);
+            obj += line;
+        }
+        for (const emesh::Triangle& t : sphere.triangles) {
+            std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", t.v[0] + 1, t.v[0] + 1, t.v[1] + 1, t.v[1] + 1,
+                          t.v[2] + 1, t.v[2] + 1);
+            obj += line;
+        }
+        const std::string obj_path = scratch_dir() + "sphere_noisy_normals.obj";
+        std::ofstream(obj_path) << obj;
+        const std::string out = scratch_dir() + "sphere_noisy_normals.emesh";
+        const RunResult run = run_program(inkbake_path(), {obj_path, "-o", out, "-q", "--simplify"});
+        if (run.exit_code != 0) {
+            ADD_FAILURE() << run.stderr_text;
+            return std::string();
+        }
+        return out;
+    }();
+    return path;
+}
+
+TEST(FillAgreesWithShadow, NoisyNormalsAtEverySimplification) {
+    if (!file_exists(inkbake_path())) GTEST_SKIP() << "inkbake is not built";
+    ASSERT_FALSE(sphere_with_noisy_normals_file().empty());
+    for (const char* amount : {"0", "0.3", "0.5", "1"})
+        expect_fill_meets_stroke(sphere_with_noisy_normals_file(), with(kSideLight, {"--simplify", amount}),
+                                 {{0, 0, 0}, 1, 0, 0, 0.9, true, kSize, kSize}, std::string("agree_simplify_") + amount);
+}
+
 TEST(FillAgreesWithShadow, RaggedFineSphere) {
     expect_fill_meets_stroke(sphere_file(), with(kSideLight, {"--ragged", "0.2,0.1"}),
                              {{0, 0, 0}, 1, 0, 0, 0.9, true, kSize, kSize}, "agree_ragged");
