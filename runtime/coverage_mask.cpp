@@ -26,14 +26,15 @@ void CoverageMask::resize(int width, int height) {
 void CoverageMask::draw(const GpuMesh& mesh, const Camera& camera, int width, int height) {
     if (!program_)
         program_ = build_program({{GL_VERTEX_SHADER, "coverage.vert"}, {GL_FRAGMENT_SHADER, "coverage.frag"}});
-    resize(width, height);
+    const int mask_width = (width + 1) / 2, mask_height = (height + 1) / 2;
+    resize(mask_width, mask_height);
     GLint previous_framebuffer = 0, previous_viewport[4] = {0, 0, 1, 1};
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_framebuffer);
     glGetIntegerv(GL_VIEWPORT, previous_viewport);
     const GLboolean depth_test = glIsEnabled(GL_DEPTH_TEST);
 
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_.get());
-    glViewport(0, 0, width, height);
+    glViewport(0, 0, mask_width, mask_height);
     const GLfloat nothing = 0.0f;
     glClearNamedFramebufferfv(framebuffer_.get(), GL_COLOR, 0, &nothing);
     glDisable(GL_DEPTH_TEST);

@@ -1,4 +1,4 @@
-// Where the model covers the picture, as a one-channel texture the size of the viewport: what
+// Where the model covers the picture, as a one-channel texture of half the viewport's size: what
 // the outline's simplification rule (fin_common.glsl, silhouette_dropped) reads to tell the
 // model's outer outline (paper on one side) from a silhouette inside its picture (model on both
 // sides), which normals alone cannot tell apart near the rim of a bumpy scan.
@@ -13,8 +13,10 @@ namespace inkfin {
 class CoverageMask {
 public:
     void attach(const GpuMesh& mesh);  // forgets the previous mesh's buffers
-    // Draws the attached mesh's triangles into the mask (width x height, the viewport's size) and
-    // restores the framebuffer binding and viewport it found. Compiles its program the first time.
+    // Draws the attached mesh's triangles into the mask for a width x height viewport (the mask is
+    // half that on each side, rounded up: the rule asks about points a few pixels from a line, and
+    // a quarter of the pixels is a quarter of the cost on a software rasterizer) and restores the
+    // framebuffer binding and viewport it found. Compiles its program the first time.
     void draw(const GpuMesh& mesh, const Camera& camera, int width, int height);
     GLuint texture() const { return texture_.get(); }
 

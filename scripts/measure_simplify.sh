@@ -13,7 +13,7 @@
 #                        the test build's bin/measure_shapes and bin/write_scan_sphere
 #   --keep DIR           keep the baked files and pictures in DIR (default: a temporary folder, removed)
 #   --size WxH           picture size (default: 768x768)
-#   --lines-passes LIST  the lines-only render's passes (default: outline,shadow,smooth-silhouette)
+#   --lines-passes LIST  the lines-only render's passes (default: outline, inkview's one line pass by default)
 #   --before-simplify    for a build without --simplify yet: bake without it and render S = 0 only,
 #                        as plain inkview (what --simplify 0 will draw)
 # Models default to the scans of ../shared/testdata/real (each with the view that shows its
@@ -24,7 +24,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build"
 keep=""
 size=768x768
-lines_passes=outline,shadow,smooth-silhouette
+lines_passes=outline
 before_simplify=0
 background=ff0000  # a colour the drawing never takes: the fill is black or grey-white, the ink black
 models=()

@@ -88,9 +88,11 @@ bool crease_is_lit(vec3 face0, vec3 face1, vec3 to_viewer) {
 // Boundary edges (v3 = v2) always stay: there the surface ends.
 layout(binding = 3) uniform sampler2D u_coverage;  // 1 where the model covers the pixel
 
+// The mask may be coarser than the picture (coverage_mask.h): its own size says by how much.
 bool covered(vec2 pixel) {
-    ivec2 p = ivec2(floor(pixel));
-    if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, ivec2(u_viewport)))) return false;
+    ivec2 size = textureSize(u_coverage, 0);
+    ivec2 p = ivec2(floor(pixel * vec2(size) / u_viewport));
+    if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, size))) return false;
     return texelFetch(u_coverage, p, 0).r > 0.5;
 }
 
