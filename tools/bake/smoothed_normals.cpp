@@ -95,12 +95,16 @@ std::vector<uint32_t> smoothed_normals(const std::vector<emesh::Vertex>& vertice
         mass_matrix.setFromTriplets(diagonal.begin(), diagonal.end());
     }
 
+    // Every scale's matrix has the same pattern: one symbolic analysis (the fill-reducing
+    // ordering, a large part of the cost on a big mesh), then a numeric factorization per scale.
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+    bool analyzed = false;
     for (float scale : scales) {
         const double length = double(scale) * radius;
         const double time = 0.5 * length * length;
         Eigen::SparseMatrix<double> system = mass_matrix + time * stiffness;
-        Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
-        solver.compute(system);
+        if (!analyzed) solver.analyzePattern(system), analyzed = true;
+        solver.factorize(system);
         Eigen::MatrixX3d smooth = rhs;  // a failed factorization leaves the normals as they are
         if (solver.info() == Eigen::Success) {
             Eigen::MatrixX3d solved = solver.solve(rhs);
