@@ -44,13 +44,9 @@ DirectionField smooth_direction_field(const std::vector<emesh::Vertex>& vertices
     }
     const std::vector<std::array<double, 3>> areas = mixed_corner_areas(vertices, triangles);
     const std::vector<std::array<double, 3>> cot = corner_cotangents(vertices, triangles);
-    std::vector<double> mass(nv, 0.0);
-    double total_area = 0;
-    for (size_t t = 0; t < triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-            mass[triangles[t].v[k]] += areas[t][size_t(k)];
-            total_area += areas[t][size_t(k)];
-        }
+    VertexMasses masses = lumped_masses(areas, triangles, nv);
+    std::vector<double>& mass = masses.mass;
+    const double total_area = masses.total_area;
     const double length = options.smoothing * std::sqrt(total_area);
     const double shift = length > 0 ? 1.0 / (length * length) : 0.0;
 

@@ -24,6 +24,18 @@ double cot_at(const Corners& c, int k) {
 
 }  // namespace
 
+VertexMasses lumped_masses(const std::vector<std::array<double, 3>>& corner_areas,
+                           const std::vector<emesh::Triangle>& triangles, size_t vertex_count) {
+    VertexMasses out;
+    out.mass.assign(vertex_count, 0.0);
+    for (size_t t = 0; t < triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            out.mass[triangles[t].v[k]] += corner_areas[t][size_t(k)];
+            out.total_area += corner_areas[t][size_t(k)];
+        }
+    return out;
+}
+
 std::vector<std::array<double, 3>> corner_cotangents(const std::vector<emesh::Vertex>& vertices,
                                                      const std::vector<emesh::Triangle>& triangles) {
     std::vector<std::array<double, 3>> out(triangles.size(), {0, 0, 0});

@@ -14,6 +14,16 @@ namespace inkbake {
 std::vector<std::array<double, 3>> mixed_corner_areas(const std::vector<emesh::Vertex>& vertices,
                                                       const std::vector<emesh::Triangle>& triangles);
 
+// Each vertex's lumped mass (the sum of its corners' mixed areas, from mixed_corner_areas) for
+// `vertex_count` vertices, and the surface's total area: the mass matrix of the heat step and of
+// the direction field's shift.
+struct VertexMasses {
+    std::vector<double> mass;
+    double total_area = 0;
+};
+VertexMasses lumped_masses(const std::vector<std::array<double, 3>>& corner_areas,
+                           const std::vector<emesh::Triangle>& triangles, size_t vertex_count);
+
 // Cotangent of each triangle's angle at each corner; 0 for a zero-area triangle, whose angles
 // carry no information.
 std::vector<std::array<double, 3>> corner_cotangents(const std::vector<emesh::Vertex>& vertices,

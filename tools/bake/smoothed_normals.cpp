@@ -54,13 +54,9 @@ std::vector<uint32_t> smoothed_normals(const std::vector<emesh::Vertex>& vertice
 
     const std::vector<std::array<double, 3>> areas = mixed_corner_areas(vertices, triangles);
     const std::vector<std::array<double, 3>> cot = corner_cotangents(vertices, triangles);
-    std::vector<double> mass(nv, 0.0);
-    double total_area = 0;
-    for (size_t t = 0; t < triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-            mass[triangles[t].v[k]] += areas[t][size_t(k)];
-            total_area += areas[t][size_t(k)];
-        }
+    VertexMasses masses = lumped_masses(areas, triangles, nv);
+    std::vector<double>& mass = masses.mass;
+    const double total_area = masses.total_area;
     // A vertex of zero-area triangles only still needs a positive diagonal.
     const double mass_floor = 1e-12 * (total_area > 0 ? total_area : 1.0) / double(nv);
     Eigen::MatrixX3d rhs(Eigen::Index(nv), 3);
