@@ -50,7 +50,7 @@ add_custom_target(inkfin_revision
           "-DGIT=${GIT_EXECUTABLE}" -P ${CMAKE_SOURCE_DIR}/cli/write_revision.cmake
   BYPRODUCTS ${INKFIN_REVISION_SOURCE}
   VERBATIM)
-add_library(inkfin_cli STATIC cli/version.cpp cli/fail.cpp ${INKFIN_REVISION_SOURCE})
+add_library(inkfin_cli STATIC cli/version.cpp cli/fail.cpp cli/progress.cpp ${INKFIN_REVISION_SOURCE})
 add_dependencies(inkfin_cli inkfin_revision)
 target_include_directories(inkfin_cli PUBLIC ${CMAKE_SOURCE_DIR}/cli ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(inkfin_cli PRIVATE inkfin_format)

@@ -108,13 +108,14 @@ target_link_libraries(inkfin_render
 # The parts of inkview without GL (command line, window controls): unit-tested without a context.
 add_library(inkview_logic STATIC
   options.cpp
+  frame_names.cpp
   window_controls.cpp
   view_camera.cpp
 )
 target_link_libraries(inkview_logic PUBLIC inkfin_render glm::glm PRIVATE inkfin_cli CLI11::CLI11)
 
 # inkview's two ways to run (headless, window) and what only they need: contexts, an offscreen
-# target, PNG and segment output. A library so the render tests can make a context in-process.
+# target, PNG, video (through ffmpeg) and segment output. A library so the render tests can make a context in-process.
 add_library(inkview_app STATIC
   context_egl.cpp
   context_glfw.cpp
@@ -122,6 +123,9 @@ add_library(inkview_app STATIC
   msaa_limit.cpp
   segment_dump.cpp
   png_writer.cpp
+  ffmpeg_encoder.cpp
+  frame_sequence.cpp
+  turntable.cpp
   headless_app.cpp
   window_app.cpp
 )

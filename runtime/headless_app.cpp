@@ -19,6 +19,8 @@
 #include "view_camera.h"
 #include "output_path.h"
 #include "segment_dump.h"
+#include "frame_sequence.h"
+#include "turntable.h"
 
 namespace inkfin {
 
@@ -118,7 +120,10 @@ int run_headless(const Options& options, Clock::time_point start) {
     RenderSettings settings = options.render;
     // The output first: a name that would destroy the input, or could never be written, is
     // refused before the mesh is mapped or a context exists.
-    check_image_output(options.output, {options.input});
+    if (options.turntable_frames > 0)
+        check_sequence_output(options.output, options.turntable_frames, settings.width, settings.height, {options.input});
+    else
+        check_image_output(options.output, {options.input});
     if (!options.dump_segments.empty()) {
         if (emesh::is_standard_output(options.dump_segments) && emesh::is_standard_output(options.output))
             throw Failure(kExitUsage, "-", "-o - and --dump-segments - cannot both be standard output");
@@ -151,6 +156,11 @@ int run_headless(const Options& options, Clock::time_point start) {
     renderer.prepare(settings);  // the fin program; for paper fins, the expanded layout
     glFinish();
     const double prepare_ms = milliseconds_since(step);
+
+    if (options.turntable_frames > 0) {
+        render_turntable(renderer, framebuffer, settings, options);
+        return kExitOk;
+    }
 
     step = Clock::now();
     framebuffer.bind();

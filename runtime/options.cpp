@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "frame_names.h"
+
 #include "fail.h"
 #include "number_check.h"
 #include "version.h"
@@ -176,7 +178,19 @@ ParseResult parse_options(int argc, char** argv) {
     app.add_flag("--headless", options.headless,
                  "Render one frame without a window (EGL, no display needed); needs -o")
         ->group(output_group);
-    app.add_option("-o,--output", options.output, "PNG to write (headless)")->group(output_group);
+    app.add_option("-o,--output", options.output,
+                   "PNG to write (headless); with --turntable a numbered name (spin_%03d.png) or a video "
+                   "(spin.mp4, spin.gif: encoded by ffmpeg)")
+        ->group(output_group);
+    app.add_option("--turntable", options.turntable_frames,
+                   "Headless: N frames around the model's vertical axis from --view (360/N degrees apart), "
+                   "to -o's numbered PNGs or video (1 to 100000)")
+        ->check(cli::whole_from(1, 100000))
+        ->group(output_group);
+    std::optional<double> fps;
+    app.add_option("--fps", fps, "Frames per second of a --turntable video (default: 30; 1 to 240)")
+        ->check(cli::number_from(1, 240))
+        ->group(output_group);
     app.add_option("--size", size_text, "Image size WxH in pixels (default: 1024x1024)")
         ->group(output_group);
     app.add_option("--background", background_text, "Paper color RRGGBB (default: ffffff)")
@@ -362,6 +376,14 @@ ParseResult parse_options(int argc, char** argv) {
         if (!options.screenshot.empty() && options.frames == 0) options.frames = 1;
         if (options.bench_frames > 0 && !options.headless)
             throw UsageError{"--bench is for --headless"};
+        if (options.turntable_frames > 0 && !options.headless)
+            throw UsageError{"--turntable is for --headless (-o spin_%03d.png or -o spin.mp4)"};
+        if (options.turntable_frames > 0 && (!options.dump_segments.empty() || options.bench_frames > 0))
+            throw UsageError{"--turntable writes pictures only: not with --dump-segments or --bench"};
+        if (fps && options.turntable_frames == 0) throw UsageError{"--fps is for --turntable"};
+        if (fps) options.fps = *fps;
+        if (options.headless && options.turntable_frames == 0 && has_frame_number(options.output))
+            throw UsageError{"-o " + options.output + " holds a frame number: that is for --turntable N"};
     } catch (const CLI::Success& done) {  // --help, --version
         result.exit_code = app.exit(done);
     } catch (const CLI::ParseError& error) {

@@ -37,6 +37,8 @@ struct Options {
     bool profile = false;          // print load and draw timings to stderr
     int bench_frames = 0;          // headless: also time this many frames of each pass
     std::string dump_segments;     // headless: write the surface strokes' segments here (tests)
+    int turntable_frames = 0;      // headless: this many frames around the model (0: one picture)
+    double fps = 30.0;             // the turntable video's frame rate
     RenderSettings render;
     bool fins_given = false;       // --fins was on the command line (else the driver picks, see
                                    // default_fin_mode())

@@ -36,16 +36,22 @@ void check_image_output(const std::string& path, const std::vector<std::string>&
         throw Failure(ExitCode(refusal.exit_code()), path, refusal.message);
 }
 
-void write_png_atomic(const std::string& path, const Image& image) {
+std::vector<uint8_t> encode_png(const Image& image, const std::string& subject) {
     std::vector<uint8_t> png;
     if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 4, image.rgba.data(),
                                 image.width * 4))
-        throw Failure(kExitIo, path, "cannot encode the PNG");
+        throw Failure(kExitIo, subject, "cannot encode the PNG");
+    return png;
+}
+
+void write_bytes_atomic(const std::string& path, const std::vector<uint8_t>& bytes) {
     // The same replacement the .emesh writer uses (temporary beside it, fsync, rename; a symlink
     // written through), or standard output for "-": the bytes go out only once they all exist.
     const emesh::Error error = emesh::write_output(
-        path, [&](int fd) { return emesh::write_stream(fd, png.data(), png.size()); });
+        path, [&](int fd) { return emesh::write_stream(fd, bytes.data(), bytes.size()); });
     if (error) throw Failure(kExitIo, path, error.message);
 }
+
+void write_png_atomic(const std::string& path, const Image& image) { write_bytes_atomic(path, encode_png(image, path)); }
 
 }  // namespace inkfin

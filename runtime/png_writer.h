@@ -3,6 +3,7 @@
 // for "-". The name is checked first, before any GL (emesh::check_output, output_path.h).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,10 @@ void check_image_output(const std::string& path, const std::vector<std::string>&
 // "-" writes to standard output. Throws Failure(kExitIo, path, reason); on failure `path` is
 // untouched and no temporary stays.
 void write_png_atomic(const std::string& path, const Image& image);
+
+// The two halves of write_png_atomic: the PNG bytes (Failure naming `subject` when they cannot
+// be made), and any bytes written the same way (a temporary beside `path`, fsync, rename).
+std::vector<uint8_t> encode_png(const Image& image, const std::string& subject);
+void write_bytes_atomic(const std::string& path, const std::vector<uint8_t>& bytes);
 
 }  // namespace inkfin

@@ -21,6 +21,8 @@ if [[ "${1:-}" == "--tests" || "${1:-}" == "--bench" ]]; then
   packages+=(libgtest-dev libgmock-dev libbenchmark-dev libxxhash-dev glslang-tools xvfb xauth
              # the install test builds a project against the package with Make as well as Ninja
              make
+             # inkview --turntable encodes .mp4 and .gif with ffmpeg; the tests count frames with ffprobe
+             ffmpeg
              # the benchmark (its smoke run is a test): parse floor, GLB converter, table and plot
              libtinyobjloader-dev gltfpack python3 python3-matplotlib)
 fi

@@ -71,7 +71,7 @@ target_link_libraries(inkbake_core PRIVATE ${INKFIN_OSD_CPU_LIBRARY} ${INKFIN_CH
 
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(inkbake inkbake_main.cpp progress.cpp gltf_buffer_inputs.cpp depfile.cpp)
+add_executable(inkbake inkbake_main.cpp gltf_buffer_inputs.cpp depfile.cpp)
 target_link_libraries(inkbake PRIVATE inkbake_core inkfin_support inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(emesh emesh_main.cpp emesh_info.cpp emesh_dump.cpp emesh_export.cpp)

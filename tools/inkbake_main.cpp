@@ -205,7 +205,7 @@ int run(int argc, char** argv) {
             return fail(refusal.exit_code(), depfile, refusal.message);
     }
 
-    inkbake::Progress progress(!quiet);
+    inkfin::Progress progress(!quiet);
     auto t0 = std::chrono::steady_clock::now();
     progress.update("read", 0.0);
     inkbake::PolygonSoup soup;

@@ -51,6 +51,7 @@ inkfin_add_gtest(test_render
     edge_case_test.cpp
     surface_strokes_test.cpp
     simplify_test.cpp
+    turntable_test.cpp
     marks_test.cpp
     hatch_test.cpp
     inconsistent_windings_test.cpp
@@ -70,6 +71,15 @@ endif()
 find_program(INKFIN_XVFB_RUN xvfb-run)
 if(NOT INKFIN_XVFB_RUN)
   message(FATAL_ERROR "xvfb-run not found (Debian: xvfb, xauth): the window tests need it; "
+                      "scripts/install-deps.sh --tests installs it")
+endif()
+
+# The turntable tests encode videos with ffmpeg and count their frames with ffprobe (both in
+# Debian's ffmpeg): a test build without them fails to configure rather than skip.
+find_program(INKFIN_FFPROBE ffprobe)
+find_program(INKFIN_FFMPEG ffmpeg)
+if(NOT INKFIN_FFPROBE OR NOT INKFIN_FFMPEG)
+  message(FATAL_ERROR "ffmpeg or ffprobe not found (Debian: ffmpeg): the turntable tests need them; "
                       "scripts/install-deps.sh --tests installs it")
 endif()
 

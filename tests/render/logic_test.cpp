@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "camera.h"
+#include "frame_names.h"
 #include "options.h"
 #include "view_math.h"
 #include "window_controls.h"
@@ -110,6 +111,17 @@ TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
     EXPECT_TRUE(c.settings.creases);
     EXPECT_EQ(c.settings.crease_angle_deg, start.crease_angle_deg) << "C switches creases, it sets no angle";
 
+    // , and . step the simplification from what is drawn: the default until a key sets it.
+    ASSERT_FALSE(c.settings.simplify.has_value());
+    inkfin::apply_key(c, ControlKey::simplify_more, start);
+    EXPECT_FLOAT_EQ(*c.settings.simplify, inkfin::kDefaultSimplify + 0.1f);
+    for (int i = 0; i < 20; ++i) inkfin::apply_key(c, ControlKey::simplify_more, start);
+    EXPECT_FLOAT_EQ(*c.settings.simplify, 1.0f) << "stops at --simplify's top";
+    for (int i = 0; i < 20; ++i) inkfin::apply_key(c, ControlKey::simplify_less, start);
+    EXPECT_FLOAT_EQ(*c.settings.simplify, 0.0f) << "and at the paper's shading";
+    EXPECT_EQ(inkfin::control_key_named(","), ControlKey::simplify_less);
+    EXPECT_EQ(inkfin::control_key_named("."), ControlKey::simplify_more);
+
     c.settings.light = {0, 0, 1};
     inkfin::apply_key(c, ControlKey::light_right, start);
     EXPECT_GT(c.settings.light.x, 0.1f);
@@ -124,6 +136,24 @@ TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
     EXPECT_TRUE(c.reload);
     inkfin::apply_key(c, ControlKey::quit, start);
     EXPECT_TRUE(c.quit);
+}
+
+TEST(InkviewFrameNames, NumbersFillTheOnePatternAndOthersAreRefused) {
+    EXPECT_EQ(inkfin::numbered_name("spin_%03d.png", 7), "spin_007.png");
+    EXPECT_EQ(inkfin::numbered_name("spin_%03d.png", 1234), "spin_1234.png");
+    EXPECT_EQ(inkfin::numbered_name("f%d.png", 12), "f12.png");
+    EXPECT_EQ(inkfin::numbered_name("100%%/f%4d.png", 5), "100%/f   5.png");
+    EXPECT_TRUE(inkfin::has_frame_number("a%d.png"));
+    EXPECT_TRUE(inkfin::has_frame_number("a%x.png")) << "a malformed one means one was meant";
+    EXPECT_FALSE(inkfin::has_frame_number("a.png"));
+    EXPECT_FALSE(inkfin::has_frame_number("100%%.png"));
+    EXPECT_EQ(inkfin::frame_number_problem("a.png"), "no frame number in the name");
+    EXPECT_EQ(inkfin::frame_number_problem("a%d%d.png"), "more than one frame number in the name");
+    EXPECT_EQ(inkfin::frame_number_problem("a%"), "'%' is not a frame number (use %d or %03d; %% for a percent sign)");
+    EXPECT_TRUE(inkfin::frame_number_problem("a%05d.png").empty());
+    EXPECT_TRUE(inkfin::is_video_name("spin.MP4"));
+    EXPECT_TRUE(inkfin::is_video_name("spin.gif"));
+    EXPECT_FALSE(inkfin::is_video_name("spin.png"));
 }
 
 TEST(InkviewWindowControls, OrbitStopsAtThePolesAndHomeReturns) {

@@ -1,9 +1,9 @@
-// progress.h — a one-line progress bar for long bakes, shown only on a terminal.
+// progress.h — a one-line progress bar for long runs (a bake, a turntable), shown only on a terminal.
 #pragma once
 
 #include <chrono>
 
-namespace inkbake {
+namespace inkfin {
 
 class Progress {
 public:
@@ -19,4 +19,4 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace inkbake
+}  // namespace inkfin

@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-namespace inkbake {
+namespace inkfin {
 
 Progress::Progress(bool enabled) : active_(enabled && isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
 
@@ -32,4 +32,4 @@ void Progress::finish() {
     drawn_ = false;
 }
 
-}  // namespace inkbake
+}  // namespace inkfin
