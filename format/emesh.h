@@ -227,6 +227,7 @@ enum class ErrorCode : uint16_t {
     render_map_uncovered = 47,     // a welded vertex that no render vertex maps to
     render_redundant_split = 48,   // two render vertices of one welded vertex with bit-identical normals
     render_triangle_mismatch = 49, // a render triangle corner whose welded vertex is not TRIS's corner
+    smoothed_scales_mismatch = 50, // META options.simplify_scales is not one increasing positive scale per SNRM level
 };
 const char* error_code_name(ErrorCode code);  // "truncated", ...
 

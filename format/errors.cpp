@@ -57,6 +57,7 @@ const char* error_code_name(ErrorCode code) {
         case ErrorCode::render_map_uncovered: return "render_map_uncovered";
         case ErrorCode::render_redundant_split: return "render_redundant_split";
         case ErrorCode::render_triangle_mismatch: return "render_triangle_mismatch";
+        case ErrorCode::smoothed_scales_mismatch: return "smoothed_scales_mismatch";
     }
     return "unknown";
 }

@@ -2,6 +2,8 @@
 // strict reader), whose keys that SPEC.md defines hold the types it gives them. Other keys may
 // hold anything: a reader must not depend on any key for correctness, but one that reads a
 // defined key may rely on its type.
+#include <cmath>
+
 #include "json_text.h"
 #include "validate_checks.h"
 
@@ -83,6 +85,29 @@ const JsonValue* lookup(const JsonValue& root, const char* const path[3], std::s
     return v;
 }
 
+// SNRM's scales, as META names them: one per level, each finite and positive, finest first.
+void check_simplify_scales(const View& view, const JsonValue& root, Problems& problems) {
+    const JsonValue* options = root.find("options");
+    const JsonValue* scales = options && options->type == JsonValue::Type::object ? options->find("simplify_scales") : nullptr;
+    if (!scales || !has_kind(*scales, Kind::number_list)) return;  // absent, or a type error reported above
+    const size_t levels = view.smoothed_levels();
+    if (scales->items.size() != levels) {
+        problems.add(ErrorCode::smoothed_scales_mismatch, "META \"options.simplify_scales\" names " +
+                                                               std::to_string(scales->items.size()) + " scales, SNRM holds " +
+                                                               std::to_string(levels) + " levels");
+        return;
+    }
+    for (size_t i = 0; i < levels; ++i) {
+        const double v = scales->items[i].number;
+        const bool bad = !(v > 0) || !std::isfinite(v) || (i > 0 && !(v > scales->items[i - 1].number));
+        if (!bad) continue;
+        problems.add(ErrorCode::smoothed_scales_mismatch,
+                     "META \"options.simplify_scales\" scale " + std::to_string(i + 1) + " is " + std::to_string(v) +
+                         ": the scales are positive and increase, one per SNRM level");
+        return;
+    }
+}
+
 }  // namespace
 
 void check_metadata(const View& view, Problems& problems) {
@@ -105,6 +130,7 @@ void check_metadata(const View& view, Problems& problems) {
             problems.add(ErrorCode::metadata_type, "META \"" + dotted + "\" is " + json_type_name(v->type) + ", SPEC.md defines " +
                                                        kind_text(key.kind));
     }
+    check_simplify_scales(view, root, problems);
 }
 
 }  // namespace emesh::detail

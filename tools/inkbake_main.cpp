@@ -57,9 +57,10 @@ void print_stats(const std::string& output, const inkbake::BakedMesh& m, double 
     printf("  creases     %llu above the angle, %llu of them on long runs, %llu hard normal edges\n",
            (unsigned long long)s.angle_crease_edges, (unsigned long long)s.run_crease_edges,
            (unsigned long long)s.hard_normal_edges);
-    if (!m.smoothed_normals.empty())
-        printf("  simplify    %zu levels of smoothed normals (SNRM)\n", m.smoothed_normals.size() /
-                                                                        (m.render_vertices.empty() ? m.vertices.size() : m.render_vertices.size()));
+    if (!m.smoothed_normals.empty()) {
+        const size_t levels = m.smoothed_normals.size() / (m.render_vertices.empty() ? m.vertices.size() : m.render_vertices.size());
+        printf("  simplify    smoothed normals at %zu scale%s (SNRM)\n", levels, levels == 1 ? "" : "s");
+    }
     if (m.render_vertices.empty())
         printf("  render      none: every vertex has one normal (%s)\n",
                m.smoothed_normals.empty() ? "CREASE is the plain angle rule" : "CREASE is the run rule: a 1.3 file");
@@ -171,7 +172,7 @@ int run(int argc, char** argv) {
         inkfin::fail_without_file(inkfin::kExitUsage, std::string(e.what()) + " (see --help)");
         return inkfin::kExitUsage;
     }
-    if (!simplify_scales_text.empty()) {
+    if (app.count("--simplify-scales") > 0) {
         std::string problem;
         if (!inkbake::parse_simplify_scales(simplify_scales_text, options.simplify_scales, problem)) {
             inkfin::fail_without_file(inkfin::kExitUsage, "--simplify-scales " + simplify_scales_text + ": " + problem +

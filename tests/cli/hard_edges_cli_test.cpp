@@ -170,3 +170,39 @@ TEST(HardEdgesCli, ScansStaySmoothAndHardSurfacesSplit) {
         EXPECT_EQ(info["render_vertices"] > info["vertices"], c.split) << c.file;
     }
 }
+
+// inkbake --simplify (issue 13): a 1.3 file with SNRM, its scales in META, per render vertex
+// on a hard-edged cube; the scale list's errors are one line and write nothing.
+TEST(HardEdgesCli, SimplifyBakesSmoothedNormalsAtTheScalesAsked) {
+    const std::string dir = fresh_dir("simplify_cli");
+    write_file(dir + "/cube.obj", kCubeWithNormalsObj);
+    ASSERT_EQ(inkbake({dir + "/cube.obj", "-o", dir + "/cube.emesh", "--simplify"}).exit_code, 0);
+    ASSERT_EQ(emesh({"validate", dir + "/cube.emesh"}).exit_code, 0);
+    nlohmann::json info = cli_test::info_json(dir + "/cube.emesh");
+    EXPECT_EQ(info["version"], "1.3");
+    EXPECT_EQ(info["smoothed_levels"], 3);
+    EXPECT_EQ(info["metadata"]["options"]["simplify_scales"], nlohmann::json::parse("[0.02,0.05,0.12]"));
+    bool found = false;
+    for (const auto& s : info["sections"])
+        if (s["tag"] == "SNRM") {
+            found = true;
+            EXPECT_EQ(s["count"], 3 * 24) << "three levels of the 24 render vertices";
+        }
+    EXPECT_TRUE(found);
+
+    ASSERT_EQ(inkbake({dir + "/cube.obj", "-o", dir + "/one.emesh", "--simplify-scales", "0.1"}).exit_code, 0);
+    EXPECT_EQ(cli_test::info_json(dir + "/one.emesh")["smoothed_levels"], 1);
+
+    for (const char* bad : {"", "0.05,0.02", "0,1", "1,2,3,4,5,6,7,8,9"}) {
+        const auto r = inkbake({dir + "/cube.obj", "-o", dir + "/bad.emesh", "--simplify-scales", bad});
+        EXPECT_EQ(r.exit_code, 1) << bad;
+        EXPECT_EQ(r.err.rfind(std::string("inkbake: error: --simplify-scales ") + bad + ": ", 0), 0u) << r.err;
+        EXPECT_EQ(cli_test::count_lines_with(r.err, "error"), 1) << r.err;
+        EXPECT_FALSE(inkfin_test::file_exists(dir + "/bad.emesh")) << bad;
+    }
+    // Without --simplify nothing changes: the cube stays the 1.2 file it was.
+    ASSERT_EQ(inkbake({dir + "/cube.obj", "-o", dir + "/plain.emesh"}).exit_code, 0);
+    info = cli_test::info_json(dir + "/plain.emesh");
+    EXPECT_EQ(info["version"], "1.2");
+    EXPECT_EQ(info["smoothed_levels"], 0);
+}

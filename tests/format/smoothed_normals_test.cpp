@@ -182,6 +182,27 @@ TEST(SmoothedNormals, MetaSimplifyScalesMustBeAnArrayOfNumbers) {
     }
 }
 
+// The scales META names must be SNRM's: one per level, positive, increasing.
+TEST(SmoothedNormals, MetaSimplifyScalesMustNameEachLevelInOrder) {
+    const struct {
+        const char* scales;
+        bool valid;
+    } cases[] = {{"[0.02,0.05]", true},  {"[0.02]", false},      {"[0.02,0.05,0.1]", false},
+                 {"[0.05,0.02]", false}, {"[0.02,0.02]", false}, {"[-1,2]", false}, {"[0,1]", false}};
+    const std::vector<uint32_t> words = axis_words(8, 2);
+    for (const auto& c : cases) {
+        const std::string text = std::string("{\"options\":{\"simplify_scales\":") + c.scales + "}}";
+        emesh::WriteInput in = format_test::cube_input({{emesh::kTagSmoothedNormals, 4, words.size(), words.data()}});
+        for (emesh::SectionSource& section : in.sections)
+            if (section.tag == emesh::kTagMetadata) section.count = text.size(), section.data = text.data();
+        const std::vector<emesh::Error> problems = validate_bytes(emesh::serialize(in));
+        bool mismatch = false;
+        for (const emesh::Error& e : problems) mismatch |= e.code == ErrorCode::smoothed_scales_mismatch;
+        EXPECT_EQ(mismatch, !c.valid) << c.scales << "\n" << listing(problems);
+        EXPECT_EQ(problems.empty(), c.valid) << c.scales << "\n" << listing(problems);
+    }
+}
+
 // tests/fuzz/seeds/emesh holds a 1.3 file built here (INKFIN_WRITE_SEEDS=1 rewrites it).
 TEST(SmoothedNormals, TheFuzzSeedIsThisFileAndValid) {
     const std::vector<uint32_t> words = axis_words(24, 3);
