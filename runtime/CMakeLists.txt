@@ -109,6 +109,7 @@ target_link_libraries(inkfin_render
 add_library(inkview_logic STATIC
   options.cpp
   frame_names.cpp
+  file_watch.cpp
   window_controls.cpp
   view_camera.cpp
 )

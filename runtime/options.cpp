@@ -35,7 +35,7 @@ const char* const kWindowKeysHelp =
     "  O                orthographic / perspective\n"
     "  Home             back to the start view\n"
     "  S                save a screenshot (inkview-NNN.png in the current directory)\n"
-    "  R                reload the file\n"
+    "  R                reload the file (--watch: whenever it changes)\n"
     "  H                print these keys\n"
     "  Esc, Q           quit\n";
 
@@ -301,6 +301,10 @@ ParseResult parse_options(int argc, char** argv) {
     app.add_option("--screenshot", options.screenshot,
                    "Save the window's last frame to this PNG, then quit (with --frames)")
         ->group(window_group);
+    app.add_flag("--watch", options.watch,
+                 "Reload the file when it changes on disk (a re-bake in another terminal shows at once); "
+                 "a file that cannot be loaded keeps the picture shown")
+        ->group(window_group);
     app.add_option("--frames", options.frames, "Quit after N frames (default: run until closed)")
         ->check(cli::whole_from(0, 1e9))
         ->group(window_group);
@@ -376,6 +380,7 @@ ParseResult parse_options(int argc, char** argv) {
         if (!options.screenshot.empty() && options.frames == 0) options.frames = 1;
         if (options.bench_frames > 0 && !options.headless)
             throw UsageError{"--bench is for --headless"};
+        if (options.watch && options.headless) throw UsageError{"--watch is for the window, not --headless"};
         if (options.turntable_frames > 0 && !options.headless)
             throw UsageError{"--turntable is for --headless (-o spin_%03d.png or -o spin.mp4)"};
         if (options.turntable_frames > 0 && (!options.dump_segments.empty() || options.bench_frames > 0))

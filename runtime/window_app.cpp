@@ -30,6 +30,7 @@
 #include "pass_outline.h"
 #include "png_writer.h"
 #include "view_camera.h"
+#include "file_watch.h"
 #include "window_controls.h"
 
 namespace inkfin {
@@ -38,6 +39,8 @@ namespace {
 
 // How long the title shows a status before it goes back to the frame time alone.
 constexpr auto kStatusShown = std::chrono::seconds(15);
+// --watch: how often an idle window looks at the file (a stat call: nothing to it).
+constexpr double kWatchPollSeconds = 0.25;
 
 struct WindowState {
     const Options* options = nullptr;
@@ -319,6 +322,10 @@ int run_window(const Options& options, Clock::time_point start) {
         print_settings(state.controls.settings);
     }
 
+    // --watch: looked at between events, and at least every kWatchPollSeconds while idle.
+    std::optional<FileWatch> watch;
+    if (options.watch) watch.emplace(options.input);
+
     LastGood good;
     int frame = 0;
     double smoothed_ms = 0.0;
@@ -328,7 +335,9 @@ int run_window(const Options& options, Clock::time_point start) {
         if (run_free || state.needs_redraw) glfwPollEvents();
         else if (!state.status.empty())  // wake when the status is due to go
             glfwWaitEventsTimeout(std::max(0.01, std::chrono::duration<double>(kStatusShown - (Clock::now() - state.status_since)).count()));
+        else if (watch) glfwWaitEventsTimeout(kWatchPollSeconds);
         else glfwWaitEvents();
+        if (watch && watch->changed()) state.controls.reload = true;
         if (!state.status.empty() && Clock::now() - state.status_since >= kStatusShown) {
             state.status.clear();
             state.title_stale = true;

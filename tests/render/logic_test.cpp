@@ -1,6 +1,8 @@
 // The runtime's GL-free parts, without a context: the view conventions of make_camera()
 // against the tests' own arithmetic, the window's controls, and command-line parsing.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <regex>
 #include <utility>
@@ -11,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "camera.h"
+#include "file_watch.h"
 #include "frame_names.h"
 #include "options.h"
 #include "view_math.h"
@@ -154,6 +157,27 @@ TEST(InkviewFrameNames, NumbersFillTheOnePatternAndOthersAreRefused) {
     EXPECT_TRUE(inkfin::is_video_name("spin.MP4"));
     EXPECT_TRUE(inkfin::is_video_name("spin.gif"));
     EXPECT_FALSE(inkfin::is_video_name("spin.png"));
+}
+
+TEST(InkviewFileWatch, SeesAReplacementAnEditAndAReturnOnceEach) {
+    const std::string dir = ::testing::TempDir() + "inkview_watch/";
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "model.emesh";
+    auto write = [](const std::string& p, const std::string& text) { std::ofstream(p, std::ios::trunc) << text; };
+    write(path, "first");
+    inkfin::FileWatch watch(path);
+    EXPECT_FALSE(watch.changed()) << "nothing has happened";
+    write(dir + "new", "second, longer");
+    std::filesystem::rename(dir + "new", path);  // as inkbake replaces a file
+    EXPECT_TRUE(watch.changed());
+    EXPECT_FALSE(watch.changed()) << "one change, told once";
+    write(path, "third, longer still");  // an edit in place
+    EXPECT_TRUE(watch.changed());
+    std::filesystem::remove(path);
+    EXPECT_FALSE(watch.changed()) << "a missing file is no change yet";
+    write(path, "fourth");
+    EXPECT_TRUE(watch.changed()) << "its return is";
+    std::filesystem::remove_all(dir);
 }
 
 TEST(InkviewWindowControls, OrbitStopsAtThePolesAndHomeReturns) {

@@ -195,6 +195,38 @@ TEST(InkviewWindow, AReloadOfADamagedOrVanishedFileKeepsTheMeshShown) {
     EXPECT_EQ(count_differing(run.last_frame, headless_picture(cube_file(), {}, "reload_cube.png"), 0), 0);
 }
 
+// --watch: a file replaced on disk (as inkbake replaces it, by a rename) is drawn without a key.
+// A file replaced by a broken one keeps the picture, with one line. Without --watch nothing
+// reloads.
+TEST(InkviewWindow, WatchReloadsAReplacedFileAndKeepsThePictureForABrokenOne) {
+    if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
+    const std::vector<uint8_t> sphere = read_bytes(sphere_file());
+    const std::vector<uint8_t> cube = read_bytes(cube_file());
+    const std::string input = scratch_dir() + "watched.emesh";
+
+    replace_file(input, sphere);
+    WindowRun run = drive_window(input, {"--watch"}, "", "", "watch_valid", [&] { replace_file(input, cube); });
+    ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
+    EXPECT_TRUE(error_lines(run.result.stderr_text).empty()) << run.result.stderr_text;
+    EXPECT_EQ(count_differing(run.last_frame, headless_picture(cube_file(), {}, "watch_cube.png"), 0), 0);
+
+    replace_file(input, sphere);
+    run = drive_window(input, {"--watch"}, "", "", "watch_broken", [&] {
+        replace_file(input, std::vector<uint8_t>{'n', 'o', 't', ' ', 'a', 'n', ' ', 'e', 'm', 'e', 's', 'h'});
+    });
+    ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
+    const std::vector<std::string> errors = error_lines(run.result.stderr_text);
+    ASSERT_EQ(errors.size(), 1u) << run.result.stderr_text;
+    EXPECT_NE(errors[0].find("; kept the previous mesh"), std::string::npos) << errors[0];
+    const Picture sphere_picture = headless_picture(sphere_file(), {}, "watch_sphere.png");
+    EXPECT_EQ(count_differing(run.last_frame, sphere_picture, 0), 0);
+
+    replace_file(input, sphere);
+    run = drive_window(input, {}, "", "", "watch_off", [&] { replace_file(input, cube); });
+    ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
+    EXPECT_EQ(count_differing(run.last_frame, sphere_picture, 0), 0) << "no --watch: the sphere stays";
+}
+
 // A reload whose buffers the GL refuses (here the test cap below the sphere's EVO section, where
 // a real file meets the 2 GiB cap or GL_OUT_OF_MEMORY), and one that uploads but cannot be drawn
 // in the fin mode shown (its paper fins beyond the cap): both keep the mesh that drew.
