@@ -1,5 +1,7 @@
 #include "context_glfw.h"
 
+#include <algorithm>
+
 #include "inkfin/failure.h"
 
 namespace inkfin {
@@ -14,10 +16,28 @@ std::string last_glfw_error() {
 
 }  // namespace
 
-GlfwWindow::GlfwWindow(int width, int height, const std::string& title, int samples) {
+namespace {
+
+// Scales width x height down, keeping its shape, to 90% of the primary monitor's work area (the
+// screen less its panels) when it is larger; unchanged where GLFW knows no monitor.
+void fit_to_screen(int& width, int& height) {
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    if (!monitor) return;
+    int x = 0, y = 0, area_width = 0, area_height = 0;
+    glfwGetMonitorWorkarea(monitor, &x, &y, &area_width, &area_height);
+    if (area_width <= 0 || area_height <= 0) return;
+    const double scale = std::min({1.0, 0.9 * area_width / width, 0.9 * area_height / height});
+    width = std::max(1, int(width * scale));
+    height = std::max(1, int(height * scale));
+}
+
+}  // namespace
+
+GlfwWindow::GlfwWindow(int width, int height, const std::string& title, int samples, bool fit_screen) {
     if (!glfwInit())
         throw InternalError("cannot open a window (" + last_glfw_error() +
                             "); without a display use --headless -o OUT.png");
+    if (fit_screen) fit_to_screen(width, height);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);

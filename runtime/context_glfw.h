@@ -12,8 +12,10 @@ namespace inkfin {
 
 class GlfwWindow {
 public:
-    // Throws InternalError when there is no display or no 4.5 context.
-    GlfwWindow(int width, int height, const std::string& title, int samples = 0);
+    // Throws InternalError when there is no display or no 4.5 context. With `fit_screen` a window
+    // larger than 90% of the primary monitor's work area is scaled down to fit it, keeping its
+    // shape (inkview's default 1024x1024 on a 1024x768 display).
+    GlfwWindow(int width, int height, const std::string& title, int samples = 0, bool fit_screen = false);
     ~GlfwWindow();
     GlfwWindow(const GlfwWindow&) = delete;
     GlfwWindow& operator=(const GlfwWindow&) = delete;

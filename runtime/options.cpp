@@ -191,7 +191,8 @@ ParseResult parse_options(int argc, char** argv) {
     app.add_option("--fps", fps, "Frames per second of a --turntable video (default: 30; 1 to 240)")
         ->check(cli::number_from(1, 240))
         ->group(output_group);
-    app.add_option("--size", size_text, "Image size WxH in pixels (default: 1024x1024)")
+    app.add_option("--size", size_text,
+                   "Image size WxH in pixels (default: 1024x1024; a window without --size shrinks to fit the screen)")
         ->group(output_group);
     app.add_option("--background", background_text, "Paper color RRGGBB (default: ffffff)")
         ->group(output_group);
@@ -326,6 +327,7 @@ ParseResult parse_options(int argc, char** argv) {
     try {
         app.parse(argc, argv);
         if (!size_text.empty()) parse_size(size_text, render);
+        options.size_given = !size_text.empty();
         if (!view_text.empty()) {
             std::vector<float> view = parse_floats(view_text, 2, "--view", "AZ,EL");
             // Beyond +-90 the camera would be upside down, over the top: refused rather than

@@ -35,6 +35,7 @@ struct Options {
     std::string screenshot;        // window: save the last frame here, then quit
     int frames = 0;                // window: quit after this many frames (0: run until closed)
     bool watch = false;            // window: reload when the file changes on disk
+    bool size_given = false;       // --size was on the command line (else the window fits the screen)
     bool profile = false;          // print load and draw timings to stderr
     int bench_frames = 0;          // headless: also time this many frames of each pass
     std::string dump_segments;     // headless: write the surface strokes' segments here (tests)

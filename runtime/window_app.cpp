@@ -298,7 +298,9 @@ int run_window(const Options& options, Clock::time_point start) {
     Model model = Model::open(options.input, !options.ignore_hashes);
     TestKeys test_keys;
     const std::string file_name = std::filesystem::path(options.input).filename().string();
-    GlfwWindow window(options.render.width, options.render.height, "inkview - " + file_name, options.render.msaa);
+    // Without --size the default size shrinks to fit the screen.
+    GlfwWindow window(options.render.width, options.render.height, "inkview - " + file_name, options.render.msaa,
+                      /*fit_screen=*/!options.size_given);
     require_gl_45();
     require_msaa_supported(options.render.msaa);
     glfwSwapInterval(options.frames > 0 ? 0 : 1);  // --frames runs as fast as it can

@@ -227,6 +227,24 @@ TEST(InkviewWindow, WatchReloadsAReplacedFileAndKeepsThePictureForABrokenOne) {
     EXPECT_EQ(count_differing(run.last_frame, sphere_picture, 0), 0) << "no --watch: the sphere stays";
 }
 
+// The default window fits a 1024x768 display (90% of its height: 691 px square) instead of
+// opening 1024 px tall; a --size is what it says, whatever the screen.
+TEST(InkviewWindow, TheDefaultWindowFitsTheScreenAndSizeIsKept) {
+    if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
+    const char* const small_screen = "xvfb-run -a -s '-screen 0 1024x768x24'";
+    const std::string fitted = scratch_dir() + "window_fitted.png", sized = scratch_dir() + "window_sized.png";
+    RunResult run = run_program(inkview_path(), {cube_file(), "--frames", "2", "--screenshot", fitted}, small_screen);
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const Picture a = read_png(fitted);
+    EXPECT_EQ(a.width, int(0.9 * 768));
+    EXPECT_EQ(a.height, int(0.9 * 768));
+    run = run_program(inkview_path(), {cube_file(), "--frames", "2", "--size", "300x200", "--screenshot", sized}, small_screen);
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const Picture b = read_png(sized);
+    EXPECT_EQ(b.width, 300);
+    EXPECT_EQ(b.height, 200);
+}
+
 // A reload whose buffers the GL refuses (here the test cap below the sphere's EVO section, where
 // a real file meets the 2 GiB cap or GL_OUT_OF_MEMORY), and one that uploads but cannot be drawn
 // in the fin mode shown (its paper fins beyond the cap): both keep the mesh that drew.
