@@ -127,6 +127,7 @@ add_library(inkview_app STATIC
   ffmpeg_encoder.cpp
   frame_sequence.cpp
   turntable.cpp
+  drop_bake.cpp
   headless_app.cpp
   window_app.cpp
 )

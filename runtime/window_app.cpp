@@ -30,6 +30,7 @@
 #include "pass_outline.h"
 #include "png_writer.h"
 #include "view_camera.h"
+#include "drop_bake.h"
 #include "file_watch.h"
 #include "window_controls.h"
 
@@ -41,6 +42,8 @@ namespace {
 constexpr auto kStatusShown = std::chrono::seconds(15);
 // --watch: how often an idle window looks at the file (a stat call: nothing to it).
 constexpr double kWatchPollSeconds = 0.25;
+// How often the window looks at a dropped model's bake while it runs.
+constexpr double kDropPollSeconds = 0.05;
 
 struct WindowState {
     const Options* options = nullptr;
@@ -53,6 +56,8 @@ struct WindowState {
     std::string status;        // in the title until kStatusShown has passed (see report())
     Clock::time_point status_since;
     bool title_stale = true;   // the title must be set again (status came or went)
+    std::string shown;         // the file drawn: the command line's, or one dropped on the window
+    std::string dropped;       // a file dropped since the last frame, until it is taken
 };
 
 WindowState& state_of(GLFWwindow* window) {
@@ -106,7 +111,7 @@ void report(WindowState& st, const std::string& subject, const std::string& what
 }
 
 void report(WindowState& st, const Failure& failure, const std::string& note) {
-    report(st, failure.subject().empty() ? st.options->input : failure.subject(), failure.what(), note);
+    report(st, failure.subject().empty() ? st.shown : failure.subject(), failure.what(), note);
 }
 
 void press(GLFWwindow* window, WindowState& st, ControlKey key) {
@@ -152,6 +157,13 @@ void on_scroll(GLFWwindow* window, double, double y_offset) {
 }
 
 void on_resize_or_expose(GLFWwindow* window) { state_of(window).needs_redraw = true; }
+
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+    if (count < 1) return;
+    WindowState& st = state_of(window);
+    st.dropped = paths[0];  // one model at a time: the first
+    st.needs_redraw = true;
+}
 void on_framebuffer_size(GLFWwindow* window, int, int) { on_resize_or_expose(window); }
 
 std::string next_screenshot_name() {
@@ -172,7 +184,8 @@ void save_frame(const std::string& path, int width, int height) {
 // them), one after each drawn frame, and the frame after the last one is the window's last (it
 // is saved with --screenshot; give --frames a high count, since --screenshot alone means one
 // frame). Two more words let a test change the file at a known moment: `touch:PATH` creates
-// PATH, `wait:PATH` waits (up to 60 s) until PATH exists. The window tests drive the viewer so.
+// PATH, `wait:PATH` waits (up to 60 s) until PATH exists; `drop:PATH` drops PATH on the window.
+// The window tests drive the viewer so.
 class TestKeys {
 public:
     TestKeys() {
@@ -181,7 +194,8 @@ public:
         active_ = true;
         std::istringstream words(script);
         for (std::string word; words >> word;) {
-            if (word.rfind("touch:", 0) != 0 && word.rfind("wait:", 0) != 0 && !control_key_named(word))
+            if (word.rfind("touch:", 0) != 0 && word.rfind("wait:", 0) != 0 && word.rfind("drop:", 0) != 0 &&
+                !control_key_named(word))
                 throw Failure(kExitUsage, "", "INKFIN_TEST_KEYS: unknown key '" + word + "'");
             words_.push_back(word);
         }
@@ -197,6 +211,8 @@ public:
                 std::FILE* file = std::fopen(word.c_str() + 6, "w");
                 if (!file) throw Failure(kExitIo, word.substr(6), "INKFIN_TEST_KEYS: cannot create it");
                 std::fclose(file);
+            } else if (word.rfind("drop:", 0) == 0) {
+                st.dropped = word.substr(5);
             } else if (word.rfind("wait:", 0) == 0) {
                 const auto until = Clock::now() + std::chrono::seconds(60);
                 while (!std::filesystem::exists(word.substr(5))) {
@@ -266,24 +282,49 @@ bool draw_or_go_back(Renderer& renderer, WindowState& st, LastGood& good, int wi
 
 // R: the file again, checked as at the start (hashes too). The previous mesh stays until the
 // new one has drawn a frame; a file that cannot be loaded leaves everything as it was.
-void reload(Renderer& renderer, WindowState& st, LastGood& good) {
+void reload(Renderer& renderer, WindowState& st, LastGood& good, const std::string& path) {
     const Options& options = *st.options;
     try {
         // Mapped only for the upload; the mesh shown is replaced only when it worked.
-        Model model = Model::open(options.input, !options.ignore_hashes);
+        Model model = Model::open(path, !options.ignore_hashes);
         Renderer fresh(model);  // uploaded, and the file unmapped again
         Renderer previous = std::exchange(renderer, std::move(fresh));
         if (!good.replaced) good.replaced = std::move(previous);  // the one that drew, not one in between
-        std::printf("inkview: reloaded %s\n", options.input.c_str());
+        const bool same = path == st.shown;
+        std::printf("inkview: %s %s\n", same ? "reloaded" : "showing", path.c_str());
         std::fflush(stdout);
-        st.status = "reloaded";
+        st.shown = path;
+        st.status = same ? "reloaded" : "showing " + std::filesystem::path(path).filename().string();
         st.status_since = Clock::now();
         st.title_stale = true;
     } catch (const Failure& failure) {
         // Keep showing the last good mesh; the file may be half written by a bake, or damaged.
         report(st, failure, "kept the previous mesh");
     } catch (const std::bad_alloc&) {
-        report(st, options.input, "out of memory", "kept the previous mesh");
+        report(st, path, "out of memory", "kept the previous mesh");
+    }
+}
+
+// What a drop (or the test seam's drop:PATH) asked for, once it is known: a mesh to show, or a
+// line saying why not (a broken model: the window goes on with what it shows).
+void take_drop(Renderer& renderer, WindowState& st, LastGood& good, DropBake& drop, std::optional<FileWatch>& watch) {
+    if (!st.dropped.empty()) {
+        drop.start(std::exchange(st.dropped, std::string()));
+        if (drop.busy()) {
+            std::printf("inkview: baking %s\n", drop.source().c_str());
+            std::fflush(stdout);
+            st.status = "baking " + std::filesystem::path(drop.source()).filename().string() + "...";
+            st.status_since = Clock::now();
+            st.title_stale = true;
+        }
+    }
+    const DropBake::Result result = drop.poll();
+    if (result.kind == DropBake::Result::failed) {
+        report(st, result.source, result.message, "kept the mesh shown");
+    } else if (result.kind == DropBake::Result::ready) {
+        reload(renderer, st, good, result.path);
+        if (watch && st.shown == result.path) watch.emplace(result.path);  // --watch follows what is shown
+        st.needs_redraw = true;
     }
 }
 
@@ -319,6 +360,8 @@ int run_window(const Options& options, Clock::time_point start) {
     glfwSetScrollCallback(window.get(), on_scroll);
     glfwSetFramebufferSizeCallback(window.get(), on_framebuffer_size);
     glfwSetWindowRefreshCallback(window.get(), on_resize_or_expose);
+    glfwSetDropCallback(window.get(), on_drop);
+    state.shown = options.input;
     if (options.frames == 0 && !test_keys.active()) {
         std::printf("%s", kWindowKeysHelp);
         print_settings(state.controls.settings);
@@ -327,6 +370,8 @@ int run_window(const Options& options, Clock::time_point start) {
     // --watch: looked at between events, and at least every kWatchPollSeconds while idle.
     std::optional<FileWatch> watch;
     if (options.watch) watch.emplace(options.input);
+
+    DropBake drop;  // a dropped model being baked
 
     LastGood good;
     int frame = 0;
@@ -337,9 +382,11 @@ int run_window(const Options& options, Clock::time_point start) {
         if (run_free || state.needs_redraw) glfwPollEvents();
         else if (!state.status.empty())  // wake when the status is due to go
             glfwWaitEventsTimeout(std::max(0.01, std::chrono::duration<double>(kStatusShown - (Clock::now() - state.status_since)).count()));
+        else if (drop.busy()) glfwWaitEventsTimeout(kDropPollSeconds);
         else if (watch) glfwWaitEventsTimeout(kWatchPollSeconds);
         else glfwWaitEvents();
         if (watch && watch->changed()) state.controls.reload = true;
+        take_drop(renderer, state, good, drop, watch);
         if (!state.status.empty() && Clock::now() - state.status_since >= kStatusShown) {
             state.status.clear();
             state.title_stale = true;
@@ -351,7 +398,7 @@ int run_window(const Options& options, Clock::time_point start) {
             state.needs_redraw = false;
             if (controls.reload) {
                 controls.reload = false;
-                reload(renderer, state, good);
+                reload(renderer, state, good, state.shown);
             }
             int width = 0, height = 0;
             glfwGetFramebufferSize(window.get(), &width, &height);
@@ -379,7 +426,9 @@ int run_window(const Options& options, Clock::time_point start) {
                     report(state, failure, "no screenshot saved");
                 }
             }
-            const bool last_frame = (options.frames > 0 && frame >= options.frames) || test_keys.finished();
+            // A bake in progress is waited for: a dropped model is shown before the window ends.
+            const bool last_frame = ((options.frames > 0 && frame >= options.frames) || test_keys.finished()) && !drop.busy() &&
+                                    state.dropped.empty();
             if (last_frame && !options.screenshot.empty()) save_frame(options.screenshot, width, height);
             glfwSwapBuffers(window.get());
             if (last_frame) break;
@@ -392,7 +441,9 @@ int run_window(const Options& options, Clock::time_point start) {
             last_title = Clock::now();
             state.title_stale = false;
             glfwSetWindowTitle(window.get(),
-                               window_title(file_name, smoothed_ms, controls.settings.fins, state.status).c_str());
+                               window_title(std::filesystem::path(state.shown).filename().string(), smoothed_ms,
+                                            controls.settings.fins, state.status)
+                                   .c_str());
         }
     }
     return kExitOk;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -243,6 +244,47 @@ TEST(InkviewWindow, TheDefaultWindowFitsTheScreenAndSizeIsKept) {
     const Picture b = read_png(sized);
     EXPECT_EQ(b.width, 300);
     EXPECT_EQ(b.height, 200);
+}
+
+// A model dropped on the window is baked by inkbake into the cache and shown: the last frame is
+// the picture of that model baked by hand; a second drop of it takes the cached file without a
+// new bake; a broken model gives one line and the window keeps what it showed.
+TEST(InkviewWindow, ADroppedModelIsBakedCachedAndShownAndABrokenOneIsSaid) {
+    if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
+    if (!file_exists(inkbake_path())) GTEST_SKIP() << "inkbake is not built";
+    const std::string cache = scratch_dir() + "drop_cache";
+    std::filesystem::remove_all(cache);
+    const std::string env = "INKFIN_CACHE_DIR=" + cache;
+    const std::string obj = scratch_dir() + "dropped_sphere.obj";
+    write_obj(obj, {make_uv_sphere(32, 16)});
+    const std::string by_hand = scratch_dir() + "dropped_by_hand.emesh";
+    ASSERT_EQ(run_program(inkbake_path(), {obj, "-o", by_hand, "-q"}).exit_code, 0);
+    const Picture expected = headless_picture(by_hand, {}, "dropped_expected.png");
+
+    WindowRun run = drive_window(cube_file(), {}, "drop:" + obj, env, "drop_obj");
+    ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
+    EXPECT_TRUE(error_lines(run.result.stderr_text).empty()) << run.result.stderr_text;
+    EXPECT_EQ(count_differing(run.last_frame, expected, 0), 0) << "the dropped model is what the window shows";
+    std::vector<std::filesystem::path> cached;
+    for (const auto& entry : std::filesystem::directory_iterator(cache)) cached.push_back(entry.path());
+    ASSERT_EQ(cached.size(), 1u) << "one baked file, no log or temporary left";
+    EXPECT_EQ(cached[0].extension(), ".emesh");
+    const auto baked_at = std::filesystem::last_write_time(cached[0]);
+
+    run = drive_window(cube_file(), {}, "drop:" + obj, env, "drop_obj_again");
+    ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
+    EXPECT_EQ(count_differing(run.last_frame, expected, 0), 0);
+    EXPECT_EQ(std::filesystem::last_write_time(cached[0]), baked_at) << "the second drop takes the cached file";
+
+    const std::string broken = scratch_dir() + "dropped_broken.obj";
+    write_file(broken, "v 0 0 0\nf 1 2 3\n");
+    run = drive_window(cube_file(), {}, "drop:" + broken, env, "drop_broken");
+    ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
+    const std::vector<std::string> errors = error_lines(run.result.stderr_text);
+    ASSERT_EQ(errors.size(), 1u) << run.result.stderr_text;
+    EXPECT_EQ(errors[0].rfind("inkview: error: " + broken + ": ", 0), 0u) << errors[0];
+    EXPECT_NE(errors[0].find("; kept the mesh shown"), std::string::npos) << errors[0];
+    EXPECT_EQ(count_differing(run.last_frame, headless_picture(cube_file(), {}, "drop_cube.png"), 0), 0);
 }
 
 // A reload whose buffers the GL refuses (here the test cap below the sphere's EVO section, where
