@@ -78,6 +78,22 @@ int run_dump(const std::string& path, const emesh::View& view, const std::string
             phases.push_back(s.phase);
         }
         out = {{"positions", positions}, {"ids", ids}, {"faces", faces}, {"barycentric", bary}, {"phases", phases}};
+    } else if (kind == "smoothed_normals") {
+        if (!view.find(emesh::kTagSmoothedNormals))
+            return fail(inkfin::kExitInvalidFile, path, "the file has no SNRM section (bake with --simplify)");
+        // Level by level, each the drawn vertices' normals (render_vertices' order), decoded.
+        const size_t drawn = view.drawn_vertex_count();
+        json levels = json::array();
+        for (size_t l = 0; l < view.smoothed_levels(); ++l) {
+            json normals = json::array();
+            for (size_t v = 0; v < drawn; ++v) {
+                float n[3];
+                emesh::decode_octahedral(view.smoothed_normals[l * drawn + v], n);
+                normals.push_back(vec3(n));
+            }
+            levels.push_back(normals);
+        }
+        out = {{"levels", levels}};
     } else if (kind == "metadata") {
         if (view.metadata.empty()) return fail(inkfin::kExitInvalidFile, path, "the file has no META section");
         // The format library's strict reader first: it bounds the nesting, which the JSON

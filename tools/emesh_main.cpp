@@ -3,7 +3,7 @@
 //   emesh info FILE [--json]        counts, bounds and sections
 //   emesh validate FILE [--json]    exit 0 when valid, 3 otherwise, naming every problem
 //   emesh dump FILE KIND --json     a section's contents (vertices, render_vertices, triangles,
-//                                   edges, metadata, field, marks)
+//                                   edges, metadata, field, marks, smoothed_normals)
 //   emesh export FILE OUT.obj       the mesh as a Wavefront OBJ (positions, normals, triangles);
 //                                   OUT "-" is standard output
 //
@@ -70,9 +70,11 @@ int main(int argc, char** argv) {
     dump->add_option("file", path, "The .emesh file")->required();
     dump->add_option("kind", kind,
                      "vertices, render_vertices (RVTX with the welded vertex of each; the vertices without RVTX), "
-                     "triangles, edges, metadata, field (FELD) or marks (SEED)")
+                     "triangles, edges, metadata, field (FELD), marks (SEED) or smoothed_normals (SNRM: per level, "
+                     "the drawn vertices' decoded normals)")
         ->required()
-        ->check(CLI::IsMember({"vertices", "render_vertices", "triangles", "edges", "metadata", "field", "marks"}));
+        ->check(CLI::IsMember(
+            {"vertices", "render_vertices", "triangles", "edges", "metadata", "field", "marks", "smoothed_normals"}));
     dump->add_flag("--json", json, "JSON output (the only format)");
     std::string export_path;
     CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");

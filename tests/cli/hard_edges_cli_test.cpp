@@ -190,6 +190,17 @@ TEST(HardEdgesCli, SimplifyBakesSmoothedNormalsAtTheScalesAsked) {
         }
     EXPECT_TRUE(found);
 
+    // The hard cube's faces are flat: every level of every render vertex is its own normal.
+    const nlohmann::json smoothed = dump(dir + "/cube.emesh", "smoothed_normals");
+    const nlohmann::json drawn = dump(dir + "/cube.emesh", "render_vertices");
+    ASSERT_EQ(smoothed["levels"].size(), 3u);
+    for (const auto& level : smoothed["levels"]) {
+        ASSERT_EQ(level.size(), 24u);
+        for (size_t v = 0; v < 24; ++v)
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(level[v][c].get<double>(), drawn["normals"][v][c].get<double>(), 1e-4) << v;
+    }
+
     ASSERT_EQ(inkbake({dir + "/cube.obj", "-o", dir + "/one.emesh", "--simplify-scales", "0.1"}).exit_code, 0);
     EXPECT_EQ(cli_test::info_json(dir + "/one.emesh")["smoothed_levels"], 1);
 
@@ -205,4 +216,7 @@ TEST(HardEdgesCli, SimplifyBakesSmoothedNormalsAtTheScalesAsked) {
     info = cli_test::info_json(dir + "/plain.emesh");
     EXPECT_EQ(info["version"], "1.2");
     EXPECT_EQ(info["smoothed_levels"], 0);
+    const auto none = emesh({"dump", dir + "/plain.emesh", "smoothed_normals", "--json"});
+    EXPECT_EQ(none.exit_code, 3);
+    EXPECT_NE(none.err.find("the file has no SNRM section (bake with --simplify)"), std::string::npos) << none.err;
 }
