@@ -136,6 +136,11 @@ TEST(RenderLibrary, SettingsThatCannotDrawAreRefusedByName) {
     inkfin::InkSettings nan_alpha;
     nan_alpha.alpha = std::nanf("");
     EXPECT_EQ(refusal(nan_alpha), "InkSettings::alpha is not a finite number");
+    for (float bad : {-0.5f, 1.5f, std::nanf("")}) {
+        inkfin::InkSettings simplify;
+        simplify.simplify = bad;
+        EXPECT_EQ(refusal(simplify).rfind("InkSettings::simplify must be from 0 to 1", 0), 0u) << refusal(simplify);
+    }
     EXPECT_EQ(refusal(inkfin::InkSettings{}), "") << "the defaults draw";
 }
 
