@@ -20,6 +20,7 @@
 
 #include "emesh.h"
 #include "ffmpeg_encoder.h"
+#include "version.h"
 
 extern char** environ;
 
@@ -27,9 +28,13 @@ namespace inkfin {
 
 namespace {
 
-// The bake's settings as they shape the file: a default bake, by this version's inkbake writing
-// this minor. A change of either gives other names, so an old cache is never shown as new.
-const char* const kBakeKey = "inkbake " INKFIN_VERSION " default options";
+// What shapes the baked file besides the source: a default bake by this build's inkbake (its
+// version and revision) writing this minor. A change of any gives other names, so an old cache
+// is never shown as new.
+std::string bake_key() {
+    return std::string("inkbake ") + INKFIN_VERSION + " " + kBuildRevision + " minor " +
+           std::to_string(emesh::kMinorVersion) + " default options";
+}
 
 std::string lower_extension(const std::string& path) {
     std::string e = std::filesystem::path(path).extension().string();
@@ -79,6 +84,13 @@ void DropBake::stop() {
     }
     pid_ = -1;
     if (!log_.empty()) std::remove(log_.c_str());
+    // A bake stopped midway leaves its temporary (".NAME.tmp.XXXXXX", the atomic writer's, beside
+    // the output): the cache keeps only finished files.
+    const std::filesystem::path output(output_);
+    const std::string prefix = "." + output.filename().string() + ".tmp.";
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(output.parent_path(), error))
+        if (entry.path().filename().string().rfind(prefix, 0) == 0) std::filesystem::remove(entry.path(), error);
 }
 
 void DropBake::start(const std::string& source) {
@@ -101,7 +113,8 @@ void DropBake::start(const std::string& source) {
     std::ifstream in(source, std::ios::binary);
     if (!in) return fail(std::string("cannot read it: ") + std::strerror(errno));
     const std::vector<char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    const uint64_t key_seed = emesh::xxh64(kBakeKey, std::strlen(kBakeKey));
+    const std::string key_text = bake_key();
+    const uint64_t key_seed = emesh::xxh64(key_text.data(), key_text.size());
     const bool cacheable = extension != ".gltf";
     const uint64_t key = cacheable ? emesh::xxh64(bytes.data(), bytes.size(), key_seed)
                                    : emesh::xxh64(source.data(), source.size(), key_seed);
@@ -130,6 +143,7 @@ void DropBake::start(const std::string& source) {
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // not the display's socket, the GPU, the maps
     const int spawned = posix_spawn(&pid_, inkbake.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (spawned != 0) {

@@ -63,6 +63,7 @@ FfmpegEncoder::FfmpegEncoder(const std::string& ffmpeg, const std::string& file,
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // ffmpeg gets its pipe and nothing else of ours
     const int spawned = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     close(fds[0]);
@@ -72,8 +73,9 @@ FfmpegEncoder::FfmpegEncoder(const std::string& ffmpeg, const std::string& file,
         throw Failure(kExitIo, subject_, "cannot start " + ffmpeg + ": " + std::strerror(spawned));
     }
     pipe_ = fds[1];
-    // A write to a pipe whose reader died raises SIGPIPE; an error return is what we handle.
-    signal(SIGPIPE, SIG_IGN);
+    // A write to a pipe whose reader died raises SIGPIPE; an error return is what we handle. The
+    // program's own disposition comes back when the encoder goes.
+    previous_sigpipe_ = signal(SIGPIPE, SIG_IGN);
 }
 
 FfmpegEncoder::~FfmpegEncoder() {
@@ -84,6 +86,7 @@ FfmpegEncoder::~FfmpegEncoder() {
         while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
         }
     }
+    if (previous_sigpipe_ != SIG_ERR) signal(SIGPIPE, previous_sigpipe_);
 }
 
 void FfmpegEncoder::write_frame(const uint8_t* rgba, size_t bytes) {

@@ -2,6 +2,7 @@
 // inkview links no codec; a machine without ffmpeg gets an error naming the package.
 #pragma once
 
+#include <signal.h>
 #include <sys/types.h>
 
 #include <cstddef>
@@ -32,6 +33,7 @@ private:
     std::string subject_;
     int pipe_ = -1;  // ffmpeg's standard input
     pid_t pid_ = -1;
+    void (*previous_sigpipe_)(int) = SIG_ERR;  // restored by the destructor
 };
 
 }  // namespace inkfin

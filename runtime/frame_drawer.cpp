@@ -63,8 +63,12 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         note("simplify: the file has no SNRM section; the shading stays exact (bake with inkbake --simplify)");
         told_no_smoothed_normals_ = true;
     }
-    const float simplify = simplify_amount(settings);
-    blend_.apply(mesh_, simplify);
+    const float simplify = blend_.apply(mesh_, simplify_amount(settings));
+    if (simplify_amount(settings) > 0.0f && simplify == 0.0f && blend_.too_large(mesh_) && !told_no_smoothed_normals_) {
+        note("simplify: the mesh's " + std::to_string(mesh_.vertex_count) +
+             " vertices pass this GL's storage block size; the shading stays exact");
+        told_no_smoothed_normals_ = true;
+    }
 
     const PassSelection& passes = settings.passes;
     // The light is given in camera space; the shading functions are evaluated on the model's
@@ -120,7 +124,7 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         outline.viewport_height = height;
         outline.soft_edges = soft_edges;
         outline.simplify = simplify;
-        if (simplify > 0.0f && mesh_.edge_smoothed_normals) {
+        if (outline_.simplification_applies(mesh_, simplify)) {
             coverage_.draw(mesh_, camera, width, height);
             outline.coverage = coverage_.texture();
         }

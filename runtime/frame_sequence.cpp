@@ -3,6 +3,7 @@
 #include "frame_names.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -48,6 +49,17 @@ void check_sequence_output(const std::string& output, int frame_count, int width
     }
 }
 
+namespace {
+
+// mkstemp makes 0600; a frame is a picture like any other: 0666 less the umask.
+void fchmod_like_a_new_file(const std::string& path) {
+    const mode_t mask = umask(0);
+    umask(mask);
+    chmod(path.c_str(), 0666 & ~mask);
+}
+
+}  // namespace
+
 struct FrameSequence::Video {
     std::string temporary;  // ffmpeg's output, moved into place at commit()
     std::unique_ptr<FfmpegEncoder> encoder;
@@ -72,7 +84,9 @@ FrameSequence::FrameSequence(const std::string& output, int frame_count, int wid
                                                       fps, output);
 }
 
-FrameSequence::~FrameSequence() = default;
+FrameSequence::~FrameSequence() {
+    for (const Written& w : frames_) unlink(w.temporary.c_str());
+}
 
 void FrameSequence::add(const Image& frame) {
     ++added_;
@@ -80,14 +94,35 @@ void FrameSequence::add(const Image& frame) {
         video_->encoder->write_frame(frame.rgba.data(), frame.rgba.size());
         return;
     }
-    pngs_.push_back(encode_png(frame, numbered_name(output_, added_ - 1)));
+    const std::string name = numbered_name(output_, added_ - 1);
+    const std::vector<uint8_t> png = encode_png(frame, name);
+    // Beside the file it replaces (a symlink's target), so the rename at commit() is atomic.
+    Written w;
+    if (emesh::Error e = emesh::resolve_symlinks(name, w.destination)) throw Failure(kExitIo, name, e.message);
+    const size_t slash = w.destination.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : w.destination.substr(0, slash == 0 ? 1 : slash);
+    w.temporary = (dir == "/" ? "" : dir) + "/.inkview-frame.XXXXXX";
+    const int fd = mkstemp(w.temporary.data());
+    if (fd < 0) throw Failure(kExitIo, name, "cannot create a temporary file in '" + dir + "': " + std::strerror(errno));
+    frames_.push_back(w);  // removed by the destructor from here on
+    const emesh::Error written = emesh::write_all(fd, png.data(), png.size(), 0);
+    const bool synced = !written && fsync(fd) == 0;
+    close(fd);
+    if (written) throw Failure(kExitIo, name, written.message);
+    if (!synced) throw Failure(kExitIo, name, std::string("cannot write it: ") + std::strerror(errno));
+    fchmod_like_a_new_file(w.temporary);
 }
 
 void FrameSequence::commit() {
     if (added_ != frame_count_)
         throw InternalError("frame sequence: " + std::to_string(added_) + " of " + std::to_string(frame_count_) + " frames");
     if (!video_) {
-        for (size_t i = 0; i < pngs_.size(); ++i) write_bytes_atomic(numbered_name(output_, int(i)), pngs_[i]);
+        for (size_t i = 0; i < frames_.size(); ++i) {
+            if (rename(frames_[i].temporary.c_str(), frames_[i].destination.c_str()) != 0)
+                throw Failure(kExitIo, numbered_name(output_, int(i)), std::string("cannot rename it into place: ") + std::strerror(errno));
+            frames_[i].temporary.clear();
+        }
+        frames_.clear();
         return;
     }
     video_->encoder->finish();

@@ -1,9 +1,10 @@
 // Where a multi-frame run's pictures go (inkview --headless --turntable N -o ...): numbered PNGs
 // named by a printf-style pattern ("spin_%03d.png"), or one video (".mp4", ".gif") encoded by the
-// ffmpeg program. Nothing reaches a destination until every frame is in: the PNGs are held
-// encoded in memory and written at commit() (each atomically, as a single -o is); a video is
+// ffmpeg program. Nothing reaches a destination until every frame is in: each PNG is written to a
+// temporary beside its destination as it is drawn, and commit() renames them all into place (a
+// rename needs no space, so a full disk stops the run before any frame is replaced); a video is
 // encoded into a temporary file that commit() moves into place. Dropped without commit(), a
-// sequence leaves every destination as it was.
+// sequence removes its temporaries and leaves every destination as it was.
 #pragma once
 
 #include <memory>
@@ -38,7 +39,10 @@ private:
     std::string output_;
     int frame_count_, width_, height_;
     int added_ = 0;
-    std::vector<std::vector<uint8_t>> pngs_;  // the encoded frames, until commit()
+    struct Written {
+        std::string temporary, destination;  // the destination a symlink's target
+    };
+    std::vector<Written> frames_;  // the PNGs drawn so far, renamed into place at commit()
     std::unique_ptr<Video> video_;
 };
 

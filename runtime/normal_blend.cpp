@@ -13,10 +13,18 @@ constexpr GLuint kMaxGroups = 65535;   // the minimum GL guarantees on x; the sh
 
 }  // namespace
 
-void NormalBlend::apply(GpuMesh& mesh, float amount) {
-    if (!mesh.smoothed_normals || !mesh.file_vertices || mesh.vertex_count == 0) return;
+bool NormalBlend::too_large(const GpuMesh& mesh) const {
+    const size_t vertices = size_t(mesh.vertex_count) * GpuMesh::kVertexStride;
+    const size_t smoothed = size_t(mesh.vertex_count) * mesh.smoothed_levels * 4;
+    return max_storage_block_bytes_ >= 0 && std::max(vertices, smoothed) > size_t(max_storage_block_bytes_);
+}
+
+float NormalBlend::apply(GpuMesh& mesh, float amount) {
+    if (!mesh.smoothed_normals || !mesh.file_vertices || mesh.vertex_count == 0) return 0.0f;
+    if (max_storage_block_bytes_ < 0) glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &max_storage_block_bytes_);
+    if (too_large(mesh)) return 0.0f;  // mesh.vertices keep the file's normals
     amount = std::clamp(amount, 0.0f, 1.0f);
-    if (amount == mesh.simplify_applied) return;
+    if (amount == mesh.simplify_applied) return amount;
     if (!program_) program_ = build_program({{GL_COMPUTE_SHADER, "blend_normals.comp"}});
     const GLuint program = program_.get();
     glProgramUniform1ui(program, kVertexCount, mesh.vertex_count);
@@ -30,6 +38,7 @@ void NormalBlend::apply(GpuMesh& mesh, float amount) {
     // Read next as vertex attributes (fill, hatch) and as storage (strokes, marks).
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     mesh.simplify_applied = amount;
+    return amount;
 }
 
 }  // namespace inkfin

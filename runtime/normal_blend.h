@@ -15,11 +15,15 @@ constexpr GLint kSimplifyLevelsLocation = 31;
 class NormalBlend {
 public:
     // Makes mesh.vertices hold the normals of simplification `amount` (0..1) and records it in
-    // mesh.simplify_applied; nothing when that is already so or the mesh has no SNRM.
-    void apply(GpuMesh& mesh, float amount);
+    // mesh.simplify_applied; nothing when that is already so or the mesh has no SNRM. Returns the
+    // amount in effect: 0 when the mesh's vertices or SNRM pass this GL's storage block size
+    // (the blend reads each whole), which too_large() then says.
+    float apply(GpuMesh& mesh, float amount);
+    bool too_large(const GpuMesh& mesh) const;
 
 private:
     GlProgram program_;  // compiled on the first blend
+    GLint max_storage_block_bytes_ = -1;  // asked of the GL once
 };
 
 }  // namespace inkfin

@@ -389,7 +389,7 @@ ParseResult parse_options(int argc, char** argv) {
             throw UsageError{"--turntable writes pictures only: not with --dump-segments or --bench"};
         if (fps && options.turntable_frames == 0) throw UsageError{"--fps is for --turntable"};
         if (fps) options.fps = *fps;
-        if (options.headless && options.turntable_frames == 0 && has_frame_number(options.output))
+        if (options.headless && options.turntable_frames == 0 && frame_number_problem(options.output).empty())
             throw UsageError{"-o " + options.output + " holds a frame number: that is for --turntable N"};
     } catch (const CLI::Success& done) {  // --help, --version
         result.exit_code = app.exit(done);

@@ -190,6 +190,16 @@ void OutlinePass::prepare(const GpuMesh& mesh, FinMode mode) {
     }
 }
 
+float simplify_drop_facing(float simplify) {
+    const float full = std::clamp(simplify / kSimplifyDropFull, 0.0f, 1.0f);
+    return 1.0f - (1.0f - kSimplifyDropFacing) * full;
+}
+
+bool OutlinePass::simplification_applies(const GpuMesh& mesh, float simplify) const {
+    return simplify > 0.0f && mesh.edge_smoothed_normals &&
+           size_t(mesh.smoothed_levels) * mesh.edge_count * 4 <= size_t(std::max(max_storage_block_bytes_, 0));
+}
+
 void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineSettings& settings) {
     if (mesh.edge_count == 0 || !mesh.evos) return;
     prepare(mesh, settings.mode);
@@ -215,12 +225,11 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
     if (crease_rule == kShaderBakedCreases) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCreaseBitsBinding, mesh.crease_bits.get());
     // The drop rule reads every edge's smoothed normals through one binding: a GL whose storage
     // blocks are smaller than that buffer draws every silhouette instead.
-    const bool drop = settings.simplify > 0.0f && settings.coverage && mesh.edge_smoothed_normals &&
-                      size_t(mesh.smoothed_levels) * mesh.edge_count * 4 <= size_t(max_storage_block_bytes_);
+    const bool drop = settings.coverage && simplification_applies(mesh, settings.simplify);
     glProgramUniform1f(program, kSimplifyAmountLocation, drop ? settings.simplify : 0.0f);
     glProgramUniform1ui(program, kSimplifyLevelsLocation, drop ? mesh.smoothed_levels : 0u);
     glProgramUniform1ui(program, kEdgeCount, mesh.edge_count);
-    glProgramUniform1f(program, kDropFacing, kSimplifyDropFacing);
+    glProgramUniform1f(program, kDropFacing, simplify_drop_facing(settings.simplify));
     if (drop) {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeSmoothedBinding, mesh.edge_smoothed_normals.get());
         glBindTextureUnit(kCoverageUnit, settings.coverage);

@@ -47,8 +47,12 @@ struct OutlineSettings {
 };
 
 // |n.v| of the smoothed normal above which a silhouette inside the model's picture is a bump's,
-// not the form's (about 80 degrees from the view line): real folds are near 0 there.
+// not the form's (about 80 degrees from the view line; real folds are near 0 there), from
+// simplification kSimplifyDropFull on; below it the threshold rises toward 1 (nothing dropped) as
+// S falls to 0, so the outline changes as gradually as the shading.
 constexpr float kSimplifyDropFacing = 0.15f;
+constexpr float kSimplifyDropFull = 0.5f;
+float simplify_drop_facing(float simplify);
 
 class OutlinePass {
 public:
@@ -59,6 +63,10 @@ public:
     void prepare(const GpuMesh& mesh, FinMode mode);
     // Throws InternalError when the mesh is beyond this GL's limits for the mode.
     void draw(const GpuMesh& mesh, const Camera& camera, const OutlineSettings& settings);
+    // Whether the outline's simplification rule runs for `mesh` at `simplify` (SNRM, S > 0, and
+    // the edges' smoothed normals within this GL's storage block size): the coverage mask is
+    // drawn only then.
+    bool simplification_applies(const GpuMesh& mesh, float simplify) const;
     // GPU memory the mode needs beyond the mesh's own buffers (its EVO section included there).
     static size_t extra_bytes(FinMode mode, uint32_t edge_count);
 

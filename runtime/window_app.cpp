@@ -58,6 +58,7 @@ struct WindowState {
     bool title_stale = true;   // the title must be set again (status came or went)
     std::string shown;         // the file drawn: the command line's, or one dropped on the window
     std::string dropped;       // a file dropped since the last frame, until it is taken
+    std::string watched;       // --watch: the file shown, or the model a dropped one was baked from
 };
 
 WindowState& state_of(GLFWwindow* window) {
@@ -323,7 +324,11 @@ void take_drop(Renderer& renderer, WindowState& st, LastGood& good, DropBake& dr
         report(st, result.source, result.message, "kept the mesh shown");
     } else if (result.kind == DropBake::Result::ready) {
         reload(renderer, st, good, result.path);
-        if (watch && st.shown == result.path) watch.emplace(result.path);  // --watch follows what is shown
+        // --watch follows the model dropped (its source, not the cached bake, which never changes).
+        if (watch && st.shown == result.path && st.watched != result.source) {
+            st.watched = result.source;
+            watch.emplace(result.source);
+        }
         st.needs_redraw = true;
     }
 }
@@ -362,6 +367,7 @@ int run_window(const Options& options, Clock::time_point start) {
     glfwSetWindowRefreshCallback(window.get(), on_resize_or_expose);
     glfwSetDropCallback(window.get(), on_drop);
     state.shown = options.input;
+    state.watched = options.input;
     if (options.frames == 0 && !test_keys.active()) {
         std::printf("%s", kWindowKeysHelp);
         print_settings(state.controls.settings);
@@ -379,13 +385,24 @@ int run_window(const Options& options, Clock::time_point start) {
     auto last_title = Clock::now();
     const bool run_free = options.frames > 0;  // --frames: draw every iteration, then quit
     while (!glfwWindowShouldClose(window.get())) {
-        if (run_free || state.needs_redraw) glfwPollEvents();
-        else if (!state.status.empty())  // wake when the status is due to go
-            glfwWaitEventsTimeout(std::max(0.01, std::chrono::duration<double>(kStatusShown - (Clock::now() - state.status_since)).count()));
-        else if (drop.busy()) glfwWaitEventsTimeout(kDropPollSeconds);
-        else if (watch) glfwWaitEventsTimeout(kWatchPollSeconds);
-        else glfwWaitEvents();
-        if (watch && watch->changed()) state.controls.reload = true;
+        if (run_free || state.needs_redraw) {
+            glfwPollEvents();
+        } else {
+            // Idle: wake for the first thing due, the status going, a running bake, the watched file.
+            double wait = -1.0;  // none: until an event
+            auto sooner = [&](double seconds) { wait = wait < 0.0 ? seconds : std::min(wait, seconds); };
+            if (!state.status.empty())
+                sooner(std::max(0.01, std::chrono::duration<double>(kStatusShown - (Clock::now() - state.status_since)).count()));
+            if (drop.busy()) sooner(kDropPollSeconds);
+            if (watch) sooner(kWatchPollSeconds);
+            if (wait < 0.0) glfwWaitEvents();
+            else glfwWaitEventsTimeout(wait);
+        }
+        if (watch && watch->changed()) {
+            // The file shown is read again; a dropped model is baked again (into a new cache name).
+            if (state.watched == state.shown) state.controls.reload = true;
+            else state.dropped = state.watched;
+        }
         take_drop(renderer, state, good, drop, watch);
         if (!state.status.empty() && Clock::now() - state.status_since >= kStatusShown) {
             state.status.clear();

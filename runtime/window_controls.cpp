@@ -97,12 +97,16 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::next_fin_mode: s.fins = next(s.fins); break;
     case ControlKey::toggle_creases: s.creases = !s.creases; break;
     // From the amount drawn (the file's default until a key is pressed), within --simplify's range.
+    // On the steps' grid (0, 0.1, ... 1), so five presses from 0.5 reach 0 itself, not a float's
+    // residue above it that would leave the simplification on.
     case ControlKey::simplify_less:
-        s.simplify = std::max(0.0f, s.simplify.value_or(kDefaultSimplify) - kSimplifyStep);
+    case ControlKey::simplify_more: {
+        const float steps = std::round(s.simplify.value_or(kDefaultSimplify) / kSimplifyStep) +
+                            (key == ControlKey::simplify_more ? 1.0f : -1.0f);
+        s.simplify = std::clamp(steps * kSimplifyStep, 0.0f, 1.0f);
+        if (*s.simplify < 0.5f * kSimplifyStep) s.simplify = 0.0f;
         break;
-    case ControlKey::simplify_more:
-        s.simplify = std::min(1.0f, s.simplify.value_or(kDefaultSimplify) + kSimplifyStep);
-        break;
+    }
     case ControlKey::toggle_ortho: s.ortho = !s.ortho; break;
     case ControlKey::reset_view:
         s.azimuth_deg = start.azimuth_deg;

@@ -26,7 +26,7 @@ layout(location = 16) uniform vec3 u_light_world;   // unit, toward the light: t
 layout(location = 17) uniform float u_alpha;        // the fill's shadow cutoff
 layout(location = 18) uniform uint u_first_edge;    // of the batch drawn (pulled fins), else 0
 layout(location = 22) uniform uint u_edge_count;    // EDGE's count: the edge normals' level size
-layout(location = 23) uniform float u_drop_facing;  // simplification: see silhouette_dropped
+layout(location = 23) uniform float u_drop_facing;  // simplification: see silhouette_dropped (1: none)
 
 const int kNoCreases = 0;
 const int kBakedCreases = 1;   // the EDGE section's CREASE flags, one bit per edge

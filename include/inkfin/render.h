@@ -198,8 +198,10 @@ public:
     // not above 0) throw Failure kExitUsage naming the field.
     //
     // GL state afterwards: the viewport, depth test on with GL_LEQUAL, depth writes on, blending
-    // and face culling off, the scissor test off; the program, vertex array and buffers bound
-    // are the renderer's. Set what your own drawing needs after it.
+    // and face culling off, the scissor test off; the program, vertex array, buffers and the
+    // textures on units 0 to 3 bound are the renderer's; the draw framebuffer is the one bound
+    // before (simplification draws a mask into its own and binds yours again). Set what your own
+    // drawing needs after it.
     enum class Clear { target, nothing };
     void draw(const InkSettings& settings, const CameraMatrices& camera, Clear clear = Clear::target);
     ModelInfo info() const;

@@ -112,6 +112,46 @@ TEST(SmoothedNormals, TheBakeSmoothsOverRenderVerticesSoHardEdgesStayHard) {
     EXPECT_EQ(sphere.stats.crease_edges, 0u);
 }
 
+// The same cube with every render vertex's normal tilted at random by about 10 degrees, smoothed
+// at 100 model radii (far beyond a face): each face's four render vertices share only each other
+// (and have equal masses, the corners' Voronoi areas of a square split in two),
+// so every one of them comes to its face's mean tilted normal (computed here), and none leans
+// toward a neighbouring face, 90 degrees away, whose vertices it does not share.
+TEST(SmoothedNormals, NoiseOnAHardFaceAveragesWithinTheFaceOnly) {
+    const BakedMesh m = bake_test::bake_ok(bake_test::cube_quads());
+    ASSERT_EQ(m.render_vertices.size(), 24u);
+    std::vector<emesh::Vertex> tilted = m.render_vertices;
+    std::mt19937 rng(11);
+    std::normal_distribution<float> tilt(0.0f, 0.18f);
+    for (emesh::Vertex& v : tilted) {
+        float n[3] = {v.normal[0] + tilt(rng), v.normal[1] + tilt(rng), v.normal[2] + tilt(rng)};
+        const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (int c = 0; c < 3; ++c) v.normal[c] = n[c] / len;
+    }
+    // A face's render vertices are those with its normal before the tilt.
+    auto same_face = [&](size_t a, size_t b) {
+        const float* p = m.render_vertices[a].normal;
+        const float* q = m.render_vertices[b].normal;
+        return p[0] * q[0] + p[1] * q[1] + p[2] * q[2] > 0.99f;
+    };
+    const std::vector<uint32_t> words = inkbake::smoothed_normals(tilted, m.render_triangles, {100.0f}, 1.0);
+    double worst = 0, tilted_worst = 0;
+    for (size_t v = 0; v < 24; ++v) {
+        double mean[3] = {0, 0, 0};
+        for (size_t u = 0; u < 24; ++u)
+            if (same_face(u, v))
+                for (int c = 0; c < 3; ++c) mean[c] += tilted[u].normal[c];
+        float n[3];
+        decoded(words, 24, 0, v, n);
+        worst = std::fmax(worst, angle_deg(n, mean));
+        tilted_worst = std::fmax(tilted_worst, angle_deg(tilted[v].normal, mean));
+    }
+    std::printf("[ smoothing ] cube faces: tilted normals up to %.2f deg from their face's mean, smoothed %.3f deg\n",
+                tilted_worst, worst);
+    EXPECT_GT(tilted_worst, 5.0);
+    EXPECT_LT(worst, 0.05);
+}
+
 TEST(SmoothedNormals, ScaleListsAreParsedOrRefusedWithTheReason) {
     std::vector<float> scales;
     std::string problem;
@@ -131,6 +171,7 @@ TEST(SmoothedNormals, ScaleListsAreParsedOrRefusedWithTheReason) {
         {"0.1,0.1", "scale 2 (0.1) is not above scale 1: the scales increase"},
         {"1,2,3,4,5,6,7,8,9", "more than 8 scales"},
         {"nan", "scale 1 (\"nan\") is not a number"},
+        {"1e-50", "scale 1 (1e-50) is not above 0 and at most 10 model radii"},
     };
     for (const auto& b : bad) {
         EXPECT_FALSE(inkbake::parse_simplify_scales(b.text, scales, problem)) << b.text;

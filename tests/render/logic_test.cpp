@@ -122,6 +122,9 @@ TEST(InkviewWindowControls, KeysChangeWhatTheHelpSays) {
     EXPECT_FLOAT_EQ(*c.settings.simplify, 1.0f) << "stops at --simplify's top";
     for (int i = 0; i < 20; ++i) inkfin::apply_key(c, ControlKey::simplify_less, start);
     EXPECT_FLOAT_EQ(*c.settings.simplify, 0.0f) << "and at the paper's shading";
+    c.settings.simplify.reset();
+    for (int i = 0; i < 5; ++i) inkfin::apply_key(c, ControlKey::simplify_less, start);
+    EXPECT_EQ(*c.settings.simplify, 0.0f) << "five presses from the default are exactly 0: the rule is off";
     EXPECT_EQ(inkfin::control_key_named(","), ControlKey::simplify_less);
     EXPECT_EQ(inkfin::control_key_named("."), ControlKey::simplify_more);
 

@@ -24,7 +24,7 @@ bool parse_simplify_scales(const std::string& text, std::vector<float>& scales, 
             problem = which + " (\"" + item + "\") is not a number";
             return false;
         }
-        if (!(v > 0 && v <= 10)) {
+        if (!(float(v) > 0 && v <= 10)) {  // the float the file stores: 1e-50 is 0 there
             problem = which + " (" + item + ") is not above 0 and at most 10 model radii";
             return false;
         }
