@@ -124,6 +124,7 @@ add_library(inkview_app STATIC
   msaa_limit.cpp
   segment_dump.cpp
   png_writer.cpp
+  child_process.cpp
   ffmpeg_encoder.cpp
   frame_sequence.cpp
   turntable.cpp

@@ -1,8 +1,5 @@
 #include "drop_bake.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,11 +15,10 @@
 #include <utility>
 #include <vector>
 
+#include "child_process.h"
 #include "emesh.h"
 #include "ffmpeg_encoder.h"
 #include "version.h"
-
-extern char** environ;
 
 namespace inkfin {
 
@@ -78,10 +74,7 @@ DropBake::~DropBake() { stop(); }
 
 void DropBake::stop() {
     if (pid_ <= 0) return;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
+    stop_child(pid_);
     pid_ = -1;
     if (!log_.empty()) std::remove(log_.c_str());
     // A bake stopped midway leaves its temporary (".NAME.tmp.XXXXXX", the atomic writer's, beside
@@ -134,22 +127,9 @@ void DropBake::start(const std::string& source) {
     const std::string inkbake = inkbake_program();
     if (inkbake.empty()) return fail("inkbake is not beside inkview nor on the PATH: cannot bake a dropped model");
     log_ = output_ + ".log";
-    std::vector<std::string> args = {inkbake, source, "-o", output_, "-q"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // not the display's socket, the GPU, the maps
-    const int spawned = posix_spawn(&pid_, inkbake.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) {
-        pid_ = -1;
-        return fail("cannot start " + inkbake + ": " + std::strerror(spawned));
-    }
+    int error = 0;
+    pid_ = spawn_quiet({inkbake, source, "-o", output_, "-q"}, -1, log_, error);
+    if (pid_ < 0) return fail("cannot start " + inkbake + ": " + std::strerror(error));
 }
 
 DropBake::Result DropBake::poll() {

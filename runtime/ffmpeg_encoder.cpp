@@ -2,9 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,9 +10,8 @@
 #include <cstring>
 #include <vector>
 
+#include "child_process.h"
 #include "inkfin/failure.h"
-
-extern char** environ;
 
 namespace inkfin {
 
@@ -53,24 +50,15 @@ FfmpegEncoder::FfmpegEncoder(const std::string& ffmpeg, const std::string& file,
                                  "-f", "gif"});
     }
     args.push_back(file);
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
 
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0) throw Failure(kExitIo, subject_, std::string("cannot make a pipe to ffmpeg: ") + std::strerror(errno));
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // ffmpeg gets its pipe and nothing else of ours
-    const int spawned = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
+    int error = 0;
+    pid_ = spawn_quiet(args, fds[0], "", error);  // ffmpeg's messages go to our standard error
     close(fds[0]);
-    if (spawned != 0) {
+    if (pid_ < 0) {
         close(fds[1]);
-        pid_ = -1;
-        throw Failure(kExitIo, subject_, "cannot start " + ffmpeg + ": " + std::strerror(spawned));
+        throw Failure(kExitIo, subject_, "cannot start " + ffmpeg + ": " + std::strerror(error));
     }
     pipe_ = fds[1];
     // A write to a pipe whose reader died raises SIGPIPE; an error return is what we handle. The
@@ -80,12 +68,7 @@ FfmpegEncoder::FfmpegEncoder(const std::string& ffmpeg, const std::string& file,
 
 FfmpegEncoder::~FfmpegEncoder() {
     if (pipe_ >= 0) close(pipe_);
-    if (pid_ > 0) {
-        kill(pid_, SIGTERM);
-        int status = 0;
-        while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-        }
-    }
+    if (pid_ > 0) stop_child(pid_);
     if (previous_sigpipe_ != SIG_ERR) signal(SIGPIPE, previous_sigpipe_);
 }
 
@@ -102,11 +85,9 @@ void FfmpegEncoder::write_frame(const uint8_t* rgba, size_t bytes) {
 void FfmpegEncoder::finish() {
     close(pipe_);
     pipe_ = -1;
-    int status = 0;
-    while (waitpid(pid_, &status, 0) < 0) {
-        if (errno != EINTR) throw Failure(kExitIo, subject_, std::string("waiting for ffmpeg: ") + std::strerror(errno));
-    }
+    const int status = wait_for(pid_);
     pid_ = -1;
+    if (status < 0) throw Failure(kExitIo, subject_, std::string("waiting for ffmpeg: ") + std::strerror(errno));
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw Failure(kExitIo, subject_,
                       WIFEXITED(status) ? "ffmpeg failed (exit " + std::to_string(WEXITSTATUS(status)) + "; its message is above)"

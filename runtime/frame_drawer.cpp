@@ -14,7 +14,7 @@ FrameDrawer::FrameDrawer() = default;
 GpuMesh FrameDrawer::set_mesh(GpuMesh mesh) {
     GpuMesh previous = std::move(mesh_);
     mesh_ = std::move(mesh);
-    told_no_smoothed_normals_ = false;
+    told_simplify_note_ = false;
     fill_.attach(mesh_);
     outline_.attach(mesh_);
     shadow_.attach(mesh_);
@@ -59,15 +59,16 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     }
 
     // Simplification first: every pass below reads the vertices it rewrites.
-    if (settings.simplify.value_or(0.0f) > 0.0f && mesh_.smoothed_levels == 0 && !told_no_smoothed_normals_) {
+    if (settings.simplify.value_or(0.0f) > 0.0f && mesh_.smoothed_levels == 0 && !told_simplify_note_) {
         note("simplify: the file has no SNRM section; the shading stays exact (bake with inkbake --simplify)");
-        told_no_smoothed_normals_ = true;
+        told_simplify_note_ = true;
     }
-    const float simplify = blend_.apply(mesh_, simplify_amount(settings));
-    if (simplify_amount(settings) > 0.0f && simplify == 0.0f && blend_.too_large(mesh_) && !told_no_smoothed_normals_) {
+    const float wanted = simplify_amount(settings);
+    const float simplify = blend_.apply(mesh_, wanted);
+    if (wanted > 0.0f && simplify == 0.0f && blend_.too_large(mesh_) && !told_simplify_note_) {
         note("simplify: the mesh's " + std::to_string(mesh_.vertex_count) +
              " vertices pass this GL's storage block size; the shading stays exact");
-        told_no_smoothed_normals_ = true;
+        told_simplify_note_ = true;
     }
 
     const PassSelection& passes = settings.passes;

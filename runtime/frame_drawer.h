@@ -43,7 +43,7 @@ private:
     GpuMesh mesh_;
     NormalBlend blend_;
     CoverageMask coverage_;  // drawn only for the outline's simplification rule
-    bool told_no_smoothed_normals_ = false;
+    bool told_simplify_note_ = false;  // why --simplify cannot apply is said once per mesh
     FillPass fill_;
     OutlinePass outline_;
     ContourPass shadow_{ContourKind::shadow};

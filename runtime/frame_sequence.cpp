@@ -70,7 +70,7 @@ struct FrameSequence::Video {
 };
 
 FrameSequence::FrameSequence(const std::string& output, int frame_count, int width, int height, double fps)
-    : output_(output), frame_count_(frame_count), width_(width), height_(height) {
+    : output_(output), frame_count_(frame_count) {
     if (!is_video_name(output)) return;
     video_ = std::make_unique<Video>();
     const char* tmp = std::getenv("TMPDIR");

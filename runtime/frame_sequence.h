@@ -37,7 +37,7 @@ public:
 private:
     struct Video;
     std::string output_;
-    int frame_count_, width_, height_;
+    int frame_count_;
     int added_ = 0;
     struct Written {
         std::string temporary, destination;  // the destination a symlink's target

@@ -44,14 +44,13 @@ std::vector<uint8_t> encode_png(const Image& image, const std::string& subject) 
     return png;
 }
 
-void write_bytes_atomic(const std::string& path, const std::vector<uint8_t>& bytes) {
+void write_png_atomic(const std::string& path, const Image& image) {
+    const std::vector<uint8_t> png = encode_png(image, path);
     // The same replacement the .emesh writer uses (temporary beside it, fsync, rename; a symlink
     // written through), or standard output for "-": the bytes go out only once they all exist.
     const emesh::Error error = emesh::write_output(
-        path, [&](int fd) { return emesh::write_stream(fd, bytes.data(), bytes.size()); });
+        path, [&](int fd) { return emesh::write_stream(fd, png.data(), png.size()); });
     if (error) throw Failure(kExitIo, path, error.message);
 }
-
-void write_png_atomic(const std::string& path, const Image& image) { write_bytes_atomic(path, encode_png(image, path)); }
 
 }  // namespace inkfin

@@ -22,9 +22,8 @@ void check_image_output(const std::string& path, const std::vector<std::string>&
 // untouched and no temporary stays.
 void write_png_atomic(const std::string& path, const Image& image);
 
-// The two halves of write_png_atomic: the PNG bytes (Failure naming `subject` when they cannot
-// be made), and any bytes written the same way (a temporary beside `path`, fsync, rename).
+// The PNG bytes of `image` (Failure naming `subject` when they cannot be made): what
+// write_png_atomic writes, and what a frame sequence writes beside its destinations.
 std::vector<uint8_t> encode_png(const Image& image, const std::string& subject);
-void write_bytes_atomic(const std::string& path, const std::vector<uint8_t>& bytes);
 
 }  // namespace inkfin
