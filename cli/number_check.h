@@ -48,10 +48,10 @@ inline bool parse_number(const std::string& text, bool whole, double& value) {
 
 }  // namespace detail
 
-// `low` and `high` are the allowed range; an infinite bound is no bound. `open_low` and
-// `open_high` leave the bound itself out ("must be > 0").
-inline CLI::Validator number_check(bool whole, double low, double high, bool open_low = false,
-                                   bool open_high = false) {
+// What a range allows, as the checks say it and --help shows it: "must be from 0 to 1", "must be
+// > 0", "must be > 0 and <= 256". An infinite bound is no bound; `open_low` and `open_high` leave
+// the bound itself out.
+inline std::string range_rule(double low, double high, bool open_low = false, bool open_high = false) {
     const double inf = std::numeric_limits<double>::infinity();
     std::string rule;
     if (low > -inf && high < inf && !open_low && !open_high) {
@@ -63,6 +63,13 @@ inline CLI::Validator number_check(bool whole, double low, double high, bool ope
             rule += std::string(open_high ? "< " : "<= ") + detail::shortest(high);
         }
     }
+    return rule;
+}
+
+// `low` and `high` are the allowed range (see range_rule).
+inline CLI::Validator number_check(bool whole, double low, double high, bool open_low = false,
+                                   bool open_high = false) {
+    const std::string rule = range_rule(low, high, open_low, open_high);
     const std::string kind = whole ? "a whole number" : "a number";
     return CLI::Validator(
         [=](std::string& text) -> std::string {

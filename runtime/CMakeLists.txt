@@ -7,6 +7,13 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+# Dear ImGui for the window's settings panel: Debian's libimgui-dev ships the library (its font
+# code needs stb) and the backends' sources, compiled here into the window (nothing vendored).
+find_path(INKFIN_IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(INKFIN_IMGUI_LIBRARY imgui REQUIRED)
+find_path(INKFIN_IMGUI_BACKENDS_DIR imgui_impl_glfw.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
+
 set(INKFIN_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shaders)
 # Every file the program needs at run time is compiled into it, so it runs from any directory.
 set(INKFIN_SHADERS
@@ -108,6 +115,7 @@ target_link_libraries(inkfin_render
 # The parts of inkview without GL (command line, window controls): unit-tested without a context.
 add_library(inkview_logic STATIC
   options.cpp
+  settings_table.cpp
   frame_names.cpp
   file_watch.cpp
   window_controls.cpp
@@ -131,10 +139,23 @@ add_library(inkview_app STATIC
   drop_bake.cpp
   headless_app.cpp
   window_app.cpp
+  settings_panel.cpp
 )
 target_link_libraries(inkview_app
   PUBLIC inkview_logic inkfin_render inkfin_format inkfin_support inkfin_cli
   PRIVATE PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
+
+# The two backends, as their authors wrote them (so not held to our warnings). The GL one finds
+# its functions through libepoxy, as the rest of inkview does, instead of its own loader.
+add_library(inkview_imgui STATIC
+  ${INKFIN_IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
+  ${INKFIN_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+target_include_directories(inkview_imgui SYSTEM PUBLIC ${INKFIN_IMGUI_INCLUDE_DIR} ${INKFIN_IMGUI_INCLUDE_DIR}/backends)
+target_compile_definitions(inkview_imgui PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(inkview_imgui PRIVATE -w -include epoxy/gl.h)
+target_link_libraries(inkview_imgui PUBLIC ${INKFIN_IMGUI_LIBRARY} PkgConfig::INKFIN_STB PRIVATE PkgConfig::INKFIN_EPOXY glfw)
+set_target_properties(inkview_imgui PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(inkview_app PRIVATE inkview_imgui)
 
 add_executable(inkview main.cpp)
 target_link_libraries(inkview PRIVATE inkview_app)

@@ -14,6 +14,7 @@
 #include "msaa_limit.h"
 #include "pass_outline.h"
 #include "png_writer.h"
+#include "settings_table.h"
 #include "frame_drawer.h"
 #include "render_internals.h"
 #include "view_camera.h"
@@ -128,6 +129,10 @@ int run_headless(const Options& options, Clock::time_point start) {
         if (emesh::is_standard_output(options.dump_segments) && emesh::is_standard_output(options.output))
             throw Failure(kExitUsage, "-", "-o - and --dump-segments - cannot both be standard output");
         check_segment_dump_output(options.dump_segments, {options.input, options.output});
+    }
+    if (options.print_settings) {  // the command that draws this again, before the drawing
+        std::printf("%s\n", print_settings_command(options.input, options.output, options.render).c_str());
+        std::fflush(stdout);
     }
     // The file's structure is checked before there is a context: a malformed file never meets GL.
     // Its hashes are checked on other threads meanwhile; a mismatch stops the run before a draw.

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "inkfin/render.h"
 
 namespace inkfin {
@@ -20,6 +22,7 @@ struct RenderSettings : InkSettings {
     bool ortho = false;
     float fit = 0.9f;
     Framing framing = Framing::sphere;  // --frame sphere|box
+    glm::vec2 pan{0.0f};  // --pan: the view's centre moved, model radii along the picture's right and up
     // Samples per pixel of inkview's target; 0: one sample, hard-edged ink, the same pixels on
     // every run (tests). With 2 or more, strokes and the shadow line get soft edges.
     int msaa = 0;
@@ -36,6 +39,8 @@ struct Options {
     int frames = 0;                // window: quit after this many frames (0: run until closed)
     bool watch = false;            // window: reload when the file changes on disk
     bool size_given = false;       // --size was on the command line (else the window fits the screen)
+    bool print_settings = false;   // print the headless command line that draws the view (window: at the end)
+    bool panel = true;             // window: the settings panel shown at the start (Tab hides it)
     bool profile = false;          // print load and draw timings to stderr
     int bench_frames = 0;          // headless: also time this many frames of each pass
     std::string dump_segments;     // headless: write the surface strokes' segments here (tests)

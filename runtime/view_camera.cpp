@@ -2,10 +2,10 @@
 
 namespace inkfin {
 
-Camera view_camera(const RenderSettings& settings, const ModelInfo& model, int width, int height, glm::vec2 pan) {
+Camera view_camera(const RenderSettings& settings, const ModelInfo& model, int width, int height) {
     CameraInput input = orbit_input(model, settings.azimuth_deg, settings.elevation_deg, width, height,
                                     settings.ortho, settings.fit, settings.framing);
-    input.pan = pan;
+    input.pan = settings.pan;
     return make_camera(input);
 }
 

@@ -9,8 +9,7 @@
 
 namespace inkfin {
 
-Camera view_camera(const RenderSettings& settings, const ModelInfo& model, int width, int height,
-                   glm::vec2 pan = {});
+Camera view_camera(const RenderSettings& settings, const ModelInfo& model, int width, int height);
 
 inline CameraMatrices matrices_of(const Camera& camera) { return {camera.view, camera.projection}; }
 

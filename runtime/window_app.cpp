@@ -32,6 +32,8 @@
 #include "view_camera.h"
 #include "drop_bake.h"
 #include "file_watch.h"
+#include "settings_panel.h"
+#include "settings_table.h"
 #include "window_controls.h"
 
 namespace inkfin {
@@ -59,28 +61,20 @@ struct WindowState {
     std::string shown;         // the file drawn: the command line's, or one dropped on the window
     std::string dropped;       // a file dropped since the last frame, until it is taken
     std::string watched;       // --watch: the file shown, or the model a dropped one was baked from
+    SettingsPanel* panel = nullptr;  // the settings panel (made after the window's own callbacks)
 };
 
 WindowState& state_of(GLFWwindow* window) {
     return *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
 }
 
-std::string shortest_degrees(float degrees) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g deg", double(degrees));
-    return text;
-}
-
-void print_settings(const RenderSettings& s) {
-    const glm::vec3 l = glm::normalize(s.light);
-    std::printf("inkview: view %.0f,%.0f%s fit %.2f alpha %.2f line %.1f px fins %s creases %s "
-                "light %.2f,%.2f,%.2f passes %s%s%s%s%s%s\n",
-                s.azimuth_deg, s.elevation_deg, s.ortho ? " ortho" : "", s.fit, s.alpha, s.line_width_px,
-                fin_mode_name(s.fins),
-                !s.creases ? "off" : s.crease_angle_deg ? ("above " + shortest_degrees(*s.crease_angle_deg)).c_str() : "baked",
-                l.x, l.y, l.z, s.passes.fill ? "fill " : "", s.passes.outline ? "outline " : "",
-                s.passes.shadow ? "shadow " : "", s.passes.smooth_silhouette ? "smooth-silhouette " : "", s.passes.marks ? "marks " : "",
-                s.passes.hatch ? "hatch" : "");
+// The headless command line that draws what the window shows (P, the panel's button, and
+// --print-settings when the window closes): the window's size, and every setting not its default.
+void print_command(GLFWwindow* window, const WindowState& st) {
+    RenderSettings shown = st.controls.settings;
+    glfwGetFramebufferSize(window, &shown.width, &shown.height);
+    const std::string output = std::filesystem::path(st.shown).stem().string() + ".png";
+    std::printf("%s\n", print_settings_command(st.shown, output, shown).c_str());
     std::fflush(stdout);
 }
 
@@ -89,6 +83,7 @@ void print_settings(const RenderSettings& s) {
 std::optional<ControlKey> control_key_for(int glfw_key) {
     switch (glfw_key) {
     case GLFW_KEY_ESCAPE: return control_key_named("Esc");
+    case GLFW_KEY_TAB: return control_key_named("Tab");
     case GLFW_KEY_HOME: return control_key_named("Home");
     case GLFW_KEY_LEFT: return control_key_named("Left");
     case GLFW_KEY_RIGHT: return control_key_named("Right");
@@ -116,9 +111,17 @@ void report(WindowState& st, const Failure& failure, const std::string& note) {
 }
 
 void press(GLFWwindow* window, WindowState& st, ControlKey key) {
-    if (apply_key(st.controls, key, st.options->render)) print_settings(st.controls.settings);
+    apply_key(st.controls, key, st.options->render);
     st.needs_redraw = true;
     if (st.controls.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    if (st.controls.print_settings) {
+        st.controls.print_settings = false;
+        print_command(window, st);
+    }
+    if (st.controls.toggle_panel) {
+        st.controls.toggle_panel = false;
+        if (st.panel) st.panel->toggle();
+    }
     if (st.controls.help) {
         st.controls.help = false;
         std::printf("%s", kWindowKeysHelp);
@@ -126,7 +129,16 @@ void press(GLFWwindow* window, WindowState& st, ControlKey key) {
     }
 }
 
+// The panel's (when shown) is every event first: it needs a frame to answer even those it does not
+// take (a hover, a release), and those it takes do not reach the picture's controls.
+bool panel_takes(WindowState& st, bool mouse) {
+    if (!st.panel || !st.panel->shown()) return false;
+    st.needs_redraw = true;
+    return mouse ? st.panel->wants_mouse() : st.panel->wants_keyboard();
+}
+
 void on_key(GLFWwindow* window, int glfw_key, int, int action, int) {
+    if (panel_takes(state_of(window), false)) return;
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     if (const std::optional<ControlKey> key = control_key_for(glfw_key)) press(window, state_of(window), *key);
 }
@@ -134,6 +146,8 @@ void on_key(GLFWwindow* window, int glfw_key, int, int action, int) {
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
     WindowState& st = state_of(window);
     glfwGetCursorPos(window, &st.last_x, &st.last_y);
+    // A press on the panel is the panel's; a release always ends a drag begun on the picture.
+    if (action == GLFW_PRESS && panel_takes(st, true)) return;
     if (button == GLFW_MOUSE_BUTTON_LEFT) st.orbiting = action == GLFW_PRESS;
     if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) st.panning = action == GLFW_PRESS;
 }
@@ -143,6 +157,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
     const float dx = float(x - st.last_x), dy = float(y - st.last_y);
     st.last_x = x;
     st.last_y = y;
+    panel_takes(st, true);  // hover highlights need a frame; a drag on the picture goes on regardless
     st.needs_redraw = st.needs_redraw || st.orbiting || st.panning;
     if (st.orbiting) orbit(st.controls, dx, dy);
     if (st.panning) {
@@ -153,6 +168,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
 }
 
 void on_scroll(GLFWwindow* window, double, double y_offset) {
+    if (panel_takes(state_of(window), true)) return;
     zoom(state_of(window).controls, float(y_offset));
     state_of(window).needs_redraw = true;
 }
@@ -185,7 +201,8 @@ void save_frame(const std::string& path, int width, int height) {
 // them), one after each drawn frame, and the frame after the last one is the window's last (it
 // is saved with --screenshot; give --frames a high count, since --screenshot alone means one
 // frame). Two more words let a test change the file at a known moment: `touch:PATH` creates
-// PATH, `wait:PATH` waits (up to 60 s) until PATH exists; `drop:PATH` drops PATH on the window.
+// PATH, `wait:PATH` waits (up to 60 s) until PATH exists; `drop:PATH` drops PATH on the window;
+// `click:ID` clicks the panel's widget ID (SettingsPanel::click: through ImGui, over 3 frames).
 // The window tests drive the viewer so.
 class TestKeys {
 public:
@@ -196,16 +213,22 @@ public:
         std::istringstream words(script);
         for (std::string word; words >> word;) {
             if (word.rfind("touch:", 0) != 0 && word.rfind("wait:", 0) != 0 && word.rfind("drop:", 0) != 0 &&
-                !control_key_named(word))
+                word.rfind("click:", 0) != 0 && !control_key_named(word))
                 throw Failure(kExitUsage, "", "INKFIN_TEST_KEYS: unknown key '" + word + "'");
             words_.push_back(word);
         }
     }
     bool active() const { return active_; }
-    bool finished() const { return active_ && next_ == words_.size(); }
+    bool finished(const WindowState& st) const {
+        return active_ && next_ == words_.size() && !(st.panel && st.panel->clicking());
+    }
 
-    // After a drawn frame: the script up to and including its next key.
+    // After a drawn frame: the script up to and including its next key (or click).
     void after_frame(GLFWwindow* window, WindowState& st) {
+        if (st.panel && st.panel->clicking()) {  // the click's frames come first
+            st.needs_redraw = true;
+            return;
+        }
         while (next_ < words_.size()) {
             const std::string& word = words_[next_++];
             if (word.rfind("touch:", 0) == 0) {
@@ -214,6 +237,11 @@ public:
                 std::fclose(file);
             } else if (word.rfind("drop:", 0) == 0) {
                 st.dropped = word.substr(5);
+            } else if (word.rfind("click:", 0) == 0) {
+                if (!st.panel) throw Failure(kExitUsage, "", "INKFIN_TEST_KEYS: click with no panel (--panel off)");
+                st.panel->click(word.substr(6));
+                st.needs_redraw = true;
+                return;
             } else if (word.rfind("wait:", 0) == 0) {
                 const auto until = Clock::now() + std::chrono::seconds(60);
                 while (!std::filesystem::exists(word.substr(5))) {
@@ -251,7 +279,7 @@ bool draw_or_go_back(Renderer& renderer, WindowState& st, LastGood& good, int wi
     try {
         renderer.resize(width, height);
         renderer.draw(controls.settings,
-                      matrices_of(view_camera(controls.settings, renderer.info(), width, height, controls.pan)));
+                      matrices_of(view_camera(controls.settings, renderer.info(), width, height)));
         glFinish();  // so the title shows the frame's real cost (llvmpipe draws here)
         check_gl("drawing a frame");
     } catch (const Failure& failure) {
@@ -269,7 +297,6 @@ bool draw_or_go_back(Renderer& renderer, WindowState& st, LastGood& good, int wi
         } else {
             report(st, *failed, kept_settings_note(controls.settings, good.settings));
             controls.settings = good.settings;
-            print_settings(controls.settings);
         }
         st.needs_redraw = true;
         return false;
@@ -366,11 +393,13 @@ int run_window(const Options& options, Clock::time_point start) {
     glfwSetFramebufferSizeCallback(window.get(), on_framebuffer_size);
     glfwSetWindowRefreshCallback(window.get(), on_resize_or_expose);
     glfwSetDropCallback(window.get(), on_drop);
+    // After the window's callbacks: ImGui's take the events first and pass them on to ours.
+    SettingsPanel panel(window.get(), options.panel);
+    state.panel = &panel;
     state.shown = options.input;
     state.watched = options.input;
     if (options.frames == 0 && !test_keys.active()) {
         std::printf("%s", kWindowKeysHelp);
-        print_settings(state.controls.settings);
     }
 
     // --watch: looked at between events, and at least every kWatchPollSeconds while idle.
@@ -424,6 +453,16 @@ int run_window(const Options& options, Clock::time_point start) {
                 continue;
             }
             const auto frame_start = Clock::now();
+            // The panel first: what it changes this frame is drawn this frame.
+            PanelRequests asked;
+            const PanelInfo info{std::filesystem::path(state.shown).filename().string(), renderer.info(), smoothed_ms,
+                                 state.status};
+            panel.layout(controls.settings, info, asked);
+            if (asked.save_png) controls.screenshot = true;
+            if (asked.reload) controls.reload = true;
+            if (asked.print_settings) print_command(window.get(), state);
+            if (asked.reset_view) apply_key(controls, ControlKey::reset_view, options.render);
+            if (panel.busy()) state.needs_redraw = true;  // a slider held, a menu open: frames keep coming
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             if (!draw_or_go_back(renderer, state, good, width, height)) continue;  // drawn again next turn
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
@@ -443,9 +482,11 @@ int run_window(const Options& options, Clock::time_point start) {
                     report(state, failure, "no screenshot saved");
                 }
             }
+            // S and the panel's button save the picture; --screenshot the window as shown, panel and all.
+            panel.render();
             // A bake in progress is waited for: a dropped model is shown before the window ends.
-            const bool last_frame = ((options.frames > 0 && frame >= options.frames) || test_keys.finished()) && !drop.busy() &&
-                                    state.dropped.empty();
+            const bool last_frame = ((options.frames > 0 && frame >= options.frames) || test_keys.finished(state)) &&
+                                    !drop.busy() && state.dropped.empty();
             if (last_frame && !options.screenshot.empty()) save_frame(options.screenshot, width, height);
             glfwSwapBuffers(window.get());
             if (last_frame) break;
@@ -463,6 +504,7 @@ int run_window(const Options& options, Clock::time_point start) {
                                    .c_str());
         }
     }
+    if (options.print_settings) print_command(window.get(), state);
     return kExitOk;
 }
 

@@ -1,5 +1,7 @@
 #include "window_controls.h"
 
+#include "settings_table.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -44,7 +46,7 @@ std::optional<ControlKey> control_key_named(const std::string& name) {
         {"F", ControlKey::next_fin_mode}, {"C", ControlKey::toggle_creases},
         {",", ControlKey::simplify_less}, {".", ControlKey::simplify_more}, {"O", ControlKey::toggle_ortho},
         {"Home", ControlKey::reset_view}, {"S", ControlKey::screenshot}, {"R", ControlKey::reload},
-        {"H", ControlKey::help},
+        {"H", ControlKey::help}, {"P", ControlKey::print_settings}, {"Tab", ControlKey::toggle_panel},
     };
     std::string wanted = name;
     if (wanted.size() == 1) wanted[0] = char(std::toupper(static_cast<unsigned char>(wanted[0])));
@@ -73,6 +75,8 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::screenshot: c.screenshot = true; return false;
     case ControlKey::reload: c.reload = true; return false;
     case ControlKey::help: c.help = true; return false;
+    case ControlKey::print_settings: c.print_settings = true; return false;
+    case ControlKey::toggle_panel: c.toggle_panel = true; return false;
     case ControlKey::toggle_fill: s.passes.fill = !s.passes.fill; break;
     case ControlKey::toggle_outline: s.passes.outline = !s.passes.outline; break;
     case ControlKey::toggle_shadow: s.passes.shadow = !s.passes.shadow; break;
@@ -83,12 +87,12 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
         s.ragged_amount = s.ragged_amount > 0.0f ? 0.0f
                                                  : (start.ragged_amount > 0.0f ? start.ragged_amount : kDefaultRaggedAmount);
         break;
-    // n·l never leaves [-1, 1]: past it the picture is all black or has no black, the range
-    // --alpha refuses, so the keys stop at its ends.
-    case ControlKey::alpha_down: s.alpha = std::max(-1.0f, s.alpha - kAlphaStep); break;
-    case ControlKey::alpha_up: s.alpha = std::min(1.0f, s.alpha + kAlphaStep); break;
-    case ControlKey::line_thinner: s.line_width_px = std::max(kLineWidthStep, s.line_width_px - kLineWidthStep); break;
-    case ControlKey::line_wider: s.line_width_px = std::min(256.0f, s.line_width_px + kLineWidthStep); break;
+    // The table's steps and ranges (settings_table.cpp): the keys stop where the options' ranges
+    // end (n.l never leaves [-1, 1]; a line never vanishes).
+    case ControlKey::alpha_down: step_setting(setting_named("--alpha"), s, -1); break;
+    case ControlKey::alpha_up: step_setting(setting_named("--alpha"), s, +1); break;
+    case ControlKey::line_thinner: step_setting(setting_named("--line-width"), s, -1); break;
+    case ControlKey::line_wider: step_setting(setting_named("--line-width"), s, +1); break;
     // Left/right turn the light about the camera's y axis, up/down about its x axis.
     case ControlKey::light_left: s.light = turn(s.light, -kLightStepDeg, {0, 1, 0}); break;
     case ControlKey::light_right: s.light = turn(s.light, kLightStepDeg, {0, 1, 0}); break;
@@ -96,23 +100,15 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::light_down: s.light = turn(s.light, kLightStepDeg, {1, 0, 0}); break;
     case ControlKey::next_fin_mode: s.fins = next(s.fins); break;
     case ControlKey::toggle_creases: s.creases = !s.creases; break;
-    // From the amount drawn (the file's default until a key is pressed), within --simplify's range.
-    // On the steps' grid (0, 0.1, ... 1), so five presses from 0.5 reach 0 itself, not a float's
-    // residue above it that would leave the simplification on.
-    case ControlKey::simplify_less:
-    case ControlKey::simplify_more: {
-        const float steps = std::round(s.simplify.value_or(kDefaultSimplify) / kSimplifyStep) +
-                            (key == ControlKey::simplify_more ? 1.0f : -1.0f);
-        s.simplify = std::clamp(steps * kSimplifyStep, 0.0f, 1.0f);
-        if (*s.simplify < 0.5f * kSimplifyStep) s.simplify = 0.0f;
-        break;
-    }
+    // From the amount drawn (the file's default until a key is pressed), on the 0.1 grid.
+    case ControlKey::simplify_less: step_setting(setting_named("--simplify"), s, -1); break;
+    case ControlKey::simplify_more: step_setting(setting_named("--simplify"), s, +1); break;
     case ControlKey::toggle_ortho: s.ortho = !s.ortho; break;
     case ControlKey::reset_view:
         s.azimuth_deg = start.azimuth_deg;
         s.elevation_deg = start.elevation_deg;
         s.fit = start.fit;
-        c.pan = glm::vec2(0.0f);
+        s.pan = start.pan;
         break;
     }
     return true;
@@ -128,7 +124,7 @@ void pan(ViewControls& c, float dx, float dy, int window_width, int window_heigh
     // A pixel is 2 / (fit * shorter side) radii at the target (exactly so under ortho), so the
     // model follows the cursor.
     const float radii_per_pixel = 2.0f / (c.settings.fit * float(std::max(1, std::min(window_width, window_height))));
-    c.pan += glm::vec2(-dx, dy) * radii_per_pixel;
+    c.settings.pan += glm::vec2(-dx, dy) * radii_per_pixel;
 }
 
 void zoom(ViewControls& c, float wheel_steps) {

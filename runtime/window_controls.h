@@ -16,25 +16,22 @@ namespace inkfin {
 enum class ControlKey {
     quit, toggle_fill, toggle_outline, toggle_shadow, toggle_smooth_silhouette, toggle_marks, toggle_hatch, toggle_ragged, alpha_down, alpha_up, line_thinner, line_wider,
     light_left, light_right, light_up, light_down, next_fin_mode, toggle_creases, simplify_less, simplify_more,
-    toggle_ortho, reset_view, screenshot, reload, help,
+    toggle_ortho, reset_view, screenshot, reload, help, print_settings, toggle_panel,
 };
 
 struct ViewControls {
     RenderSettings settings;
-    glm::vec2 pan{0.0f};  // model radii, along the camera's right and up
-    bool quit = false, screenshot = false, reload = false, help = false;  // requests, cleared by the caller
+    // Requests, cleared by the caller.
+    bool quit = false, screenshot = false, reload = false, help = false, print_settings = false, toggle_panel = false;
 };
 
 constexpr float kOrbitDegPerPixel = 0.4f;
 constexpr float kZoomPerWheelStep = 1.1f;
 constexpr float kLightStepDeg = 10.0f;
-constexpr float kAlphaStep = 0.05f;
-constexpr float kLineWidthStep = 0.5f;
-constexpr float kSimplifyStep = 0.1f;
 constexpr float kDefaultRaggedAmount = 0.25f;  // G when the command line left --ragged off
 
 // The key a name stands for, as kWindowKeysHelp writes it: a printable key's character ("F" or
-// "f", "1", "[", "-", "="), or "Esc", "Home", "Left", "Right", "Up", "Down". GLFW's key codes
+// "f", "1", "[", "-", "="), or "Esc", "Tab", "Home", "Left", "Right", "Up", "Down". GLFW's key codes
 // (printable ones are their ASCII character) and the test-only key script both map through it.
 std::optional<ControlKey> control_key_named(const std::string& name);
 

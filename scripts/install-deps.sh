@@ -14,6 +14,8 @@ packages=(
   libcli11-dev
   # inkview: window, GL loader, headless EGL, math, PNG
   libglfw3-dev libepoxy-dev libegl-dev libgl-dev libglm-dev libstb-dev
+  # inkview's settings panel (Dear ImGui; its GLFW and OpenGL 3 backends ship as sources)
+  libimgui-dev
   # Mesa's software rasterizer: renders headless (EGL surfaceless) on a machine without a GPU
   libgl1-mesa-dri libegl-mesa0
 )

@@ -48,6 +48,8 @@ inkfin_add_gtest(test_render
     hash_check_test.cpp
     bad_input_test.cpp
     logic_test.cpp
+    settings_table_test.cpp
+    settings_panel_test.cpp
     edge_case_test.cpp
     surface_strokes_test.cpp
     simplify_test.cpp

@@ -195,7 +195,7 @@ TEST(InkviewWindowControls, OrbitStopsAtThePolesAndHomeReturns) {
     inkfin::apply_key(c, ControlKey::reset_view, start);
     EXPECT_FLOAT_EQ(c.settings.elevation_deg, start.elevation_deg);
     EXPECT_FLOAT_EQ(c.settings.fit, start.fit);
-    EXPECT_EQ(c.pan, glm::vec2(0.0f));
+    EXPECT_EQ(c.settings.pan, glm::vec2(0.0f));
 }
 
 // Panning moves the model with the cursor, pixel for pixel (exact under ortho).
@@ -209,7 +209,7 @@ TEST(InkviewWindowControls, PanFollowsTheCursor) {
     in.height = 300;
     in.radius = 2.0f;
     const Pixel before = project(inkfin::make_camera(in), {0, 0, 0}, 400, 300);
-    in.pan = c.pan;
+    in.pan = c.settings.pan;
     const Pixel after = project(inkfin::make_camera(in), {0, 0, 0}, 400, 300);
     EXPECT_NEAR(after.x - before.x, 30.0, 1e-3);
     EXPECT_NEAR(after.y - before.y, -20.0, 1e-3);

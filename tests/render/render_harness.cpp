@@ -36,15 +36,17 @@ std::string read_text(const std::string& path) {
 RunResult run_program(const std::string& program, const std::vector<std::string>& args,
                       const std::string& wrapper) {
     static int counter = 0;
-    const std::string err_path = scratch_dir() + "stderr_" + std::to_string(counter++) + ".txt";
+    const std::string err_path = scratch_dir() + "stderr_" + std::to_string(counter) + ".txt";
+    const std::string out_path = scratch_dir() + "stdout_" + std::to_string(counter++) + ".txt";
     std::string command = wrapper.empty() ? "" : wrapper + " ";
     command += quote(program);
     for (const std::string& arg : args) command += " " + quote(arg);
-    command += " >/dev/null 2>" + quote(err_path);
+    command += " >" + quote(out_path) + " 2>" + quote(err_path);
     RunResult result;
     const int status = std::system(command.c_str());
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     result.stderr_text = read_text(err_path);
+    result.stdout_text = read_text(out_path);
     return result;
 }
 
@@ -52,6 +54,33 @@ std::string inkview_path() { return std::string(INKFIN_BIN_DIR) + "/inkview"; }
 std::string inkbake_path() { return std::string(INKFIN_BIN_DIR) + "/inkbake"; }
 
 RunResult run_inkview(const std::vector<std::string>& args) { return run_program(inkview_path(), args); }
+
+std::vector<std::string> shell_words(const std::string& line) {
+    std::vector<std::string> words;
+    std::string word;
+    bool in_word = false, quoted = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted) {
+            if (c == '\'') quoted = false;
+            else word += c;
+        } else if (c == '\'') {
+            quoted = in_word = true;
+        } else if (c == '\\' && i + 1 < line.size()) {
+            word += line[++i];  // the next character as it is: \' is a quote
+            in_word = true;
+        } else if (c == ' ') {
+            if (in_word) words.push_back(word);
+            word.clear();
+            in_word = false;
+        } else {
+            word += c;
+            in_word = true;
+        }
+    }
+    if (in_word) words.push_back(word);
+    return words;
+}
 
 bool program_on_path(const std::string& name) {
     return std::system(("command -v " + quote(name) + " >/dev/null 2>&1").c_str()) == 0;

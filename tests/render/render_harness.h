@@ -14,12 +14,16 @@ namespace inkfin_test {
 struct RunResult {
     int exit_code = -1;
     std::string stderr_text;
+    std::string stdout_text;
 };
 
 // Runs `program args...` (each argument quoted), optionally behind `wrapper` (e.g. xvfb-run).
 RunResult run_program(const std::string& program, const std::vector<std::string>& args,
                       const std::string& wrapper = "");
 RunResult run_inkview(const std::vector<std::string>& args);
+// A command line's words as a POSIX shell splits them, for the lines inkview prints
+// (--print-settings): plain words, single-quoted ones, a backslash before a character.
+std::vector<std::string> shell_words(const std::string& line);
 std::string inkview_path();
 std::string inkbake_path();
 bool program_on_path(const std::string& name);

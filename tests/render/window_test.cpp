@@ -35,7 +35,7 @@ TEST(InkviewWindow, ScreenshotUnderXvfbMatchesHeadless) {
     ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
 
     const std::string shot = scratch_dir() + "window_shot.png";
-    args = {sphere_file(), "--screenshot", shot, "--frames", "3"};
+    args = {sphere_file(), "--screenshot", shot, "--frames", "3", "--panel", "off"};
     args.insert(args.end(), view.begin(), view.end());
     run = run_program(inkview_path(), args, kXvfb);
     ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
@@ -97,7 +97,7 @@ WindowRun drive_window(const std::string& mesh, const std::vector<std::string>& 
     const std::string script = change ? "touch:" + ready + " wait:" + go + " " + keys : keys;
     const std::string shot = scratch_dir() + name + ".png";
     std::remove(shot.c_str());
-    std::vector<std::string> args = {mesh, "--screenshot", shot, "--frames", "1000"};
+    std::vector<std::string> args = {mesh, "--screenshot", shot, "--frames", "1000", "--panel", "off"};
     args.insert(args.end(), kView.begin(), kView.end());
     args.insert(args.end(), extra.begin(), extra.end());
 
