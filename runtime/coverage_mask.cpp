@@ -1,13 +1,8 @@
 #include "coverage_mask.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "shader_program.h"
 
 namespace inkfin {
-namespace {
-constexpr GLint kViewProjection = 0;  // coverage.vert
-}  // namespace
 
 void CoverageMask::attach(const GpuMesh& mesh) { vertex_array_ = surface_vertex_array(mesh); }
 
@@ -23,7 +18,7 @@ void CoverageMask::resize(int width, int height) {
     width_ = width, height_ = height;
 }
 
-void CoverageMask::draw(const GpuMesh& mesh, const Camera& camera, int width, int height) {
+void CoverageMask::draw(const GpuMesh& mesh, int width, int height) {
     if (!program_)
         program_ = build_program({{GL_VERTEX_SHADER, "coverage.vert"}, {GL_FRAGMENT_SHADER, "coverage.frag"}});
     const int mask_width = (width + 1) / 2, mask_height = (height + 1) / 2;
@@ -38,7 +33,6 @@ void CoverageMask::draw(const GpuMesh& mesh, const Camera& camera, int width, in
     const GLfloat nothing = 0.0f;
     glClearNamedFramebufferfv(framebuffer_.get(), GL_COLOR, 0, &nothing);
     glDisable(GL_DEPTH_TEST);
-    glProgramUniformMatrix4fv(program_.get(), kViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
     glUseProgram(program_.get());
     glBindVertexArray(vertex_array_.get());
     glDrawElements(GL_TRIANGLES, GLsizei(mesh.triangle_count) * 3, GL_UNSIGNED_INT, nullptr);

@@ -4,7 +4,6 @@
 // sides), which normals alone cannot tell apart near the rim of a bumpy scan.
 #pragma once
 
-#include "camera.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
 
@@ -16,8 +15,9 @@ public:
     // Draws the attached mesh's triangles into the mask for a width x height viewport (the mask is
     // half that on each side, rounded up: the rule asks about points a few pixels from a line, and
     // a quarter of the pixels is a quarter of the cost on a software rasterizer) and restores the
-    // framebuffer binding and viewport it found. Compiles its program the first time.
-    void draw(const GpuMesh& mesh, const Camera& camera, int width, int height);
+    // framebuffer binding and viewport it found. Compiles its program the first time. The camera
+    // is the frame block's (frame_block.glsl), where the frame drawer bound it.
+    void draw(const GpuMesh& mesh, int width, int height);
     GLuint texture() const { return texture_.get(); }
 
 private:

@@ -72,17 +72,27 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     }
 
     const PassSelection& passes = settings.passes;
-    // The light is given in camera space; the shading functions are evaluated on the model's
-    // own (world) normals, so that the ragged noise and the strokes stay fixed to the surface.
-    const glm::vec3 light_world =
+    // What every pass reads alike, uploaded once. The light is given in camera space; the shading
+    // functions are evaluated on the model's own (world) normals, so that the ragged noise and
+    // the strokes stay fixed to the surface.
+    FrameBlock frame;
+    frame.view_projection = camera.view_projection;
+    frame.eye = camera.eye;
+    frame.ortho = camera.ortho ? 1 : 0;
+    frame.toward_viewer = camera.toward_viewer;
+    frame.alpha = settings.alpha;
+    frame.light_world =
         glm::normalize(glm::transpose(camera.world_to_camera_rotation) * glm::normalize(settings.light));
-    const float ragged_frequency = 1.0f / (settings.ragged_scale * std::max(mesh_.radius, 1e-30f));
+    frame.ragged_amount = settings.ragged_amount;
+    frame.camera_right = glm::transpose(camera.world_to_camera_rotation)[0];
+    frame.ragged_frequency = 1.0f / (settings.ragged_scale * std::max(mesh_.radius, 1e-30f));
+    frame.ink = glm::vec3(0.0f);  // Mignola's ink has no gray
+    frame.soft_edges = soft_edges ? 1 : 0;
+    frame.viewport = glm::vec2(float(width), float(height));
+    frame_uniforms_.upload(frame);
+
     if (passes.fill || passes.any_line()) {
         FillSettings fill;
-        fill.light_world = light_world;
-        fill.alpha = settings.alpha;
-        fill.ragged_amount = settings.ragged_amount;
-        fill.ragged_frequency = ragged_frequency;
         // A line reaches half its width inside the silhouette; one more pixel for rounding.
         // A mark is flat at its center's depth, so the surface under its far half must be
         // pushed back by half a mark (only when there are marks: a file without them renders
@@ -93,21 +103,16 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
                                             ? 0.5f * settings.mark_size_px
                                             : 0.0f);
         fill.depth_offset_px = passes.any_line() ? reach_px + 1.0f : 0.0f;
-        fill.soft_edges = soft_edges;
         fill.two_sided = mesh_.has_boundary;
         // Without the fill, lines still need the surface's depth to hide what it hides.
-        fill_.draw(mesh_, camera, fill, /*depth_only=*/!passes.fill);
+        fill_.draw(mesh_, fill, /*depth_only=*/!passes.fill);
         if (passes.hatch) {
             HatchSettings hatch;
-            hatch.light_world = light_world;
-            hatch.alpha = settings.alpha;
-            hatch.ragged_amount = settings.ragged_amount;
-            hatch.ragged_frequency = ragged_frequency;
             hatch.band = settings.hatch_band;
             hatch.spacing = settings.hatch_spacing * std::max(mesh_.radius, 1e-30f);
             hatch.depth_offset_px = fill.depth_offset_px;
             hatch.two_sided = fill.two_sided;
-            hatch_.draw(mesh_, camera, hatch);
+            hatch_.draw(mesh_, hatch);
         }
     }
     if (passes.outline) {
@@ -118,42 +123,24 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
                           : settings.crease_angle_deg ? CreaseRule::angle
                                                       : CreaseRule::baked;
         outline.crease_angle_deg = settings.crease_angle_deg.value_or(0.0f);
-        outline.light_world = light_world;
-        outline.alpha = settings.alpha;
-        outline.ink = glm::vec3(0.0f);
-        outline.viewport_width = width;
-        outline.viewport_height = height;
-        outline.soft_edges = soft_edges;
         outline.simplify = simplify;
         if (outline_.simplification_applies(mesh_, simplify)) {
-            coverage_.draw(mesh_, camera, width, height);
+            coverage_.draw(mesh_, width, height);
             outline.coverage = coverage_.texture();
         }
-        outline_.draw(mesh_, camera, outline);
+        outline_.draw(mesh_, frame, outline);
     }
     ContourSettings contour;
-    contour.light_world = light_world;
-    contour.alpha = settings.alpha;
-    contour.ragged_amount = settings.ragged_amount;
-    contour.ragged_frequency = ragged_frequency;
     contour.line_width_px = settings.line_width_px;
     contour.taper = settings.line_taper;
-    contour.ink = glm::vec3(0.0f);
-    contour.viewport_width = width;
-    contour.viewport_height = height;
-    contour.soft_edges = soft_edges;
-    if (passes.shadow) shadow_.draw(mesh_, camera, contour);
-    if (passes.smooth_silhouette) silhouette_.draw(mesh_, camera, contour);
+    if (passes.shadow) shadow_.draw(mesh_, frame, contour);
+    if (passes.smooth_silhouette) silhouette_.draw(mesh_, frame, contour);
     if (passes.marks) {
         MarkSettings marks;
-        marks.light_world = light_world;
-        marks.alpha = settings.alpha;
         marks.band = settings.mark_band;
         marks.curvature = settings.mark_curvature;
         marks.size_px = settings.mark_size_px;
-        marks.viewport_width = width;
-        marks.viewport_height = height;
-        marks_.draw(mesh_, camera, marks);
+        marks_.draw(mesh_, marks);
     }
 }
 

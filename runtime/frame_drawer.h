@@ -12,6 +12,8 @@
 #include "pass_hatch.h"
 #include "pass_marks.h"
 #include "pass_outline.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
 
 namespace inkfin {
 
@@ -41,6 +43,7 @@ public:
 
 private:
     GpuMesh mesh_;
+    UniformBuffer<FrameBlock> frame_uniforms_;  // frame_block.glsl, uploaded at the start of draw()
     NormalBlend blend_;
     CoverageMask coverage_;  // drawn only for the outline's simplification rule
     bool told_simplify_note_ = false;  // why --simplify cannot apply is said once per mesh

@@ -7,7 +7,6 @@
 namespace inkfin {
 namespace {
 
-constexpr GLint kVertexCount = 0;
 constexpr GLuint kGroupSize = 64;      // blend_normals.comp's local_size_x
 constexpr GLuint kMaxGroups = 65535;   // the minimum GL guarantees on x; the shader strides past it
 
@@ -26,14 +25,15 @@ float NormalBlend::apply(GpuMesh& mesh, float amount) {
     amount = std::clamp(amount, 0.0f, 1.0f);
     if (amount == mesh.simplify_applied) return amount;
     if (!program_) program_ = build_program({{GL_COMPUTE_SHADER, "blend_normals.comp"}});
-    const GLuint program = program_.get();
-    glProgramUniform1ui(program, kVertexCount, mesh.vertex_count);
-    glProgramUniform1f(program, kSimplifyAmountLocation, amount);
-    glProgramUniform1ui(program, kSimplifyLevelsLocation, mesh.smoothed_levels);
+    BlendBlock block;
+    block.vertex_count = mesh.vertex_count;
+    block.simplify = amount;
+    block.simplify_levels = mesh.smoothed_levels;
+    uniforms_.upload(block);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mesh.file_vertices.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh.vertices.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mesh.smoothed_normals.get());
-    glUseProgram(program);
+    glUseProgram(program_.get());
     glDispatchCompute(std::min<GLuint>((mesh.vertex_count + kGroupSize - 1) / kGroupSize, kMaxGroups), 1, 1);
     // Read next as vertex attributes (fill, hatch) and as storage (strokes, marks).
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);

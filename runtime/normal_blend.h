@@ -5,12 +5,10 @@
 
 #include "gl_objects.h"
 #include "gpu_mesh.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
 
 namespace inkfin {
-
-// The shader uniforms simplify.glsl declares, set by every program that includes it.
-constexpr GLint kSimplifyAmountLocation = 30;
-constexpr GLint kSimplifyLevelsLocation = 31;
 
 class NormalBlend {
 public:
@@ -23,6 +21,7 @@ public:
 
 private:
     GlProgram program_;  // compiled on the first blend
+    UniformBuffer<BlendBlock> uniforms_;
     GLint max_storage_block_bytes_ = -1;  // asked of the GL once
 };
 

@@ -7,8 +7,6 @@
 #include <string>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/type_ptr.hpp>
-#include <glm/matrix.hpp>
 
 #include "inkfin/failure.h"
 #include "notes.h"
@@ -18,37 +16,6 @@
 namespace inkfin {
 
 namespace {
-
-// Uniform locations of contour_vertex_values.comp (and surface_functions.glsl).
-constexpr GLint kValuesKind = 0;
-constexpr GLint kValuesLight = 1;
-constexpr GLint kValuesAlpha = 2;
-constexpr GLint kValuesEye = 3;
-constexpr GLint kValuesTowardViewer = 4;
-constexpr GLint kValuesOrtho = 5;
-constexpr GLint kValuesVertexCount = 6;
-constexpr GLint kRaggedAmount = 20;
-constexpr GLint kRaggedFrequency = 21;
-// Uniform locations of contour_extract.comp.
-constexpr GLint kExtractTriangleCount = 6;
-constexpr GLint kExtractParamCenter = 7;
-constexpr GLint kExtractParamAxisX = 8;
-constexpr GLint kExtractParamAxisY = 9;
-constexpr GLint kExtractPieces = 10;
-constexpr GLint kExtractHasBoundary = 11;
-constexpr GLint kExtractCapacity = 12;
-// Uniform locations of contour_stroke.vert / .frag.
-constexpr GLint kStrokeViewProjection = 0;
-constexpr GLint kStrokeViewport = 4;
-constexpr GLint kStrokeHalfWidth = 5;
-constexpr GLint kStrokeDepthBiasLocation = 6;
-constexpr GLint kStrokeParamScale = 7;
-constexpr GLint kStrokePeriod = 8;
-constexpr GLint kStrokeInk = 9;
-constexpr GLint kStrokeSoftEdges = 10;
-constexpr GLint kStrokeTaper = 11;
-constexpr GLint kStrokeTaperPeriod = 12;
-constexpr GLint kStrokeCapacity = 13;
 
 constexpr GLuint kExtractGroupSize = 64;  // local_size_x of both compute shaders
 // The shader loops over triangles with a grid stride, so this many groups cover any mesh.
@@ -144,40 +111,16 @@ void ContourPass::prepare(const GpuMesh& mesh) {
                                          {GL_FRAGMENT_SHADER, "contour_stroke.frag"}});
 }
 
-void ContourPass::extract(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings) {
-    const bool shadow = kind_ == ContourKind::shadow;
+void ContourPass::extract(const GpuMesh& mesh) {
     auto groups_for = [](uint32_t count) {
         return std::min<GLuint>((count + kExtractGroupSize - 1) / kExtractGroupSize, kMaxExtractGroups);
     };
 
-    const GLuint values = values_program_.get();
-    glProgramUniform1i(values, kValuesKind, shadow ? 0 : 1);
-    glProgramUniform3fv(values, kValuesLight, 1, glm::value_ptr(settings.light_world));
-    glProgramUniform1f(values, kValuesAlpha, settings.alpha);
-    glProgramUniform3fv(values, kValuesEye, 1, glm::value_ptr(camera.eye));
-    glProgramUniform3fv(values, kValuesTowardViewer, 1, glm::value_ptr(camera.toward_viewer));
-    glProgramUniform1i(values, kValuesOrtho, camera.ortho ? 1 : 0);
-    glProgramUniform1ui(values, kValuesVertexCount, mesh.vertex_count);
-    glProgramUniform1f(values, kRaggedAmount, shadow ? settings.ragged_amount : 0.0f);
-    glProgramUniform1f(values, kRaggedFrequency, settings.ragged_frequency);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mesh.vertices.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, vertex_values_.get());
-    glUseProgram(values);
+    glUseProgram(values_program_.get());
     glDispatchCompute(groups_for(mesh.vertex_count), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-
-    const GLuint program = extract_program_.get();
-    glm::vec3 axis = shadow ? settings.light_world
-                            : (camera.ortho ? camera.toward_viewer : glm::normalize(camera.eye - mesh.center));
-    glm::vec3 axis_x, axis_y;
-    perpendicular_axes(axis, axis_x, axis_y);
-    glProgramUniform1ui(program, kExtractTriangleCount, mesh.triangle_count);
-    glProgramUniform3fv(program, kExtractParamCenter, 1, glm::value_ptr(mesh.center));
-    glProgramUniform3fv(program, kExtractParamAxisX, 1, glm::value_ptr(axis_x));
-    glProgramUniform3fv(program, kExtractParamAxisY, 1, glm::value_ptr(axis_y));
-    glProgramUniform1i(program, kExtractPieces, GLint(pieces_per_triangle()));
-    glProgramUniform1i(program, kExtractHasBoundary, mesh.triangle_boundary_edges ? 1 : 0);
-    glProgramUniform1ui(program, kExtractCapacity, capacity_);
 
     glNamedBufferSubData(draw_command_.get(), 0, sizeof(kEmptyDrawCommand), kEmptyDrawCommand);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh.triangles.get());
@@ -186,43 +129,50 @@ void ContourPass::extract(const GpuMesh& mesh, const Camera& camera, const Conto
     // Without boundaries nothing reads binding 5; the values stand in so it is never unbound.
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5,
                      mesh.triangle_boundary_edges ? mesh.triangle_boundary_edges.get() : vertex_values_.get());
-    glUseProgram(program);
+    glUseProgram(extract_program_.get());
     glDispatchCompute(groups_for(mesh.triangle_count), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
 }
 
-void ContourPass::draw(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings) {
+void ContourPass::draw(const GpuMesh& mesh, const FrameBlock& frame, const ContourSettings& settings) {
     if (mesh.triangle_count == 0 || !mesh.vertices || !mesh.triangles) return;
     prepare(mesh);
-    extract(mesh, camera, settings);
 
-    const GLuint program = stroke_program_.get();
-    const float half_width = 0.5f * settings.line_width_px;
+    // One block for the value, extraction and stroke programs, uploaded before the first runs.
+    const bool shadow = kind_ == ContourKind::shadow;
+    ContourBlock block;
+    block.kind = shadow ? 0 : 1;
+    block.vertex_count = mesh.vertex_count;
+    block.triangle_count = mesh.triangle_count;
+    const glm::vec3 axis = shadow ? frame.light_world
+                                  : (frame.ortho ? frame.toward_viewer : glm::normalize(frame.eye - mesh.center));
+    block.param_center = mesh.center;
+    perpendicular_axes(axis, block.param_axis_x, block.param_axis_y);
+    block.pieces = int32_t(pieces_per_triangle());
+    block.has_boundary = mesh.triangle_boundary_edges ? 1 : 0;
+    block.capacity = capacity_;
+    block.half_width = 0.5f * settings.line_width_px;
+    block.depth_bias = kStrokeDepthBias;
     // Pixels per radian of the stroke parameter: the model's radius on screen at its center.
-    const glm::vec3 right_world = glm::transpose(camera.world_to_camera_rotation)[0];
-    const glm::vec4 c0 = camera.view_projection * glm::vec4(mesh.center, 1.0f);
-    const glm::vec4 c1 = camera.view_projection * glm::vec4(mesh.center + mesh.radius * right_world, 1.0f);
-    const float radius_px = std::abs(c1.x / c1.w - c0.x / c0.w) * 0.5f * float(settings.viewport_width);
-    glProgramUniformMatrix4fv(program, kStrokeViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
-    glProgramUniform2f(program, kStrokeViewport, float(settings.viewport_width), float(settings.viewport_height));
-    glProgramUniform1f(program, kStrokeHalfWidth, half_width);
-    glProgramUniform1f(program, kStrokeDepthBiasLocation, kStrokeDepthBias);
-    glProgramUniform1f(program, kStrokeParamScale, std::max(radius_px, 1.0f));
-    glProgramUniform1f(program, kStrokePeriod, stroke_.aspect * settings.line_width_px);
-    glProgramUniform3fv(program, kStrokeInk, 1, glm::value_ptr(settings.ink));
-    glProgramUniform1i(program, kStrokeSoftEdges, settings.soft_edges ? 1 : 0);
-    glProgramUniform1f(program, kStrokeTaper, settings.taper);
-    glProgramUniform1f(program, kStrokeTaperPeriod, kTaperPeriodWidths * settings.line_width_px);
-    glProgramUniform1ui(program, kStrokeCapacity, capacity_);
+    const glm::vec4 c0 = frame.view_projection * glm::vec4(mesh.center, 1.0f);
+    const glm::vec4 c1 = frame.view_projection * glm::vec4(mesh.center + mesh.radius * frame.camera_right, 1.0f);
+    const float radius_px = std::abs(c1.x / c1.w - c0.x / c0.w) * 0.5f * frame.viewport.x;
+    block.param_scale = std::max(radius_px, 1.0f);
+    block.stroke_period = stroke_.aspect * settings.line_width_px;
+    block.taper = settings.taper;
+    block.taper_period = kTaperPeriodWidths * settings.line_width_px;
+    uniforms_.upload(block);
+
+    extract(mesh);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);  // strokes do not hide each other or what later passes draw
-    if (settings.soft_edges) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    if (frame.soft_edges) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glBindTextureUnit(0, stroke_.texture.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, segments_.get());
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, draw_command_.get());
-    glUseProgram(program);
+    glUseProgram(stroke_program_.get());
     glBindVertexArray(empty_vertex_array_.get());
     glDrawArraysIndirect(GL_TRIANGLES, nullptr);
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);

@@ -9,26 +9,21 @@
 #include <cstdint>
 #include <vector>
 
-#include "camera.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
 #include "stroke_texture.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
 
 namespace inkfin {
 
 enum class ContourKind { shadow, silhouette };
 
+// What the surface strokes need beyond the frame block (camera, light, cutoff, ragged noise, ink,
+// viewport, soft edges). No look of its own: frame_drawer.cpp sets every field from InkSettings.
 struct ContourSettings {
-    glm::vec3 light_world{0.0f, 0.0f, 1.0f};  // unit, toward the light (shadow)
-    float alpha = 0.35f;                       // shadow cutoff
-    float ragged_amount = 0.0f;                // shadow: noise added to n.l - alpha
-    float ragged_frequency = 1.0f;             // 1 / (noise scale in world units)
-    float line_width_px = 3.0f;
-    float taper = 0.0f;                        // 0..1: how much the width varies along a stroke
-    glm::vec3 ink{0.0f};
-    int viewport_width = 1;
-    int viewport_height = 1;
-    bool soft_edges = false;
+    float line_width_px = 0.0f;
+    float taper = 0.0f;  // 0..1: how much the width varies along a stroke
 };
 
 // One extracted segment, declared once for the shaders and for C++ (shaders/contour_segment.glsl),
@@ -52,8 +47,10 @@ public:
     // Makes the buffers and compiles the programs (once); throws InternalError when the mesh is
     // beyond this GL's limits.
     void prepare(const GpuMesh& mesh);
-    // Extracts this frame's segments and draws them, depth-tested against what is in the depth buffer.
-    void draw(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings);
+    // Extracts this frame's segments and draws them, depth-tested against what is in the depth
+    // buffer. The shaders read `frame` where the frame drawer bound it (frame_block.glsl); the
+    // stroke parameter's plane and scale are computed here from the same numbers.
+    void draw(const GpuMesh& mesh, const FrameBlock& frame, const ContourSettings& settings);
     // The segments of the last draw, read back (for tests: --dump-segments).
     std::vector<ContourSegment> read_segments() const;
     ContourKind kind() const { return kind_; }
@@ -61,11 +58,12 @@ public:
 private:
     void create_buffers(const GpuMesh& mesh);  // the segment, value and draw-command buffers
     uint32_t pieces_per_triangle() const;  // segments one triangle can give
-    void extract(const GpuMesh& mesh, const Camera& camera, const ContourSettings& settings);
+    void extract(const GpuMesh& mesh);
 
     ContourKind kind_;
     StrokeTexture stroke_;
     GlProgram values_program_, extract_program_, stroke_program_;  // made when first used
+    UniformBuffer<ContourBlock> uniforms_;  // one block for the three programs
     GlVertexArray empty_vertex_array_;
     GlBuffer vertex_values_, segments_, draw_command_;
     uint32_t capacity_ = 0;

@@ -2,32 +2,32 @@
 // triangles into depth alone, for line passes drawn without the fill.
 #pragma once
 
-#include "camera.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
 
 namespace inkfin {
 
+// What the fill needs beyond the frame block (the light, the cutoff, the ragged noise, soft
+// edges). No look of its own: frame_drawer.cpp sets every field from InkSettings and the mesh.
 struct FillSettings {
-    glm::vec3 light_world{0.0f, 0.0f, 1.0f};  // unit, toward the light
-    float alpha = 0.35f;
-    float ragged_amount = 0.0f;    // see surface_functions.glsl
-    float ragged_frequency = 1.0f;
     // Pushes the surface back by this many pixels' worth of its own depth slope, so lines lying
     // on it (a fin reaches half a line width inside the silhouette) pass the depth test.
-    float depth_offset_px = 2.5f;
-    bool soft_edges = false;  // multisampled target: a pixel-wide blend at the shadow line
-    bool two_sided = true;    // back faces lit as their other side (open meshes; see fill.frag)
+    float depth_offset_px = 0.0f;
+    bool two_sided = false;  // back faces lit as their other side (open meshes; see fill.frag)
 };
 
 class FillPass {
 public:
     FillPass();
     void attach(const GpuMesh& mesh);  // builds the vertex format over the mesh's buffers
-    void draw(const GpuMesh& mesh, const Camera& camera, const FillSettings& settings, bool depth_only) const;
+    // Reads the frame block (frame_block.glsl) where the frame drawer bound it.
+    void draw(const GpuMesh& mesh, const FillSettings& settings, bool depth_only);
 
 private:
     GlProgram program_;
+    UniformBuffer<FillBlock> uniforms_;
     GlVertexArray vertex_array_;
 };
 

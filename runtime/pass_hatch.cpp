@@ -2,25 +2,10 @@
 
 #include <cstdio>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "notes.h"
 #include "shader_program.h"
 
 namespace inkfin {
-
-namespace {
-// Uniform locations of hatch.vert / hatch.frag (the shared ones as fill.vert's).
-constexpr GLint kViewProjection = 0;
-constexpr GLint kLightWorld = 8;
-constexpr GLint kAlpha = 9;
-constexpr GLint kTwoSided = 11;
-constexpr GLint kBand = 12;
-constexpr GLint kFrequency = 13;
-constexpr GLint kInk = 14;
-constexpr GLint kRaggedAmount = 20;  // surface_functions.glsl
-constexpr GLint kRaggedFrequency = 21;
-}  // namespace
 
 HatchPass::HatchPass() = default;
 
@@ -35,7 +20,7 @@ void HatchPass::attach(const GpuMesh& mesh) {
     glVertexArrayAttribBinding(vao, 2, 1);
 }
 
-void HatchPass::draw(const GpuMesh& mesh, const Camera& camera, const HatchSettings& settings) {
+void HatchPass::draw(const GpuMesh& mesh, const HatchSettings& settings) {
     if (mesh.triangle_count == 0 || !mesh.vertices) return;
     if (!mesh.field) {
         // Not an error: without a baked field there is no direction for the strokes.
@@ -45,16 +30,11 @@ void HatchPass::draw(const GpuMesh& mesh, const Camera& camera, const HatchSetti
         return;
     }
     if (!program_) program_ = build_program({{GL_VERTEX_SHADER, "hatch.vert"}, {GL_FRAGMENT_SHADER, "hatch.frag"}});
-    const GLuint program = program_.get();
-    glProgramUniformMatrix4fv(program, kViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
-    glProgramUniform3fv(program, kLightWorld, 1, glm::value_ptr(settings.light_world));
-    glProgramUniform1f(program, kAlpha, settings.alpha);
-    glProgramUniform1i(program, kTwoSided, settings.two_sided ? 1 : 0);
-    glProgramUniform1f(program, kBand, settings.band);
-    glProgramUniform1f(program, kFrequency, 1.0f / settings.spacing);
-    glProgramUniform3fv(program, kInk, 1, glm::value_ptr(settings.ink));
-    glProgramUniform1f(program, kRaggedAmount, settings.ragged_amount);
-    glProgramUniform1f(program, kRaggedFrequency, settings.ragged_frequency);
+    HatchBlock block;
+    block.two_sided = settings.two_sided ? 1 : 0;
+    block.band = settings.band;
+    block.frequency = 1.0f / settings.spacing;
+    uniforms_.upload(block);
 
     // The fill's own triangles at the fill's offset less one unit: over the fill where it is
     // the front surface, under anything in front of it. Depth is not written, so the lines
@@ -64,7 +44,7 @@ void HatchPass::draw(const GpuMesh& mesh, const Camera& camera, const HatchSetti
     glDepthMask(GL_FALSE);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(settings.depth_offset_px, 1.0f);
-    glUseProgram(program);
+    glUseProgram(program_.get());
     glBindVertexArray(vertex_array_.get());
     glDrawElements(GL_TRIANGLES, GLsizei(mesh.triangle_count * 3), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);

@@ -3,32 +3,32 @@
 // Needs the fill's depth (or its pre-pass) and draws nothing for a file without FELD.
 #pragma once
 
-#include "camera.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
 
 namespace inkfin {
 
+// What hatching needs beyond the frame block (the light, the cutoff, the ragged noise, the ink);
+// no look of its own: frame_drawer.cpp sets every field from InkSettings and the mesh.
 struct HatchSettings {
-    glm::vec3 light_world{0.0f, 0.0f, 1.0f};  // unit, toward the light
-    float alpha = 0.35f;
-    float ragged_amount = 0.0f;                // as the fill's, so the shadow matches it
-    float ragged_frequency = 1.0f;
-    float band = 0.15f;                        // the gray band above the shadow: 0 <= f < band
-    float spacing = 0.025f;                    // between stripes, world units
-    float depth_offset_px = 0.0f;              // the fill's polygon offset (see FillSettings)
-    bool two_sided = true;
-    glm::vec3 ink{0.0f};
+    float band = 0.0f;             // the gray band above the shadow: 0 <= f < band
+    float spacing = 0.0f;          // between stripes, world units
+    float depth_offset_px = 0.0f;  // the fill's polygon offset (see FillSettings)
+    bool two_sided = false;        // as the fill's
 };
 
 class HatchPass {
 public:
     HatchPass();
     void attach(const GpuMesh& mesh);  // the vertex format over VERT and FELD; says so once when FELD is missing
-    void draw(const GpuMesh& mesh, const Camera& camera, const HatchSettings& settings);
+    // Reads the frame block (frame_block.glsl) where the frame drawer bound it.
+    void draw(const GpuMesh& mesh, const HatchSettings& settings);
 
 private:
     GlProgram program_;  // made when first used
+    UniformBuffer<HatchBlock> uniforms_;
     GlVertexArray vertex_array_;
     bool told_no_field_ = false;
 };

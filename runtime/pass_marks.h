@@ -5,21 +5,19 @@
 // Depth-tested against the fill (or its depth pre-pass), never written.
 #pragma once
 
-#include "camera.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
 
 namespace inkfin {
 
+// What the marks need beyond the frame block (camera, light, cutoff, ink, viewport);
+// no look of its own: frame_drawer.cpp sets every field from InkSettings.
 struct MarkSettings {
-    glm::vec3 light_world{0.0f, 0.0f, 1.0f};  // unit, toward the light
-    float alpha = 0.35f;                       // the fill's shadow cutoff
-    float band = 0.3f;                         // kept where 0 < n.l - alpha < band ...
-    float curvature = 4.0f;                    // ... or where |k1| * radius > curvature
-    float size_px = 10.0f;
-    glm::vec3 ink{0.0f};
-    int viewport_width = 1;
-    int viewport_height = 1;
+    float band = 0.0f;       // kept where 0 < n.l - alpha < band ...
+    float curvature = 0.0f;  // ... or where |k1| * radius > curvature
+    float size_px = 0.0f;
 };
 
 class MarksPass {
@@ -27,10 +25,12 @@ public:
     MarksPass();
     // Compiles the program when the mesh has marks; says once on stderr when it has none.
     void prepare(const GpuMesh& mesh);
-    void draw(const GpuMesh& mesh, const Camera& camera, const MarkSettings& settings);
+    // Reads the frame block (frame_block.glsl) where the frame drawer bound it.
+    void draw(const GpuMesh& mesh, const MarkSettings& settings);
 
 private:
     GlProgram program_;  // made when first used
+    UniformBuffer<MarksBlock> uniforms_;
     GlVertexArray empty_vertex_array_;
     bool told_no_marks_ = false;
 };

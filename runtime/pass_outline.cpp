@@ -5,12 +5,9 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "inkfin/failure.h"
 #include "fin_mode_choice.h"
 #include "gl_check.h"
-#include "normal_blend.h"
 #include "shader_program.h"
 
 namespace inkfin {
@@ -22,32 +19,11 @@ FinMode default_fin_mode() {
 
 namespace {
 
-// Uniform locations of fin_common.glsl, fin.frag and paper_expand.comp.
-constexpr GLint kViewProjection = 0;
-constexpr GLint kEye = 4;
-constexpr GLint kTowardViewer = 5;
-constexpr GLint kOrtho = 6;
-constexpr GLint kViewport = 7;
-constexpr GLint kHalfWidth = 8;
-constexpr GLint kCreaseCos = 9;
-constexpr GLint kDepthBias = 10;
-constexpr GLint kStrokePeriod = 11;
-constexpr GLint kInk = 12;
-constexpr GLint kSoftEdges = 13;
-constexpr GLint kTwoSided = 14;
-constexpr GLint kCreaseRule = 15;
-constexpr GLint kLightWorld = 16;
-constexpr GLint kAlpha = 17;
-constexpr GLint kFirstEdge = 18;
-constexpr GLint kEdgeCount = 22;
-constexpr GLint kDropFacing = 23;
 constexpr GLuint kEdgeSmoothedBinding = 6;
 constexpr GLuint kCoverageUnit = 3;  // fin_common.glsl's u_coverage
 // fin_common.glsl's crease rules and the binding of its CreaseBits buffer.
 constexpr GLint kShaderNoCreases = 0, kShaderBakedCreases = 1, kShaderCreaseByAngle = 2;
 constexpr GLuint kCreaseBitsBinding = 5;
-constexpr GLint kExpandFirstEdge = 0;
-constexpr GLint kExpandEdgeCount = 1;
 
 constexpr size_t kPaperCornerBytes = 19 * sizeof(float);  // the EVO and its corner index
 constexpr size_t kPaperBytesPerEdge = 4 * kPaperCornerBytes + 6 * sizeof(uint32_t);
@@ -157,8 +133,10 @@ void OutlinePass::build_paper_layout(const GpuMesh& mesh) {
                           GLintptr(size_t(first) * 4 * kPaperCornerBytes), GLsizeiptr(size_t(count) * 4 * kPaperCornerBytes));
         glBindBufferRange(GL_SHADER_STORAGE_BUFFER, 2, paper_indices_.get(),
                           GLintptr(size_t(first) * 6 * sizeof(uint32_t)), GLsizeiptr(size_t(count) * 6 * sizeof(uint32_t)));
-        glProgramUniform1ui(expand_program_.get(), kExpandFirstEdge, first);
-        glProgramUniform1ui(expand_program_.get(), kExpandEdgeCount, count);
+        PaperExpandBlock slice;
+        slice.first_edge = first;
+        slice.edge_count = count;
+        expand_uniforms_.upload(slice);
         glDispatchCompute((count + kExpandGroupSize - 1) / kExpandGroupSize, 1, 1);
     }
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT);
@@ -200,52 +178,43 @@ bool OutlinePass::simplification_applies(const GpuMesh& mesh, float simplify) co
            size_t(mesh.smoothed_levels) * mesh.edge_count * 4 <= size_t(std::max(max_storage_block_bytes_, 0));
 }
 
-void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineSettings& settings) {
+void OutlinePass::draw(const GpuMesh& mesh, const FrameBlock& frame, const OutlineSettings& settings) {
     if (mesh.edge_count == 0 || !mesh.evos) return;
     prepare(mesh, settings.mode);
 
     const GLuint program = program_for(settings.mode).get();
-    const float half_width = 0.5f * settings.line_width_px;
+    FinBlock block;
+    block.half_width = 0.5f * settings.line_width_px;
     // Baked creases on a file that flags none: nothing to read, nothing drawn.
-    const GLint crease_rule = settings.creases == CreaseRule::angle ? kShaderCreaseByAngle
-                              : settings.creases == CreaseRule::baked && mesh.crease_bits ? kShaderBakedCreases
-                                                                                          : kShaderNoCreases;
-    const float crease_cos = std::cos(settings.crease_angle_deg * 3.14159265358979f / 180.0f);
-    glProgramUniformMatrix4fv(program, kViewProjection, 1, GL_FALSE, glm::value_ptr(camera.view_projection));
-    glProgramUniform3fv(program, kEye, 1, glm::value_ptr(camera.eye));
-    glProgramUniform3fv(program, kTowardViewer, 1, glm::value_ptr(camera.toward_viewer));
-    glProgramUniform1i(program, kOrtho, camera.ortho ? 1 : 0);
-    glProgramUniform2f(program, kViewport, float(settings.viewport_width), float(settings.viewport_height));
-    glProgramUniform1f(program, kHalfWidth, half_width);
-    glProgramUniform1f(program, kCreaseCos, crease_cos);
-    glProgramUniform1i(program, kCreaseRule, crease_rule);
-    glProgramUniform3fv(program, kLightWorld, 1, glm::value_ptr(settings.light_world));
-    glProgramUniform1f(program, kAlpha, settings.alpha);
-    glProgramUniform1ui(program, kFirstEdge, 0);
-    if (crease_rule == kShaderBakedCreases) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCreaseBitsBinding, mesh.crease_bits.get());
+    block.crease_rule = settings.creases == CreaseRule::angle ? kShaderCreaseByAngle
+                        : settings.creases == CreaseRule::baked && mesh.crease_bits ? kShaderBakedCreases
+                                                                                    : kShaderNoCreases;
+    block.crease_cos = std::cos(settings.crease_angle_deg * 3.14159265358979f / 180.0f);
+    block.first_edge = 0;
+    if (block.crease_rule == kShaderBakedCreases)
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCreaseBitsBinding, mesh.crease_bits.get());
     // The drop rule reads every edge's smoothed normals through one binding: a GL whose storage
     // blocks are smaller than that buffer draws every silhouette instead.
     const bool drop = settings.coverage && simplification_applies(mesh, settings.simplify);
-    glProgramUniform1f(program, kSimplifyAmountLocation, drop ? settings.simplify : 0.0f);
-    glProgramUniform1ui(program, kSimplifyLevelsLocation, drop ? mesh.smoothed_levels : 0u);
-    glProgramUniform1ui(program, kEdgeCount, mesh.edge_count);
-    glProgramUniform1f(program, kDropFacing, simplify_drop_facing(settings.simplify));
+    block.simplify = drop ? settings.simplify : 0.0f;
+    block.simplify_levels = drop ? mesh.smoothed_levels : 0u;
+    block.edge_count = mesh.edge_count;
+    block.drop_facing = simplify_drop_facing(settings.simplify);
     if (drop) {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeSmoothedBinding, mesh.edge_smoothed_normals.get());
         glBindTextureUnit(kCoverageUnit, settings.coverage);
     }
-    glProgramUniform1f(program, kDepthBias, kFinDepthBias);
-    glProgramUniform1f(program, kStrokePeriod, stroke_.aspect * settings.line_width_px);
-    glProgramUniform3fv(program, kInk, 1, glm::value_ptr(settings.ink));
-    glProgramUniform1i(program, kSoftEdges, settings.soft_edges ? 1 : 0);
+    block.depth_bias = kFinDepthBias;
+    block.stroke_period = stroke_.aspect * settings.line_width_px;
     // Creases from both sides where the windings cannot tell the side the camera sees: an open
     // mesh, or one whose windings disagree somewhere (fin_common.glsl, fin_is_drawn).
-    glProgramUniform1i(program, kTwoSided, mesh.has_boundary || mesh.inconsistent_windings ? 1 : 0);
+    block.two_sided = mesh.has_boundary || mesh.inconsistent_windings ? 1 : 0;
+    uniforms_.upload(block);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);  // strokes do not hide each other or what later passes draw
-    if (settings.soft_edges) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    if (frame.soft_edges) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glBindTextureUnit(0, stroke_.texture.get());
     glUseProgram(program);
     switch (settings.mode) {
@@ -259,7 +228,7 @@ void OutlinePass::draw(const GpuMesh& mesh, const Camera& camera, const OutlineS
             const uint32_t count = std::min(kPulledBatchEdges, mesh.edge_count - first);
             glBindBufferRange(GL_SHADER_STORAGE_BUFFER, 0, mesh.evos.get(), GLintptr(size_t(first) * GpuMesh::kEvoStride),
                               GLsizeiptr(size_t(count) * GpuMesh::kEvoStride));
-            glProgramUniform1ui(program, kFirstEdge, first);
+            uniforms_.update(offsetof(FinBlock, first_edge), first);  // the batch's own
             glDrawElements(GL_TRIANGLES, GLsizei(count * 6), GL_UNSIGNED_INT, nullptr);
         }
         break;

@@ -12,11 +12,12 @@
 #include <cstddef>
 #include <optional>
 
-#include "camera.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
 #include "inkfin/render.h"
 #include "stroke_texture.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
 
 namespace inkfin {
 
@@ -27,18 +28,13 @@ enum class CreaseRule {
     angle,  // edges whose face normals differ by more than crease_angle_deg
 };
 
+// What the outline needs beyond the frame block (camera, light and cutoff for the creases, ink,
+// viewport, soft edges). No look of its own: frame_drawer.cpp sets every field from InkSettings.
 struct OutlineSettings {
-    FinMode mode = FinMode::pulled;
-    float line_width_px = 3.0f;
-    CreaseRule creases = CreaseRule::baked;
+    FinMode mode{};
+    float line_width_px = 0.0f;
+    CreaseRule creases = CreaseRule::none;
     float crease_angle_deg = 0.0f;  // CreaseRule::angle
-    // A crease is drawn only where one of its faces is lit: the fill's light and cutoff.
-    glm::vec3 light_world{0.0f, 0.0f, 1.0f};
-    float alpha = 0.35f;
-    glm::vec3 ink{0.0f};
-    int viewport_width = 1;
-    int viewport_height = 1;
-    bool soft_edges = false;  // multisampled target: edges as coverage (alpha to coverage)
     // Shape simplification (InkSettings::simplify, 0..1): silhouettes inside the model's picture
     // (CoverageMask `coverage`, this frame's) where the smoothed surface faces the viewer by more
     // than kSimplifyDropFacing are left out (fin_common.glsl). No coverage texture: none are.
@@ -61,8 +57,9 @@ public:
     // Compiles the mode's program and, for paper, builds its layout: what the first draw would
     // otherwise do on the way. Throws InternalError when the mesh is beyond this GL's limits.
     void prepare(const GpuMesh& mesh, FinMode mode);
-    // Throws InternalError when the mesh is beyond this GL's limits for the mode.
-    void draw(const GpuMesh& mesh, const Camera& camera, const OutlineSettings& settings);
+    // Throws InternalError when the mesh is beyond this GL's limits for the mode. The shaders read
+    // `frame` where the frame drawer bound it (frame_block.glsl); here only its soft_edges.
+    void draw(const GpuMesh& mesh, const FrameBlock& frame, const OutlineSettings& settings);
     // Whether the outline's simplification rule runs for `mesh` at `simplify` (SNRM, S > 0, and
     // the edges' smoothed normals within this GL's storage block size): the coverage mask is
     // drawn only then.
@@ -77,6 +74,8 @@ private:
 
     StrokeTexture stroke_;
     GlProgram paper_program_, pulled_program_, geometry_program_, expand_program_;  // made when first used
+    UniformBuffer<FinBlock> uniforms_;
+    UniformBuffer<PaperExpandBlock> expand_uniforms_;
     GlVertexArray empty_vertex_array_;     // pulled: no attributes, only the index pattern
     GlVertexArray evo_vertex_array_;       // geometry: the EVO section as attributes
     GlVertexArray paper_vertex_array_;     // paper: the expanded corners and their indices

@@ -13,13 +13,7 @@
 
 layout(local_size_x = 64) in;
 
-layout(location = 6) uniform uint u_triangle_count;
-layout(location = 7) uniform vec3 u_param_center;   // the stroke parameter: angle about this point
-layout(location = 8) uniform vec3 u_param_axis_x;   //   in the plane of these two unit axes
-layout(location = 9) uniform vec3 u_param_axis_y;
-layout(location = 10) uniform int u_pieces;         // segments per triangle; above 1: on the curved surface
-layout(location = 11) uniform int u_has_boundary;   // the boundary buffer is bound
-layout(location = 12) uniform uint u_capacity;      // segments the buffer holds
+#include "contour_block.glsl"
 
 layout(std430, binding = 0) readonly buffer VertexBuffer {
     float vertex_floats[];  // 6 per vertex: position, normal (the file's VERT section)
@@ -53,8 +47,8 @@ vec3 vertex_normal(uint v) {
 
 // The stroke parameter is a function of the point alone, so both segments at a joint agree on it.
 float stroke_parameter(vec3 p) {
-    vec3 q = p - u_param_center;
-    return atan(dot(q, u_param_axis_y), dot(q, u_param_axis_x));
+    vec3 q = p - contour.param_center;
+    return atan(dot(q, contour.param_axis_y), dot(q, contour.param_axis_x));
 }
 
 // Where along edge (lo, hi) (lo < hi) the interpolated function crosses zero, from lo.
@@ -110,8 +104,8 @@ uvec2 interior_joint(uint triangle, int piece) {
 
 void main() {
     uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
-    bool curved = u_pieces > 1;
-    for (uint t = gl_GlobalInvocationID.x; t < u_triangle_count; t += stride) {
+    bool curved = contour.pieces > 1;
+    for (uint t = gl_GlobalInvocationID.x; t < contour.triangle_count; t += stride) {
         uint v[3] = uint[3](triangle_indices[3 * t], triangle_indices[3 * t + 1], triangle_indices[3 * t + 2]);
         float f[3] = float[3](vertex_values[v[0]], vertex_values[v[1]], vertex_values[v[2]]);
         bool lit[3] = bool[3](f[0] >= 0.0, f[1] >= 0.0, f[2] >= 0.0);
@@ -120,7 +114,7 @@ void main() {
         vec3 weights[2];  // the crossings' barycentric weights in this triangle
         uvec2 edge_of[2];
         uint free_ends = 0u;
-        uint boundary = u_has_boundary != 0 ? triangle_boundary_edges[t] : 0u;
+        uint boundary = contour.has_boundary != 0 ? triangle_boundary_edges[t] : 0u;
         int count = 0;
         for (int k = 0; k < 3; ++k) {
             int k1 = (k + 1) % 3;
@@ -141,16 +135,16 @@ void main() {
         if (count != 2) continue;  // 0 (no sign change) or, by parity, never anything else
         if (!curved) {
             uint slot = atomicAdd(draw_vertex_count, 6u) / 6u;
-            if (slot >= u_capacity) continue;  // full: counted, not stored (the stroke shader skips it)
+            if (slot >= contour.capacity) continue;  // full: counted, not stored (the stroke shader skips it)
             segments[slot] = Segment(ends[0], ends[1], uvec4(edge_of[0], edge_of[1]), uvec4(free_ends, 0u, 0u, 0u));
             continue;
         }
         // On the curved patch the segment becomes a short polyline, its joints computed once.
-        int pieces = min(u_pieces, kMaxPieces);
+        int pieces = min(contour.pieces, kMaxPieces);
         vec3 corner_p[3] = vec3[3](vertex_position(v[0]), vertex_position(v[1]), vertex_position(v[2]));
         vec3 corner_n[3] = vec3[3](vertex_normal(v[0]), vertex_normal(v[1]), vertex_normal(v[2]));
         uint slot = atomicAdd(draw_vertex_count, 6u * uint(pieces)) / 6u;
-        if (slot + uint(pieces) > u_capacity) continue;
+        if (slot + uint(pieces) > contour.capacity) continue;
         vec4 from = ends[0];
         vec3 from_lift = ends[0].xyz - flat_ends[0];
         uvec2 from_key = edge_of[0];

@@ -5,9 +5,8 @@
 // (so a stroke crossing a black region merges into it; over the light it keeps its texture), and
 // the picture the same on every run. With multisampling, edges become coverage instead.
 
-layout(location = 8) uniform float u_stroke_period; // pixels along the stroke per texture repeat
-layout(location = 9) uniform vec3 u_ink;
-layout(location = 10) uniform int u_soft_edges;
+#include "frame_block.glsl"
+#include "contour_block.glsl"
 
 layout(binding = 0) uniform sampler2D u_stroke;  // red: ink density
 
@@ -26,7 +25,7 @@ void main() {
     float half_width = max(mix(v_half_widths.x, v_half_widths.y, clamp(t, 0.0, 1.0)), 1e-3);
     float u = mix(v_u_ends.x, v_u_ends.y, t);
     // Sampled before any discard: implicit derivatives need the whole 2x2 quad.
-    vec2 uv = vec2(u / u_stroke_period, 0.5 + 0.5 * across / half_width);
+    vec2 uv = vec2(u / contour.stroke_period, 0.5 + 0.5 * across / half_width);
     float ink = texture(u_stroke, uv).r;
     float beyond = max(-along, along - v_length_px);
     float extension = across > 0.0 ? v_extension.x : v_extension.y;
@@ -34,13 +33,13 @@ void main() {
     // Positive inside: the round cap past the ends, the band of the local width between them.
     float inside = beyond > 0.0 ? half_width - length(vec2(beyond, across))
                                 : half_width + extension - abs(across);
-    if (u_soft_edges == 0) {
+    if (frame.soft_edges == 0) {
         if (inside < 0.0 || ink < 0.5) discard;
-        out_color = vec4(u_ink, 1.0);
+        out_color = vec4(frame.ink, 1.0);
     } else {
         float coverage = clamp(inside + 0.5, 0.0, 1.0) *
                          clamp((ink - 0.5) / max(fwidth(ink), 1e-4) + 0.5, 0.0, 1.0);
         if (coverage <= 0.0) discard;
-        out_color = vec4(u_ink, coverage);
+        out_color = vec4(frame.ink, coverage);
     }
 }

@@ -5,13 +5,8 @@
 
 layout(local_size_x = 64) in;
 
-layout(location = 0) uniform int u_kind;            // 0 shadow, 1 silhouette
-layout(location = 1) uniform vec3 u_light_world;    // shadow: unit, toward the light
-layout(location = 2) uniform float u_alpha;
-layout(location = 3) uniform vec3 u_eye;            // silhouette, perspective
-layout(location = 4) uniform vec3 u_toward_viewer;  // silhouette, ortho
-layout(location = 5) uniform int u_ortho;
-layout(location = 6) uniform uint u_vertex_count;
+#include "frame_block.glsl"
+#include "contour_block.glsl"
 
 #include "surface_functions.glsl"
 
@@ -24,14 +19,14 @@ layout(std430, binding = 4) writeonly buffer ValueBuffer {
 
 void main() {
     uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
-    for (uint v = gl_GlobalInvocationID.x; v < u_vertex_count; v += stride) {
+    for (uint v = gl_GlobalInvocationID.x; v < contour.vertex_count; v += stride) {
         vec3 p = vec3(vertex_floats[6 * v], vertex_floats[6 * v + 1], vertex_floats[6 * v + 2]);
         vec3 n = vec3(vertex_floats[6 * v + 3], vertex_floats[6 * v + 4], vertex_floats[6 * v + 5]);
         float value;
-        if (u_kind == 0) {
-            value = shadow_function(dot(n, u_light_world), p, u_alpha);
+        if (contour.kind == 0) {
+            value = shadow_function(dot(n, frame.light_world), p, frame.alpha);
         } else {
-            vec3 to_viewer = u_ortho != 0 ? u_toward_viewer : normalize(u_eye - p);
+            vec3 to_viewer = frame.ortho != 0 ? frame.toward_viewer : normalize(frame.eye - p);
             value = dot(n, to_viewer);
         }
         vertex_values[v] = value;

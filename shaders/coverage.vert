@@ -3,6 +3,6 @@
 
 layout(location = 0) in vec3 a_position;
 
-layout(location = 0) uniform mat4 u_view_projection;
+#include "frame_block.glsl"
 
-void main() { gl_Position = u_view_projection * vec4(a_position, 1.0); }
+void main() { gl_Position = frame.view_projection * vec4(a_position, 1.0); }

@@ -8,9 +8,8 @@
 in float v_intensity;
 in float v_ragged;
 
-layout(location = 9) uniform float u_alpha;
-layout(location = 10) uniform int u_soft_edges;  // multisampling: blend across the shadow line
-layout(location = 11) uniform int u_two_sided;   // the mesh has boundaries: its inside can be seen
+#include "frame_block.glsl"
+#include "fill_block.glsl"
 
 layout(location = 0) out vec4 out_color;
 
@@ -18,12 +17,12 @@ void main() {
     // The inside of an open mesh is lit as its other side. A closed mesh shows back faces only
     // in slivers at its silhouette, where they are the outside seen edge-on: flipping them
     // there would put lit specks on the rim of a black region.
-    float i = (u_two_sided != 0 && !gl_FrontFacing) ? -v_intensity : v_intensity;
-    float f = i - u_alpha + v_ragged;
+    float i = (fill.two_sided != 0 && !gl_FrontFacing) ? -v_intensity : v_intensity;
+    float f = i - frame.alpha + v_ragged;
     float half_i = 0.5 * i;
     float lit = half_i * half_i + 0.75;
     float shade = f < 0.0 ? 0.0 : lit;
     // About one pixel of blend, so the shadow line is as smooth as the multisampled edges.
-    if (u_soft_edges != 0) shade = lit * clamp(f / max(fwidth(f), 1e-6) + 0.5, 0.0, 1.0);
+    if (frame.soft_edges != 0) shade = lit * clamp(f / max(fwidth(f), 1e-6) + 0.5, 0.0, 1.0);
     out_color = vec4(vec3(shade), 1.0);
 }

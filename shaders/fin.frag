@@ -5,10 +5,8 @@
 // (Mignola's ink has no gray) and the picture is the same on every run. With multisampling
 // the same edges are given as coverage instead (alpha to coverage), about a pixel wide.
 
-layout(location = 8) uniform float u_half_width;     // pixels
-layout(location = 11) uniform float u_stroke_period; // pixels along the stroke per texture repeat
-layout(location = 12) uniform vec3 u_ink;
-layout(location = 13) uniform int u_soft_edges;
+#include "frame_block.glsl"
+#include "fin_block.glsl"
 
 layout(binding = 0) uniform sampler2D u_stroke;  // red: ink density
 
@@ -22,19 +20,19 @@ void main() {
     float along = v_stroke_px.x;
     float across = v_stroke_px.y;
     // Sampled before any discard: implicit derivatives need the whole 2x2 quad.
-    vec2 uv = vec2((v_u_frame.x + v_u_frame.y * along) / u_stroke_period,
-                   0.5 + 0.5 * v_u_frame.y * across / u_half_width);
+    vec2 uv = vec2((v_u_frame.x + v_u_frame.y * along) / fins.stroke_period,
+                   0.5 + 0.5 * v_u_frame.y * across / fins.half_width);
     float ink = texture(u_stroke, uv).r;
     float beyond = max(-along, along - v_length_px);
     // Pixels inside the round cap's edge (positive inside); the straight part is all inside.
-    float cap_inside = beyond > 0.0 ? u_half_width - length(vec2(beyond, across)) : u_half_width;
-    if (u_soft_edges == 0) {
+    float cap_inside = beyond > 0.0 ? fins.half_width - length(vec2(beyond, across)) : fins.half_width;
+    if (frame.soft_edges == 0) {
         if (cap_inside < 0.0 || ink < 0.5) discard;
-        out_color = vec4(u_ink, 1.0);
+        out_color = vec4(frame.ink, 1.0);
     } else {
         float coverage = clamp(cap_inside + 0.5, 0.0, 1.0) *
                          clamp((ink - 0.5) / max(fwidth(ink), 1e-4) + 0.5, 0.0, 1.0);
         if (coverage <= 0.0) discard;
-        out_color = vec4(u_ink, coverage);
+        out_color = vec4(frame.ink, coverage);
     }
 }

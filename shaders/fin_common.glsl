@@ -12,25 +12,12 @@
 // quad is also extended by half the width past both ends, where fin.frag rounds it off, so
 // neighbouring fins overlap at their joints instead of leaving notches.
 
-layout(location = 0) uniform mat4 u_view_projection;
-layout(location = 4) uniform vec3 u_eye;            // world position of the camera (perspective)
-layout(location = 5) uniform vec3 u_toward_viewer;  // world direction to the camera (ortho)
-layout(location = 6) uniform int u_ortho;
-layout(location = 7) uniform vec2 u_viewport;       // pixels
-layout(location = 8) uniform float u_half_width;    // pixels
-layout(location = 9) uniform float u_crease_cos;    // kCreaseByAngle: below this cosine of the face angle
-layout(location = 10) uniform float u_depth_bias;   // NDC depth pulled toward the camera
-layout(location = 14) uniform int u_two_sided;      // creases from both sides (see fin_is_drawn)
-layout(location = 15) uniform int u_crease_rule;    // kNoCreases, kBakedCreases or kCreaseByAngle
-layout(location = 16) uniform vec3 u_light_world;   // unit, toward the light: the fill's
-layout(location = 17) uniform float u_alpha;        // the fill's shadow cutoff
-layout(location = 18) uniform uint u_first_edge;    // of the batch drawn (pulled fins), else 0
-layout(location = 22) uniform uint u_edge_count;    // EDGE's count: the edge normals' level size
-layout(location = 23) uniform float u_drop_facing;  // simplification: see silhouette_dropped (1: none)
+#include "frame_block.glsl"
+#include "fin_block.glsl"
 
 const int kNoCreases = 0;
 const int kBakedCreases = 1;   // the EDGE section's CREASE flags, one bit per edge
-const int kCreaseByAngle = 2;  // u_crease_cos
+const int kCreaseByAngle = 2;  // fins.crease_cos
 
 layout(std430, binding = 5) readonly buffer CreaseBits {
     uint crease_words[];  // bit e % 32 of word e / 32: edge e is flagged CREASE
@@ -68,19 +55,19 @@ const vec4 kNotDrawn = vec4(0.0, 0.0, 2.0, 1.0);
 //
 // A baked crease between two faces in the black (n.l below alpha on both) is left out: the black
 // already says where the form turns. Faces are turned toward the viewer first where the windings
-// cannot tell outside from inside (u_two_sided), as the fill shades them.
+// cannot tell outside from inside (fins.two_sided), as the fill shades them.
 bool crease_is_lit(vec3 face0, vec3 face1, vec3 to_viewer) {
     vec3 n0 = normalize(face0), n1 = normalize(face1);
-    if (u_two_sided != 0) {
+    if (fins.two_sided != 0) {
         if (dot(n0, to_viewer) < 0.0) n0 = -n0;
         if (dot(n1, to_viewer) < 0.0) n1 = -n1;
     }
-    return dot(n0, u_light_world) >= u_alpha || dot(n1, u_light_world) >= u_alpha;
+    return dot(n0, frame.light_world) >= frame.alpha || dot(n1, frame.light_world) >= frame.alpha;
 }
 
-// Shape simplification (u_simplify > 0): a silhouette inside the model's picture (the model
+// Shape simplification (fins.simplify > 0): a silhouette inside the model's picture (the model
 // covers both sides of the fin, u_coverage) where the smoothed surface faces the viewer (|n.v|
-// above u_drop_facing, n the edge's normal blended as the shading is) is the rim of a bump,
+// above fins.drop_facing, n the edge's normal blended as the shading is) is the rim of a bump,
 // which an illustrator leaves out; near the outer outline such bumps' rims lie only pixels
 // inside it, where the smoothed normal is nearly as grazing as the outline's own, so coverage,
 // not the normal, tells them apart: a fin with paper beside it is the outline and stays. Real
@@ -91,43 +78,43 @@ layout(binding = 3) uniform sampler2D u_coverage;  // 1 where the model covers t
 // The mask may be coarser than the picture (coverage_mask.h): its own size says by how much.
 bool covered(vec2 pixel) {
     ivec2 size = textureSize(u_coverage, 0);
-    ivec2 p = ivec2(floor(pixel * vec2(size) / u_viewport));
+    ivec2 p = ivec2(floor(pixel * vec2(size) / frame.viewport));
     if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, size))) return false;
     return texelFetch(u_coverage, p, 0).r > 0.5;
 }
 
 bool silhouette_dropped(Evo e, uint edge, vec3 to_viewer) {
-    if (u_simplify_levels == 0u || u_simplify <= 0.0 || e.v3 == e.v2) return false;
+    if (fins.simplify_levels == 0u || fins.simplify <= 0.0 || e.v3 == e.v2) return false;
     vec3 own = e.n0 + e.n1;
     own = dot(own, own) > 0.0 ? normalize(own) : vec3(0.0);
-    vec3 n = simplified_normal(own, edge, u_edge_count);
-    if (abs(dot(n, normalize(to_viewer))) <= u_drop_facing) return false;
-    vec4 c0 = u_view_projection * vec4(e.v0, 1.0);
-    vec4 c1 = u_view_projection * vec4(e.v1, 1.0);
+    vec3 n = simplified_normal(own, edge, fins.edge_count, fins.simplify, fins.simplify_levels);
+    if (abs(dot(n, normalize(to_viewer))) <= fins.drop_facing) return false;
+    vec4 c0 = frame.view_projection * vec4(e.v0, 1.0);
+    vec4 c1 = frame.view_projection * vec4(e.v1, 1.0);
     if (c0.w <= 0.0 || c1.w <= 0.0) return false;
-    vec2 s0 = (c0.xy / c0.w * 0.5 + 0.5) * u_viewport;
-    vec2 s1 = (c1.xy / c1.w * 0.5 + 0.5) * u_viewport;
+    vec2 s0 = (c0.xy / c0.w * 0.5 + 0.5) * frame.viewport;
+    vec2 s1 = (c1.xy / c1.w * 0.5 + 0.5) * frame.viewport;
     vec2 d = s1 - s0;
     vec2 across = length(d) > 1e-6 ? vec2(-d.y, d.x) / length(d) : vec2(1.0, 0.0);
     // Past the line's half width and a little more on both sides of the fin's middle.
     vec2 middle = 0.5 * (s0 + s1);
-    float reach = u_half_width + 1.0;
+    float reach = fins.half_width + 1.0;
     return covered(middle + reach * across) && covered(middle - reach * across);
 }
 
 bool fin_is_drawn(Evo e, uint edge) {
     vec3 face0 = cross(e.v1 - e.v0, e.v2 - e.v0);
     vec3 face1 = cross(e.v3 - e.v0, e.v1 - e.v0);
-    vec3 to_viewer = u_ortho != 0 ? u_toward_viewer : u_eye - e.v0;
+    vec3 to_viewer = frame.ortho != 0 ? frame.toward_viewer : frame.eye - e.v0;
     bool front0 = dot(face0, to_viewer) > 0.0;
     bool front1 = dot(face1, to_viewer) > 0.0;
     if (front0 != front1) return !silhouette_dropped(e, edge, to_viewer);
     float lengths = length(face0) * length(face1);
     if (!(lengths > 0.0)) return false;  // a boundary (v3 = v2) or a degenerate face
-    bool crease = u_crease_rule == kBakedCreases ? ((crease_words[edge >> 5u] >> (edge & 31u)) & 1u) != 0u
-                : u_crease_rule == kCreaseByAngle ? dot(face0, face1) < u_crease_cos * lengths
+    bool crease = fins.crease_rule == kBakedCreases ? ((crease_words[edge >> 5u] >> (edge & 31u)) & 1u) != 0u
+                : fins.crease_rule == kCreaseByAngle ? dot(face0, face1) < fins.crease_cos * lengths
                 : false;
-    if (!crease || (u_crease_rule == kBakedCreases && !crease_is_lit(face0, face1, to_viewer))) return false;
+    if (!crease || (fins.crease_rule == kBakedCreases && !crease_is_lit(face0, face1, to_viewer))) return false;
     // Which side of a crease the camera sees is a question of orientation, which the windings
     // answer only on a closed mesh wound consistently (outward, as inkbake makes it): there a
     // crease whose faces look away is on the far side and is left out (its fin could otherwise
@@ -135,14 +122,14 @@ bool fin_is_drawn(Evo e, uint edge) {
     // where windings disagree (inkbake --keep-orientation, a non-orientable surface) f0's winding
     // says nothing about the side: there every crease is drawn and the depth test hides those
     // the surface hides.
-    return front0 || u_two_sided != 0;
+    return front0 || fins.two_sided != 0;
 }
 
 // corner 0: s0 + p, 1: s1 + p, 2: s1 - p, 3: s0 - p (Brown's order).
 FinVertex fin_vertex(Evo e, int corner) {
     FinVertex fin;
-    vec4 c0 = u_view_projection * vec4(e.v0, 1.0);
-    vec4 c1 = u_view_projection * vec4(e.v1, 1.0);
+    vec4 c0 = frame.view_projection * vec4(e.v0, 1.0);
+    vec4 c1 = frame.view_projection * vec4(e.v1, 1.0);
     // An end behind the eye has no screen position; such edges cross the near plane only when
     // the camera is inside the model, and are left out.
     if (c0.w <= 0.0 || c1.w <= 0.0) {
@@ -152,7 +139,7 @@ FinVertex fin_vertex(Evo e, int corner) {
         fin.u_frame = vec2(0.0);
         return fin;
     }
-    vec2 half_viewport = 0.5 * u_viewport;
+    vec2 half_viewport = 0.5 * frame.viewport;
     vec2 s0 = c0.xy / c0.w * half_viewport;
     vec2 s1 = c1.xy / c1.w * half_viewport;
     vec2 d = s1 - s0;
@@ -163,10 +150,10 @@ FinVertex fin_vertex(Evo e, int corner) {
     bool at_end1 = corner == 1 || corner == 2;
     float side = corner < 2 ? 1.0 : -1.0;
     vec4 c = at_end1 ? c1 : c0;
-    vec2 offset_px = u_half_width * (side * p + (at_end1 ? dir : -dir));
+    vec2 offset_px = fins.half_width * (side * p + (at_end1 ? dir : -dir));
     fin.clip = c + vec4(offset_px / half_viewport * c.w, 0.0, 0.0);
-    fin.clip.z -= u_depth_bias * fin.clip.w;
-    fin.stroke_px = vec2(at_end1 ? len + u_half_width : -u_half_width, side * u_half_width);
+    fin.clip.z -= fins.depth_bias * fin.clip.w;
+    fin.stroke_px = vec2(at_end1 ? len + fins.half_width : -fins.half_width, side * fins.half_width);
     fin.length_px = len;
     // u follows a fixed screen direction family: edges that continue each other (whichever way
     // their vertices run) get nearly continuous texture coordinates.

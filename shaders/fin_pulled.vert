@@ -25,7 +25,7 @@ void main() {
     Evo e = Evo(evo_vec3(edge, 0), evo_vec3(edge, 1), evo_vec3(edge, 2), evo_vec3(edge, 3),
                 evo_vec3(edge, 4), evo_vec3(edge, 5));
     FinVertex fin;
-    if (fin_is_drawn(e, u_first_edge + uint(edge))) {
+    if (fin_is_drawn(e, fins.first_edge + uint(edge))) {
         fin = fin_vertex(e, gl_VertexID % 4);
     } else {
         fin = FinVertex(kNotDrawn, vec2(0.0), 0.0, vec2(0.0));

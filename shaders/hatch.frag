@@ -12,11 +12,8 @@ in vec3 v_tensor_off;
 in float v_intensity;
 in float v_ragged;
 
-layout(location = 9) uniform float u_alpha;
-layout(location = 11) uniform int u_two_sided;     // as fill.frag: an open mesh's inside is lit as its other side
-layout(location = 12) uniform float u_band;        // the gray band: 0 <= n.l - alpha < band
-layout(location = 13) uniform float u_frequency;   // stripes per world unit
-layout(location = 14) uniform vec3 u_ink;
+#include "frame_block.glsl"
+#include "hatch_block.glsl"
 
 layout(location = 0) out vec4 out_color;
 
@@ -34,18 +31,18 @@ vec3 across_direction() {
 }
 
 void main() {
-    float i = (u_two_sided != 0 && !gl_FrontFacing) ? -v_intensity : v_intensity;
-    float f = i - u_alpha + v_ragged;
-    if (f >= u_band) discard;
+    float i = (hatch.two_sided != 0 && !gl_FrontFacing) ? -v_intensity : v_intensity;
+    float f = i - frame.alpha + v_ragged;
+    if (f >= hatch.band) discard;
     // The stripe phase p . t only varies across the field where p is measured from a nearby
     // point (on a sphere about the origin p . t is 0 everywhere): so it is measured from the
     // center of the position's lattice cell, a few stripes wide, each cell with its own phase;
     // its seams look like the ends of overlapping marker strokes.
     vec3 across = across_direction();
-    vec3 cell = floor(v_position * u_frequency / kCellStripes);
-    vec3 cell_center = (cell + 0.5) * kCellStripes / u_frequency;
+    vec3 cell = floor(v_position * hatch.frequency / kCellStripes);
+    vec3 cell_center = (cell + 0.5) * kCellStripes / hatch.frequency;
     float cell_phase = fract(sin(dot(cell, vec3(12.9898, 78.233, 37.719))) * 43758.5453);
-    float stripe = dot(v_position - cell_center, across) * u_frequency + cell_phase;
+    float stripe = dot(v_position - cell_center, across) * hatch.frequency + cell_phase;
     // 0 on a stripe's center line, 1 halfway between stripes (symmetric, so t's sign is free).
     float from_center = 2.0 * abs(fract(stripe) - 0.5);
     if (f < 0.0) {
@@ -54,12 +51,12 @@ void main() {
         vec3 along = cross(across, normalize(v_normal));
         float gap_index = abs(floor(stripe + 0.5));  // t and -t number the gaps alike
         float offset = fract(sin(gap_index * 12.9898) * 43758.5453);
-        bool paper = from_center > 0.86 && fract(abs(dot(v_position, along)) * u_frequency * 0.125 + offset) < 0.55;
+        bool paper = from_center > 0.86 && fract(abs(dot(v_position, along)) * hatch.frequency * 0.125 + offset) < 0.55;
         float half_i = 0.5 * i;
-        out_color = paper ? vec4(vec3(half_i * half_i + 0.75), 1.0) : vec4(u_ink, 1.0);
+        out_color = paper ? vec4(vec3(half_i * half_i + 0.75), 1.0) : vec4(frame.ink, 1.0);
         return;
     }
-    float coverage = 0.5 * (1.0 - f / u_band);
+    float coverage = 0.5 * (1.0 - f / hatch.band);
     if (from_center >= coverage) discard;
-    out_color = vec4(u_ink, 1.0);
+    out_color = vec4(frame.ink, 1.0);
 }

@@ -8,8 +8,7 @@ layout(location = 0) in vec3 a_position;   // world space (the model matrix is t
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_direction;  // FELD direction: unit, tangent
 
-layout(location = 0) uniform mat4 u_view_projection;
-layout(location = 8) uniform vec3 u_light_world;  // unit, toward the light
+#include "frame_block.glsl"
 
 #include "surface_functions.glsl"
 
@@ -21,12 +20,12 @@ out float v_intensity;       // n.l, as the fill's
 out float v_ragged;
 
 void main() {
-    gl_Position = u_view_projection * vec4(a_position, 1.0);
+    gl_Position = frame.view_projection * vec4(a_position, 1.0);
     vec3 t = cross(a_normal, a_direction);
     v_position = a_position;
     v_normal = a_normal;
     v_tensor_diagonal = t * t;
     v_tensor_off = vec3(t.x * t.y, t.x * t.z, t.y * t.z);
-    v_intensity = dot(a_normal, u_light_world);
+    v_intensity = dot(a_normal, frame.light_world);
     v_ragged = ragged_offset(a_position);
 }

@@ -4,8 +4,8 @@
 // threshold, pure black like the other strokes. Shapes are in units of half the mark's size,
 // x along the field's direction on screen, y across it.
 
-layout(location = 5) uniform float u_size_px;
-layout(location = 17) uniform vec3 u_ink;
+#include "frame_block.glsl"
+#include "marks_block.glsl"
 
 flat in uint v_id;
 flat in float v_phase;
@@ -28,12 +28,12 @@ float taper(float t) {
 
 void main() {
     if (v_scale <= 0.0) discard;
-    float half_size = 0.5 * u_size_px;
+    float half_size = 0.5 * marks.size_px;
     // Smaller toward the silhouette; the phase varies the length a little, mark to mark.
     float grow = v_scale * mix(0.75, 1.0, v_phase);
     vec2 q = v_local / grow;
     if (fract(v_phase * 7.0) < 0.5) q.y = -q.y;  // half the marks mirrored across the field
-    float pen = max(0.9, 0.12 * u_size_px) / (half_size * grow);  // half width, shape units
+    float pen = max(0.9, 0.12 * marks.size_px) / (half_size * grow);  // half width, shape units
     uint shape = (v_id * 2654435761u >> 16) % 3u;
 
     float inside;
@@ -58,5 +58,5 @@ void main() {
         inside = pen * (0.35 + 0.65 * taper(t)) - length(q - nearest);
     }
     if (inside < 0.0) discard;
-    out_color = vec4(u_ink, 1.0);
+    out_color = vec4(frame.ink, 1.0);
 }

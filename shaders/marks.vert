@@ -8,20 +8,8 @@
 // A mark that is not kept (wrong place for the style, or thinned out by screen density) gets
 // vertices outside the clip volume, so it costs no fragments.
 
-layout(location = 0) uniform mat4 u_view_projection;
-layout(location = 4) uniform vec2 u_viewport;          // pixels
-layout(location = 5) uniform float u_size_px;          // a mark's side on screen
-layout(location = 6) uniform float u_depth_bias;       // NDC depth pulled toward the camera
-layout(location = 7) uniform vec3 u_light_world;       // unit, toward the light
-layout(location = 8) uniform float u_alpha;            // the fill's shadow cutoff
-layout(location = 9) uniform float u_band;             // kept where 0 < n.l - alpha < band
-layout(location = 10) uniform float u_curvature;       // ... or where |k1| * radius > this
-layout(location = 11) uniform float u_radius;          // the model's radius, world units
-layout(location = 12) uniform vec3 u_eye;              // perspective: the eye, world space
-layout(location = 13) uniform vec3 u_toward_viewer;    // ortho: toward the viewer, world space
-layout(location = 14) uniform int u_ortho;
-layout(location = 15) uniform float u_area_per_seed;   // world area each seed stands for
-layout(location = 16) uniform vec3 u_camera_right;     // world direction of the screen's x
+#include "frame_block.glsl"
+#include "marks_block.glsl"
 
 // The file's records as plain words (std430 float/uint arrays), the strides of format/emesh.h.
 layout(std430, binding = 0) readonly buffer VertexBuffer { float vertex_words[]; };   // 6 per vertex
@@ -82,12 +70,12 @@ void main() {
     vec3 d = b.x * d0 + b.y * d1 + b.z * d2;
     float k1 = b.x * field_k1(t.x) + b.y * field_k1(t.y) + b.z * field_k1(t.z);
 
-    vec3 to_viewer = u_ortho != 0 ? u_toward_viewer : normalize(u_eye - p);
+    vec3 to_viewer = frame.ortho != 0 ? frame.toward_viewer : normalize(frame.eye - p);
     float n_dot_v = dot(n, to_viewer);
-    float f = dot(n, u_light_world) - u_alpha;
-    bool near_terminator = f > 0.0 && f < u_band;
-    bool curved = f > 0.0 && abs(k1) * u_radius > u_curvature;
-    vec4 c = u_view_projection * vec4(p, 1.0);
+    float f = dot(n, frame.light_world) - frame.alpha;
+    bool near_terminator = f > 0.0 && f < marks.band;
+    bool curved = f > 0.0 && abs(k1) * marks.radius > marks.curvature;
+    vec4 c = frame.view_projection * vec4(p, 1.0);
     if (n_dot_v <= 0.0 || !(near_terminator || curved) || c.w <= 0.0) {
         not_drawn();
         return;
@@ -96,27 +84,27 @@ void main() {
     // Screen-space density: the seed's patch of surface covers area_per_seed * |n.v| world units,
     // times (pixels per world unit)^2 at this depth. Keep a fraction of the seeds so that a kept
     // mark has kScreenAreaPerMark marks' areas of screen to itself, at any zoom.
-    vec2 half_viewport = 0.5 * u_viewport;
-    vec4 c_right = u_view_projection * vec4(p + u_radius * 1e-2 * u_camera_right, 1.0);
-    float px_per_unit = length(c_right.xy / c_right.w - c.xy / c.w) * half_viewport.x / (u_radius * 1e-2);
-    float seed_px = u_area_per_seed * n_dot_v * px_per_unit * px_per_unit;
-    float keep = seed_px / (kScreenAreaPerMark * u_size_px * u_size_px);
+    vec2 half_viewport = 0.5 * frame.viewport;
+    vec4 c_right = frame.view_projection * vec4(p + marks.radius * 1e-2 * frame.camera_right, 1.0);
+    float px_per_unit = length(c_right.xy / c_right.w - c.xy / c.w) * half_viewport.x / (marks.radius * 1e-2);
+    float seed_px = marks.area_per_seed * n_dot_v * px_per_unit * px_per_unit;
+    float keep = seed_px / (kScreenAreaPerMark * marks.size_px * marks.size_px);
     if (id_hash(id) >= keep) {
         not_drawn();
         return;
     }
 
     // The field's direction on screen; along the screen's x when it points at the viewer.
-    vec4 c_ahead = u_view_projection * vec4(p + u_radius * 1e-2 * normalize(d + 1e-12), 1.0);
+    vec4 c_ahead = frame.view_projection * vec4(p + marks.radius * 1e-2 * normalize(d + 1e-12), 1.0);
     vec2 along = c_ahead.xy / c_ahead.w - c.xy / c.w;
     along *= half_viewport;
     along = length(along) > 1e-6 ? normalize(along) : vec2(1.0, 0.0);
     vec2 across = vec2(-along.y, along.x);
 
     vec2 corner = kCorners[gl_VertexID % 6];
-    vec2 offset_px = 0.5 * u_size_px * (corner.x * along + corner.y * across);
+    vec2 offset_px = 0.5 * marks.size_px * (corner.x * along + corner.y * across);
     gl_Position = c + vec4(offset_px / half_viewport * c.w, 0.0, 0.0);
-    gl_Position.z -= u_depth_bias * gl_Position.w;
+    gl_Position.z -= marks.depth_bias * gl_Position.w;
     v_id = id;
     v_phase = phase;
     v_scale = smoothstep(0.05, 0.45, n_dot_v);

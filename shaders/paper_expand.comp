@@ -11,19 +11,18 @@ layout(std430, binding = 0) readonly buffer EvoBuffer { float evo_floats[]; };  
 layout(std430, binding = 1) writeonly buffer CornerBuffer { float corner_floats[]; }; // 4 x 19 per edge
 layout(std430, binding = 2) writeonly buffer IndexBuffer { uint indices[]; };        // 6 per edge
 
-layout(location = 0) uniform uint u_first_edge;   // of the slice: index values are for the whole buffer
-layout(location = 1) uniform uint u_edge_count;   // in the slice
+#include "paper_expand_block.glsl"
 
 // The same split as the other modes (kCornerOfVertex in runtime/pass_outline.cpp).
 const uint kCornerOfVertex[6] = uint[6](3u, 0u, 2u, 2u, 0u, 1u);
 
 void main() {
     uint edge = gl_GlobalInvocationID.x;  // within the slice
-    if (edge >= u_edge_count) return;
+    if (edge >= expand.edge_count) return;
     for (uint corner = 0u; corner < 4u; ++corner) {
         uint out_base = (edge * 4u + corner) * 19u;
         for (uint k = 0u; k < 18u; ++k) corner_floats[out_base + k] = evo_floats[edge * 18u + k];
         corner_floats[out_base + 18u] = float(corner);
     }
-    for (uint i = 0u; i < 6u; ++i) indices[edge * 6u + i] = (u_first_edge + edge) * 4u + kCornerOfVertex[i];
+    for (uint i = 0u; i < 6u; ++i) indices[edge * 6u + i] = (expand.first_edge + edge) * 4u + kCornerOfVertex[i];
 }

@@ -9,10 +9,8 @@
 // linearly and renormalized; S = 0 is the paper's exact shading, S = 1 the coarsest scale.
 //
 // The including shader declares `smoothed_words[]` (a readonly buffer of SNRM words, level by
-// level, `count` elements a level) before including this file.
-
-layout(location = 30) uniform float u_simplify;         // S, 0..1
-layout(location = 31) uniform uint u_simplify_levels;   // SNRM's levels (0: nothing to blend)
+// level, `count` elements a level) before including this file, and passes S and the number of
+// levels from its own uniform block (blend_block.glsl, fin_block.glsl).
 
 // emesh::decode_octahedral's steps (format/octahedral.cpp).
 vec3 decode_octahedral(uint word) {
@@ -25,12 +23,12 @@ vec3 decode_octahedral(uint word) {
     return normalize(vec3(e, z));
 }
 
-// The normal at simplification u_simplify of element `index` (of `count` per level), whose own
-// normal is `own`.
-vec3 simplified_normal(vec3 own, uint index, uint count) {
-    if (u_simplify_levels == 0u || u_simplify <= 0.0) return own;
-    float position = clamp(u_simplify, 0.0, 1.0) * float(u_simplify_levels);
-    uint lower = min(uint(floor(position)), u_simplify_levels - 1u);
+// The normal at simplification `amount` (S) of element `index` (of `count` per level), whose own
+// normal is `own`, over `levels` levels (0: nothing to blend).
+vec3 simplified_normal(vec3 own, uint index, uint count, float amount, uint levels) {
+    if (levels == 0u || amount <= 0.0) return own;
+    float position = clamp(amount, 0.0, 1.0) * float(levels);
+    uint lower = min(uint(floor(position)), levels - 1u);
     float t = position - float(lower);
     vec3 a = lower == 0u ? own : decode_octahedral(smoothed_words[(lower - 1u) * count + index]);
     vec3 b = decode_octahedral(smoothed_words[lower * count + index]);

@@ -10,8 +10,7 @@
 // ragged(p) is 3D gradient noise of the object-space position (three octaves, fixed lattice
 // hash, so every run and every view gives the same zigzag), scaled by --ragged AMOUNT,SCALE.
 
-layout(location = 20) uniform float u_ragged_amount;    // 0: the clean terminator
-layout(location = 21) uniform float u_ragged_frequency; // 1 / (SCALE * model radius)
+#include "frame_block.glsl"
 
 // Integer lattice hash (a few rounds of multiply-xorshift): only the bits matter, and the same
 // integers give the same gradient on every GL.
@@ -57,11 +56,11 @@ float gradient_noise(vec3 p) {
 // base frequency (not powers of two, so their lattices do not line up): big lobes with a
 // sharper zigzag on them, as a brush would do it.
 float ragged_offset(vec3 object_position) {
-    if (u_ragged_amount == 0.0) return 0.0;
-    vec3 p = object_position * u_ragged_frequency;
+    if (frame.ragged_amount == 0.0) return 0.0;
+    vec3 p = object_position * frame.ragged_frequency;
     float n = gradient_noise(p) + 0.5 * gradient_noise(2.3 * p + vec3(17.1, 3.7, 9.2)) +
               0.25 * gradient_noise(5.1 * p + vec3(5.3, 31.9, 11.4));
-    return u_ragged_amount * n;
+    return frame.ragged_amount * n;
 }
 
 // Brown's intensity and its cutoff: lit where shadow_function >= 0.
