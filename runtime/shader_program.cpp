@@ -28,7 +28,7 @@ std::string program_log(GLuint program) {
 
 }  // namespace
 
-GlProgram build_program(std::initializer_list<ShaderStage> stages) {
+GlProgram build_program(const std::vector<ShaderStage>& stages) {
     GlProgram program(glCreateProgram());
     std::vector<GlShader> shaders;
     std::string names;

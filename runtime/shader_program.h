@@ -3,7 +3,7 @@
 
 #include <epoxy/gl.h>
 
-#include <initializer_list>
+#include <vector>
 
 #include "gl_objects.h"
 
@@ -15,6 +15,6 @@ struct ShaderStage {
 };
 
 // Compiles and links; throws InternalError with the driver's log on failure.
-GlProgram build_program(std::initializer_list<ShaderStage> stages);
+GlProgram build_program(const std::vector<ShaderStage>& stages);
 
 }  // namespace inkfin

@@ -57,6 +57,7 @@ inkfin_add_gtest(test_render
     inconsistent_windings_test.cpp
     test_meshes_test.cpp
     scan_sphere_test.cpp
+    uniform_blocks_test.cpp
   LIBS inkfin_format inkview_app inkfin_test_meshes inkfin_test_picture)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
