@@ -3,7 +3,7 @@
 // per-vertex function crosses zero (n.l - alpha + ragged noise, or n.v) and appends it to a
 // storage buffer with the count of an indirect draw; the segments are then drawn as pixel-wide
 // stroke quads (contour_stroke.vert/.frag) without the CPU seeing them. A moving light or camera
-// costs the CPU one 16-byte reset and two GL calls.
+// costs the CPU one 16-byte reset, one uniform block upload and a few GL calls.
 #pragma once
 
 #include <cstdint>

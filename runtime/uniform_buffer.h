@@ -20,7 +20,7 @@ public:
             glNamedBufferStorage(buffer_.get(), sizeof(Block), nullptr, GL_DYNAMIC_STORAGE_BIT);
         }
         glNamedBufferSubData(buffer_.get(), 0, sizeof(Block), &block);
-        bind();
+        glBindBufferBase(GL_UNIFORM_BUFFER, Block::kBinding, buffer_.get());
     }
     // One member again, between two draws of the same upload (the pulled fins' batches):
     // `offset` is offsetof(Block, member).
@@ -28,8 +28,6 @@ public:
     void update(size_t offset, const Member& value) {
         glNamedBufferSubData(buffer_.get(), GLintptr(offset), sizeof(Member), &value);
     }
-    // Binds what was last uploaded (another pass may have bound its own block there since).
-    void bind() const { glBindBufferBase(GL_UNIFORM_BUFFER, Block::kBinding, buffer_.get()); }
 
 private:
     GlBuffer buffer_;
