@@ -91,6 +91,20 @@ constexpr uint32_t kTagRenderTriangles = make_tag('R', 'T', 'R', 'I');  // Trian
 // Smoothed normals, since 1.3 (see View::smoothed_normals): u32, octahedral.
 constexpr uint32_t kTagSmoothedNormals = make_tag('S', 'N', 'R', 'M');
 constexpr uint32_t kMaxSmoothedLevels = 8;  // levels of SNRM a file may hold
+// Animation, since 1.4 (SPEC.md, "Sections added in version 1.4"): skins, morph targets, clips.
+constexpr uint32_t kTagNodes = make_tag('N', 'O', 'D', 'E');              // Node
+constexpr uint32_t kTagJoints = make_tag('J', 'N', 'T', 'S');             // Joint
+constexpr uint32_t kTagSkin = make_tag('S', 'K', 'I', 'N');               // Influence x K
+constexpr uint32_t kTagBind = make_tag('B', 'I', 'N', 'D');               // Vertex, per VERT
+constexpr uint32_t kTagRenderBind = make_tag('R', 'B', 'N', 'D');         // Vec3, per RVTX
+constexpr uint32_t kTagMorphTargets = make_tag('M', 'T', 'G', 'T');       // MorphTarget
+constexpr uint32_t kTagMorphDeltas = make_tag('M', 'R', 'P', 'H');        // Vertex, targets x VERT
+constexpr uint32_t kTagRenderMorphDeltas = make_tag('R', 'M', 'P', 'H');  // Vec3, targets x RVTX
+constexpr uint32_t kTagClips = make_tag('C', 'L', 'I', 'P');              // Clip
+constexpr uint32_t kTagChannels = make_tag('C', 'H', 'A', 'N');           // Channel
+constexpr uint32_t kTagSamplers = make_tag('S', 'A', 'M', 'P');           // Sampler
+constexpr uint32_t kTagKeys = make_tag('K', 'E', 'Y', 'S');               // float
+constexpr uint32_t kMaxInfluences = 8;  // SKIN's K: its stride is 8 * K, K from 1 to 8
 
 // The minor version that introduced a tag: 0 for the 1.0 sections, 1 for FELD and SEED, 2 for
 // RVTX, RMAP and RTRI, 3 for SNRM. The writer stamps a file with the highest minor its sections need, so a
@@ -164,6 +178,73 @@ struct Seed {
 };
 static_assert(sizeof(Seed) == 24, "Seed is 24 bytes");
 
+// --- Animation (1.4). The pose formulas are SPEC.md's; anim/pose.h evaluates them.
+
+struct Vec3 {
+    float xyz[3];
+};
+static_assert(sizeof(Vec3) == 12, "Vec3 is 12 bytes");
+
+// A node that moves the mesh (NODE): parents before children; local transform T * R * S.
+struct Node {
+    uint32_t parent;        // < this node's index, or kNoIndex for a root
+    float translation[3];   // rest
+    float rotation[4];      // rest, unit quaternion x, y, z, w
+    float scale[3];         // rest
+    uint32_t reserved;
+};
+static_assert(sizeof(Node) == 48, "Node is 48 bytes");
+
+// A joint (JNTS): its node and inverse bind matrix (column-major). Skin matrix: G(node) * IBM.
+struct Joint {
+    uint32_t node;
+    float inverse_bind[16];
+};
+static_assert(sizeof(Joint) == 68, "Joint is 68 bytes");
+
+// One of a welded vertex's K influences (SKIN): weights decreasing, summing to 1; unused (0, 0).
+struct Influence {
+    uint32_t joint;
+    float weight;
+};
+static_assert(sizeof(Influence) == 8, "Influence is 8 bytes");
+
+// A morph target (MTGT): its default weight and the (node, slot) of the weights that drive it.
+struct MorphTarget {
+    float default_weight;
+    uint32_t node;
+    uint32_t slot;
+};
+static_assert(sizeof(MorphTarget) == 12, "MorphTarget is 12 bytes");
+
+// A clip (CLIP): its channels [first_channel, first_channel + channel_count) of CHAN.
+struct Clip {
+    uint32_t first_channel;
+    uint32_t channel_count;
+    float duration;  // seconds: the largest key time of its samplers
+    uint32_t reserved;
+};
+static_assert(sizeof(Clip) == 16, "Clip is 16 bytes");
+
+enum class ChannelPath : uint32_t { translation = 0, rotation = 1, scale = 2, weights = 3 };
+struct Channel {
+    uint32_t node;
+    uint32_t path;     // ChannelPath
+    uint32_t sampler;  // index into SAMP
+    uint32_t reserved;
+};
+static_assert(sizeof(Channel) == 16, "Channel is 16 bytes");
+
+enum class Interpolation : uint32_t { step = 0, linear = 1, cubic_spline = 2 };
+// A sampler (SAMP): key_count times from KEYS[first_float], then the values (3x for cubic).
+struct Sampler {
+    uint32_t interpolation;  // Interpolation
+    uint32_t key_count;
+    uint32_t first_float;
+    uint32_t components;     // 3 translation / scale, 4 rotation, the node's targets for weights
+};
+static_assert(sizeof(Sampler) == 16, "Sampler is 16 bytes");
+
 // A unit normal as SNRM stores it: the octahedral map (Meyer et al. 2010; Cigolle et al. 2014,
 // "A Survey of Efficient Representations for Independent Unit Vectors"), its two coordinates as
 // signed normalized 16-bit integers, x in the low half, y in the high half: the bits GLSL's
@@ -228,6 +309,10 @@ enum class ErrorCode : uint16_t {
     render_redundant_split = 48,   // two render vertices of one welded vertex with bit-identical normals
     render_triangle_mismatch = 49, // a render triangle corner whose welded vertex is not TRIS's corner
     smoothed_scales_mismatch = 50, // META options.simplify_scales is not one increasing positive scale per SNRM level
+    bad_skin_weights = 51,         // SKIN weights negative, not decreasing, or not summing to 1
+    bad_animation = 52,            // sampler times, components, channel order or clip durations wrong
+    bad_morph_targets = 53,        // MTGT (node, slot) pairs repeated or not 0 .. count - 1 per node
+    rest_pose_mismatch = 54,       // the bind pose posed at rest is not VERT / RVTX
 };
 const char* error_code_name(ErrorCode code);  // "truncated", ...
 
@@ -280,6 +365,24 @@ struct View {
     size_t smoothed_levels() const {
         return drawn_vertex_count() ? smoothed_normals.size / drawn_vertex_count() : 0;
     }
+    // Animation (1.4; SPEC.md). Empty for a still file. skin holds influences_per_vertex
+    // entries per welded vertex (welded vertex v's are [v * K, v * K + K)); bind parallels
+    // vertices, render_bind_normals render_vertices; morph_deltas is morph_targets.size times
+    // vertices.size (target-major), render_morph_deltas the same over render_vertices.
+    Span<Node> nodes;
+    Span<Joint> joints;
+    Span<Influence> skin;
+    uint32_t influences_per_vertex = 0;
+    Span<Vertex> bind;
+    Span<Vec3> render_bind_normals;
+    Span<MorphTarget> morph_targets;
+    Span<Vertex> morph_deltas;
+    Span<Vec3> render_morph_deltas;
+    Span<Clip> clips;
+    Span<Channel> channels;
+    Span<Sampler> samplers;
+    Span<float> keys;
+    bool animated() const { return !bind.empty(); }
 
     // Locates a section by tag; nullptr when absent.
     const SectionEntry* find(uint32_t tag) const;
