@@ -4,7 +4,7 @@ include(CMakePackageConfigHelpers)
 
 set(INKFIN_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/inkfin)
 set(inkfin_installed inkfin_format)
-foreach(target inkbake emesh inkview inkfin_render inkfin_support)
+foreach(target inkbake emesh inkview inkfin_render inkfin_anim inkfin_support)
   if(TARGET ${target})
     list(APPEND inkfin_installed ${target})
   endif()
@@ -36,7 +36,7 @@ install(FILES ${CMAKE_BINARY_DIR}/inkfinConfig.cmake ${CMAKE_BINARY_DIR}/inkfinC
 # A sanitized build's libraries call the sanitizer runtime: a program linking them from the
 # package (the install test's consumer, under scripts/test.sh --sanitize) must link it too.
 if(INKFIN_SANITIZE OR INKFIN_FUZZ)
-  foreach(target inkfin_format inkfin_render inkfin_support)
+  foreach(target inkfin_format inkfin_render inkfin_anim inkfin_support)
     if(TARGET ${target})
       target_link_options(${target} INTERFACE -fsanitize=address,undefined)
     endif()

@@ -34,6 +34,8 @@ set(INKFIN_SHADERS
   hatch.vert
   hatch.frag
   blend_normals.comp
+  pose_vertices.comp
+  pose_evos.comp
   coverage.vert
   coverage.frag
 )
@@ -93,6 +95,7 @@ add_library(inkfin_render STATIC
   pass_marks.cpp
   pass_hatch.cpp
   frame_drawer.cpp
+  pose_stage.cpp
   normal_blend.cpp
   coverage_mask.cpp
   edge_smoothed_normals.cpp
@@ -112,7 +115,7 @@ target_include_directories(inkfin_render PUBLIC
 target_compile_features(inkfin_render INTERFACE cxx_std_17)
 target_link_libraries(inkfin_render
   PUBLIC glm::glm
-  PRIVATE inkfin_format inkfin_support PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB)
+  PRIVATE inkfin_anim inkfin_format inkfin_support PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB)
 
 # The parts of inkview without GL (command line, window controls): unit-tested without a context.
 add_library(inkview_logic STATIC
@@ -121,6 +124,8 @@ add_library(inkview_logic STATIC
   frame_names.cpp
   file_watch.cpp
   window_controls.cpp
+  clip_playback.cpp
+  clip_choice.cpp
   view_camera.cpp
 )
 target_link_libraries(inkview_logic PUBLIC inkfin_render glm::glm PRIVATE inkfin_cli CLI11::CLI11)
@@ -137,7 +142,7 @@ add_library(inkview_app STATIC
   child_process.cpp
   ffmpeg_encoder.cpp
   frame_sequence.cpp
-  turntable.cpp
+  frame_series.cpp
   drop_bake.cpp
   headless_app.cpp
   window_app.cpp

@@ -37,6 +37,15 @@ void FrameDrawer::prepare(const InkSettings& settings) {
     if (settings.passes.marks) marks_.prepare(mesh_);
 }
 
+void FrameDrawer::pose(const anim::Pose& pose) {
+    if (!mesh_.animated()) throw Failure(kExitUsage, "", "the model has no animation: only its rest pose (clip -1) can be drawn");
+    pose_stage_.apply(mesh_, pose);
+}
+
+void FrameDrawer::rest_pose() {
+    if (mesh_.animated()) pose_stage_.rest(mesh_);
+}
+
 void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewport viewport, bool clear) {
     const int width = viewport.width, height = viewport.height;
     // The target says whether edges can be soft: inkview's --msaa, or the caller's framebuffer.
@@ -63,8 +72,15 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         note("simplify: the file has no SNRM section; the shading stays exact (bake with inkbake --simplify)");
         told_simplify_note_ = true;
     }
-    const float wanted = simplify_amount(settings);
-    const float simplify = blend_.apply(mesh_, wanted);
+    // A posed mesh's normals are the pose's: SNRM smooths the rest pose's, so the blend waits for
+    // the rest pose (and the outline's rule with it).
+    const bool posed = mesh_.animation.posed;
+    const float wanted = posed ? 0.0f : simplify_amount(settings);
+    if (posed && simplify_amount(settings) > 0.0f && !told_simplify_note_) {
+        note("simplify: off while the model is posed (its smoothed normals are the rest pose's)");
+        told_simplify_note_ = true;
+    }
+    const float simplify = posed ? 0.0f : blend_.apply(mesh_, wanted);
     if (wanted > 0.0f && simplify == 0.0f && blend_.too_large(mesh_) && !told_simplify_note_) {
         note("simplify: the mesh's " + std::to_string(mesh_.vertex_count) +
              " vertices pass this GL's storage block size; the shading stays exact");

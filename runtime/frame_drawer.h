@@ -12,6 +12,7 @@
 #include "pass_hatch.h"
 #include "pass_marks.h"
 #include "pass_outline.h"
+#include "pose_stage.h"
 #include "uniform_blocks.h"
 #include "uniform_buffer.h"
 
@@ -24,6 +25,11 @@ public:
     // caller can put it back if the new one cannot be drawn.
     GpuMesh set_mesh(GpuMesh mesh);
     const GpuMesh& mesh() const { return mesh_; }
+
+    // An animated mesh (format 1.4): the pose the next draws show (pose_stage.h), or the file's
+    // rest pose again. Nothing for a still mesh at rest; a pose for a still mesh is a usage error.
+    void pose(const anim::Pose& pose);
+    void rest_pose();
 
     // Compiles and builds what drawing `settings` needs, so the first draw is only drawing.
     void prepare(const InkSettings& settings);
@@ -45,6 +51,7 @@ private:
     GpuMesh mesh_;
     UniformBuffer<FrameBlock> frame_uniforms_;  // frame_block.glsl, uploaded at the start of draw()
     NormalBlend blend_;
+    PoseStage pose_stage_;
     CoverageMask coverage_;  // drawn only for the outline's simplification rule
     bool told_simplify_note_ = false;  // why --simplify cannot apply is said once per mesh
     FillPass fill_;

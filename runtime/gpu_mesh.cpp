@@ -1,5 +1,6 @@
 #include "gpu_mesh.h"
 
+#include <algorithm>
 #include <climits>
 #include <exception>
 #include <cmath>
@@ -31,6 +32,48 @@ GlBuffer buffer_from_section(const emesh::Span<T>& section, const char* what) {
     GlBuffer buffer = create_buffer();
     buffer_storage_checked(buffer.get(), section.size * sizeof(T), section.data, 0, what);
     return buffer;
+}
+
+// A GPU-side copy of `source` (its first `bytes`), for the pose stage and the blend to rewrite.
+GlBuffer gpu_copy(const GlBuffer& source, size_t bytes, const char* what) {
+    GlBuffer copy = create_buffer();
+    buffer_storage_checked(copy.get(), bytes, nullptr, 0, what);
+    if (bytes > 0) glCopyNamedBufferSubData(source.get(), copy.get(), 0, 0, GLsizeiptr(bytes));
+    return copy;
+}
+
+// The pose stage's inputs (GpuMesh::Animation) and the copies it rewrites; `vertices` is
+// already a copy (file_vertices the file's).
+void upload_animation(const emesh::View& view, GpuMesh& gpu) {
+    GpuMesh::Animation& a = gpu.animation;
+    a.welded_count = uint32_t(view.vertices.size);
+    a.influences_per_vertex = view.influences_per_vertex;
+    a.joint_count = uint32_t(view.joints.size);
+    a.target_count = uint32_t(view.morph_targets.size);
+    a.bind = buffer_from_section(view.bind, "the BIND section");
+    a.render_bind_normals = buffer_from_section(view.render_bind_normals, "the RBND section");
+    a.influences = buffer_from_section(view.skin, "the SKIN section");
+    a.morph_deltas = buffer_from_section(view.morph_deltas, "the MRPH section");
+    a.render_morph_deltas = buffer_from_section(view.render_morph_deltas, "the RMPH section");
+    a.render_map = buffer_from_section(view.render_map, "the RMAP section");
+    a.edges = buffer_from_section(view.edges, "the EDGE section");
+    a.skin_matrices = create_buffer();
+    buffer_storage_checked(a.skin_matrices.get(), std::max<size_t>(1, view.joints.size) * 64, nullptr,
+                           GL_DYNAMIC_STORAGE_BIT, "the skin matrices");
+    a.morph_weights = create_buffer();
+    buffer_storage_checked(a.morph_weights.get(), std::max<size_t>(1, view.morph_targets.size) * 4, nullptr,
+                           GL_DYNAMIC_STORAGE_BIT, "the morph weights");
+    gpu.file_evos = std::move(gpu.evos);
+    gpu.evos = gpu_copy(gpu.file_evos, view.evos.size * sizeof(emesh::Evo), "the posed EVOs");
+    if (!view.render_vertices.empty()) {
+        gpu.welded_vertices = create_buffer();
+        buffer_storage_checked(gpu.welded_vertices.get(), view.vertices.size * sizeof(emesh::Vertex), view.vertices.data,
+                               0, "the posed welded vertices");
+    }
+    if (gpu.field) {
+        gpu.file_field = std::move(gpu.field);
+        gpu.field = gpu_copy(gpu.file_field, size_t(gpu.vertex_count) * GpuMesh::kFieldStride, "the posed field");
+    }
 }
 
 // The boundary bits of each triangle (see GpuMesh::triangle_boundary_edges), from the EDGE
@@ -158,13 +201,14 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
             gpu.field = buffer_from_section(view.field, "the FELD section");
         }
         gpu.seeds = buffer_from_section(view.seeds, "the SEED section");
-        if (!view.smoothed_normals.empty()) {
-            // The passes read `vertices`; the blend rewrites it from the file's copy.
+        if (!view.smoothed_normals.empty() || view.animated()) {
+            // The passes read `vertices`; the blend and the pose stage rewrite it from the file's copy.
             gpu.file_vertices = std::move(gpu.vertices);
-            gpu.vertices = create_buffer();
-            const GLsizeiptr bytes = GLsizeiptr(gpu.vertex_count) * GpuMesh::kVertexStride;
-            buffer_storage_checked(gpu.vertices.get(), size_t(bytes), nullptr, 0, "the drawn vertices' copy");
-            glCopyNamedBufferSubData(gpu.file_vertices.get(), gpu.vertices.get(), 0, 0, bytes);
+            gpu.vertices = gpu_copy(gpu.file_vertices, size_t(gpu.vertex_count) * GpuMesh::kVertexStride,
+                                    "the drawn vertices' copy");
+        }
+        if (view.animated()) upload_animation(view, gpu);
+        if (!view.smoothed_normals.empty()) {
             gpu.smoothed_normals = buffer_from_section(view.smoothed_normals, "the SNRM section");
             const std::vector<uint32_t> edges = edge_smoothed_normals(view);
             gpu.edge_smoothed_normals = buffer_from_section(emesh::Span<uint32_t>{edges.data(), edges.size()},

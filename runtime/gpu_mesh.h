@@ -59,6 +59,32 @@ struct GpuMesh {
     // The surface area each seed stands for (total area / seed count, world units squared): what
     // the marks pass turns into a seed density on screen. 0 without seeds.
     float area_per_seed = 0.0f;
+    // Animation (format 1.4; pose_stage.h): the pose stage's inputs, made only for an animated
+    // file. With them `vertices`, `evos` and `field` are GPU-side copies the pose stage rewrites
+    // for each posed frame (and puts back from `file_vertices`, `file_evos`, `file_field` for the
+    // rest pose), and a file with render vertices gets `welded_vertices`, the posed welded
+    // vertices the fins are built from.
+    struct Animation {
+        GlBuffer bind;                 // BIND: 24 bytes per welded vertex
+        GlBuffer render_bind_normals;  // RBND: 12 per render vertex (files with render vertices)
+        GlBuffer influences;           // SKIN: 8 * influences_per_vertex per welded vertex
+        GlBuffer morph_deltas;         // MRPH, 0 without morph targets
+        GlBuffer render_morph_deltas;  // RMPH
+        GlBuffer render_map;           // RMAP (files with render vertices)
+        GlBuffer edges;                // EDGE: what the EVOs are built again from
+        GlBuffer skin_matrices;        // this frame's: a mat4 per joint
+        GlBuffer morph_weights;        // this frame's: a float per target
+        uint32_t welded_count = 0;
+        uint32_t influences_per_vertex = 0;
+        uint32_t joint_count = 0;
+        uint32_t target_count = 0;
+        bool posed = false;            // the buffers hold a pose, not the file's rest pose
+        uint64_t pose_serial = 0;      // changes with every pose drawn (paper fins rebuild then)
+    } animation;
+    bool animated() const { return bool(animation.bind); }
+    GlBuffer welded_vertices;  // animated, with render vertices: the posed welded vertices
+    GlBuffer file_evos;        // animated: the file's EVOS (the rest pose's)
+    GlBuffer file_field;       // animated, with a field: the file's, per drawn vertex
     uint32_t vertex_count = 0;  // of `vertices`: the render vertices when the file has them
     uint32_t triangle_count = 0;
     uint32_t edge_count = 0;

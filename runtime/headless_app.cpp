@@ -21,7 +21,8 @@
 #include "output_path.h"
 #include "segment_dump.h"
 #include "frame_sequence.h"
-#include "turntable.h"
+#include "clip_choice.h"
+#include "frame_series.h"
 
 namespace inkfin {
 
@@ -121,8 +122,9 @@ int run_headless(const Options& options, Clock::time_point start) {
     RenderSettings settings = options.render;
     // The output first: a name that would destroy the input, or could never be written, is
     // refused before the mesh is mapped or a context exists.
-    if (options.turntable_frames > 0)
-        check_sequence_output(options.output, options.turntable_frames, settings.width, settings.height, {options.input});
+    if (options.turntable_frames > 0 || options.clip_frames > 0)
+        check_sequence_output(options.output, std::max(options.turntable_frames, options.clip_frames), settings.width,
+                              settings.height, {options.input});
     else
         check_image_output(options.output, {options.input});
     if (!options.dump_segments.empty()) {
@@ -139,6 +141,7 @@ int run_headless(const Options& options, Clock::time_point start) {
     auto step = Clock::now();
     Model model = Model::open(options.input, !options.ignore_hashes);  // hashes checked beside what follows
     const double map_ms = milliseconds_since(step);
+    settings.clip = choose_clip(options, model.info(), options.input);
 
     step = Clock::now();
     EglContext context;
@@ -164,6 +167,10 @@ int run_headless(const Options& options, Clock::time_point start) {
 
     if (options.turntable_frames > 0) {
         render_turntable(renderer, framebuffer, settings, options);
+        return kExitOk;
+    }
+    if (options.clip_frames > 0) {
+        render_clip_frames(renderer, framebuffer, settings, options);
         return kExitOk;
     }
 

@@ -33,6 +33,7 @@ LoadedMesh& LoadedMesh::operator=(LoadedMesh&& other) noexcept {
     bbox_center = other.bbox_center;
     bbox_half = other.bbox_half;
     radius = other.radius;
+    rig = std::move(other.rig);
     hashes = std::move(other.hashes);
     hash_wait_ms = other.hash_wait_ms;
     return *this;
@@ -77,6 +78,7 @@ LoadedMesh load_mesh(const std::string& path, bool check_hashes) {
                              glm::vec3(header.bbox_min[0], header.bbox_min[1], header.bbox_min[2]));
     // A single point (or an empty mesh) still gets a camera.
     mesh.radius = header.radius > 0.0f ? header.radius : 1.0f;
+    mesh.rig = anim::Rig::from(mesh.view);  // small; the per-vertex sections go to the GPU
     truncate_for_test(mesh);
     // Last, once nothing here can throw: the threads read the mapping until they are joined.
     // One thread per core (INKFIN_THREADS as for the bake): the upload runs beside them, so the

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "anim/pose.h"
 #include "emesh.h"
 #include "verify_hashes.h"
 
@@ -19,6 +20,7 @@ struct LoadedMesh {
     glm::vec3 bbox_center{0.0f};
     glm::vec3 bbox_half{0.0f};  // half the bounding box's extent on each axis
     float radius = 1.0f;     // largest distance of a vertex from bbox_center (never 0)
+    anim::Rig rig;           // the file's animation, copied out of the view (empty for a still file)
     // The section and table hashes, being checked on other threads since the file was mapped
     // (null with --ignore-hashes, or once finish_hash_check() has its answer). Declared after
     // `file` so that it is destroyed, and its threads joined, before the bytes are unmapped.

@@ -37,6 +37,9 @@ const char* const kWindowKeysHelp =
     "  Home             back to the start view\n"
     "  S                save a screenshot (inkview-NNN.png in the current directory)\n"
     "  R                reload the file (--watch: whenever it changes)\n"
+    "  Space            play / pause the clip (animated files)\n"
+    "  ; / '            a frame back / forward (1/30 s; pauses)\n"
+    "  K                next clip\n"
     "  Tab              show / hide the settings panel\n"
     "  P                print the command line that draws this view headless\n"
     "  H                print these keys\n"
@@ -92,7 +95,7 @@ ParseResult parse_options(int argc, char** argv) {
         ->check(cli::whole_from(1, 100000))
         ->group(output_group);
     std::optional<double> fps;
-    app.add_option("--fps", fps, "Frames per second of a --turntable video (default: 30; 1 to 240)")
+    app.add_option("--fps", fps, "Frames per second of a --turntable video, or of --headless --frames (default: 30; 1 to 240)")
         ->check(cli::number_from(1, 240))
         ->group(output_group);
     // The picture's settings: one option per row of the table (settings_table.h), its check
@@ -122,7 +125,9 @@ ParseResult parse_options(int argc, char** argv) {
                  "Reload the file when it changes on disk (a re-bake in another terminal shows at once); "
                  "a file that cannot be loaded keeps the picture shown")
         ->group(window_group);
-    app.add_option("--frames", options.frames, "Quit after N frames (default: run until closed)")
+    app.add_option("--frames", options.frames,
+                   "Window: quit after N frames (default: run until closed). Headless: N frames of the clip, from --time, "
+                   "--fps apart (a loop wraps), to -o's numbered PNGs or video")
         ->check(cli::whole_from(0, 1e9))
         ->group(window_group);
     std::string panel_text = "on";
@@ -176,8 +181,13 @@ ParseResult parse_options(int argc, char** argv) {
             throw UsageError{"--headless needs -o OUT.png"};
         if (!options.headless && !options.output.empty())
             throw UsageError{"-o is for --headless; in the window use --screenshot or the S key"};
-        if (options.headless && (!options.screenshot.empty() || options.frames != 0))
-            throw UsageError{"--screenshot and --frames are for the window, not --headless"};
+        if (options.headless && !options.screenshot.empty())
+            throw UsageError{"--screenshot is for the window, not --headless"};
+        if (options.headless && options.frames > 0) {  // an animation's frames
+            options.clip_frames = options.frames;
+            options.frames = 0;
+        }
+        options.time_given = app.count("--time") > 0;
         if (!options.screenshot.empty() && options.frames == 0) options.frames = 1;
         if (options.bench_frames > 0 && !options.headless)
             throw UsageError{"--bench is for --headless"};
@@ -190,10 +200,18 @@ ParseResult parse_options(int argc, char** argv) {
             throw UsageError{"--print-settings prints on standard output: not with -o -"};
         if (options.print_settings && options.turntable_frames > 0)
             throw UsageError{"--print-settings prints one picture's command line: not with --turntable"};
-        if (fps && options.turntable_frames == 0) throw UsageError{"--fps is for --turntable"};
+        if (options.clip_frames > 0 && options.turntable_frames > 0)
+            throw UsageError{"--frames (a clip's frames) and --turntable (a camera's circle): give one of them"};
+        if (options.clip_frames > 0 && (!options.dump_segments.empty() || options.bench_frames > 0))
+            throw UsageError{"--frames writes pictures only: not with --dump-segments or --bench"};
+        if (options.print_settings && options.clip_frames > 0)
+            throw UsageError{"--print-settings prints one picture's command line: not with --frames"};
+        if (fps && options.turntable_frames == 0 && options.clip_frames == 0)
+            throw UsageError{"--fps is for --turntable or --headless --frames"};
         if (fps) options.fps = *fps;
-        if (options.headless && options.turntable_frames == 0 && frame_number_problem(options.output).empty())
-            throw UsageError{"-o " + options.output + " holds a frame number: that is for --turntable N"};
+        if (options.headless && options.turntable_frames == 0 && options.clip_frames == 0 &&
+            frame_number_problem(options.output).empty())
+            throw UsageError{"-o " + options.output + " holds a frame number: that is for --turntable N or --frames N"};
     } catch (const CLI::Success& done) {  // --help, --version
         result.exit_code = app.exit(done);
     } catch (const CLI::ParseError& error) {

@@ -22,6 +22,9 @@ struct RenderSettings : InkSettings {
     bool ortho = false;
     float fit = 0.9f;
     Framing framing = Framing::sphere;  // --frame sphere|box
+    // --clip NAME|INDEX as given ("" for the default: clip 0 where a clip is needed); resolved
+    // against the file's clips into InkSettings::clip once it is open (clip_choice.h).
+    std::string clip_text;
     glm::vec2 pan{0.0f};  // --pan: the view's centre moved, model radii along the picture's right and up
     // Samples per pixel of inkview's target; 0: one sample, hard-edged ink, the same pixels on
     // every run (tests). With 2 or more, strokes and the shadow line get soft edges.
@@ -45,7 +48,9 @@ struct Options {
     int bench_frames = 0;          // headless: also time this many frames of each pass
     std::string dump_segments;     // headless: write the surface strokes' segments here (tests)
     int turntable_frames = 0;      // headless: this many frames around the model (0: one picture)
-    double fps = 30.0;             // the turntable video's frame rate
+    int clip_frames = 0;           // headless --frames N: this many frames of the clip from --time, --fps apart
+    double fps = 30.0;             // frames a second of a turntable video, of clip frames and their video
+    bool time_given = false;       // --time was on the command line
     RenderSettings render;
     bool fins_given = false;       // --fins was on the command line (else the driver picks, see
                                    // default_fin_mode())

@@ -123,6 +123,19 @@ void OutlinePass::build_paper_layout(const GpuMesh& mesh) {
         paper_indices_ = GlBuffer();
         throw;
     }
+    expand_paper_layout(mesh);
+
+    paper_vertex_array_ = create_vertex_array();
+    const GLuint vao = paper_vertex_array_.get();
+    describe_evo_attributes(vao, paper_corners_.get(), GLsizei(kPaperCornerBytes));
+    glEnableVertexArrayAttrib(vao, 6);
+    glVertexArrayAttribFormat(vao, 6, 1, GL_FLOAT, GL_FALSE, 18 * sizeof(float));
+    glVertexArrayAttribBinding(vao, 6, 0);
+    glVertexArrayElementBuffer(vao, paper_indices_.get());
+    check_gl("building the paper fin layout");
+}
+
+void OutlinePass::expand_paper_layout(const GpuMesh& mesh) {
     glUseProgram(expand_program_.get());
     // A slice is 512 work groups, well inside the 65535 every GL allows.
     for (uint32_t first = 0; first < mesh.edge_count; first += kPaperSliceEdges) {
@@ -140,21 +153,15 @@ void OutlinePass::build_paper_layout(const GpuMesh& mesh) {
         glDispatchCompute((count + kExpandGroupSize - 1) / kExpandGroupSize, 1, 1);
     }
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT);
-
-    paper_vertex_array_ = create_vertex_array();
-    const GLuint vao = paper_vertex_array_.get();
-    describe_evo_attributes(vao, paper_corners_.get(), GLsizei(kPaperCornerBytes));
-    glEnableVertexArrayAttrib(vao, 6);
-    glVertexArrayAttribFormat(vao, 6, 1, GL_FLOAT, GL_FALSE, 18 * sizeof(float));
-    glVertexArrayAttribBinding(vao, 6, 0);
-    glVertexArrayElementBuffer(vao, paper_indices_.get());
-    check_gl("building the paper fin layout");
+    paper_pose_serial_ = mesh.animation.pose_serial;
 }
 
 void OutlinePass::prepare(const GpuMesh& mesh, FinMode mode) {
     program_for(mode);
     if (mesh.edge_count == 0 || !mesh.evos) return;
     if (mode == FinMode::paper && !paper_corners_) build_paper_layout(mesh);
+    // An animated mesh's EVOs change with its pose: its corners are expanded again.
+    if (mode == FinMode::paper && paper_pose_serial_ != mesh.animation.pose_serial) expand_paper_layout(mesh);
     if (mode == FinMode::pulled) {
         check_storage_limit(size_t(kPulledBatchEdges) * GpuMesh::kEvoStride, "--fins pulled (a batch of EVOs)");
         if (!pulled_pattern_) {

@@ -70,6 +70,7 @@ public:
 private:
     const GlProgram& program_for(FinMode mode);
     void build_paper_layout(const GpuMesh& mesh);
+    void expand_paper_layout(const GpuMesh& mesh);  // the corners from the mesh's EVOs as they are now
     void check_storage_limit(size_t bytes, const char* what) const;
 
     StrokeTexture stroke_;
@@ -80,6 +81,7 @@ private:
     GlVertexArray evo_vertex_array_;       // geometry: the EVO section as attributes
     GlVertexArray paper_vertex_array_;     // paper: the expanded corners and their indices
     GlBuffer paper_corners_, paper_indices_;
+    uint64_t paper_pose_serial_ = 0;  // the mesh's pose_serial the corners were expanded from
     GlBuffer pulled_pattern_;  // pulled: the two triangles of kPulledBatchEdges fins, shared by all batches
     GLint max_storage_block_bytes_ = 0;
 };

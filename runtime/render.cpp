@@ -10,6 +10,7 @@
 
 #include "camera.h"
 #include "gl_check.h"
+#include "anim/pose.h"
 #include "gpu_mesh.h"
 #include "render_internals.h"
 
@@ -60,6 +61,16 @@ void check_ink_settings(const InkSettings& s) {
     if (s.crease_angle_deg) finite("crease_angle_deg", *s.crease_angle_deg);
     if (s.simplify && !(*s.simplify >= 0.0f && *s.simplify <= 1.0f))
         refuse("simplify", "must be from 0 to 1, got " + std::to_string(*s.simplify));
+    if (!std::isfinite(s.time)) refuse("time", "is not a finite number");
+}
+
+// The clip must be one the model has (or -1, the rest pose).
+void check_clip(const InkSettings& s, const ModelInfo& info) {
+    if (s.clip < -1 || s.clip >= int(info.clips.size()))
+        throw Failure(kExitUsage, "", "InkSettings::clip " + std::to_string(s.clip) + " is not a clip of this model (" +
+                                          (info.clips.empty() ? std::string("it has none: -1 draws its only pose")
+                                                              : "0 to " + std::to_string(info.clips.size() - 1)) +
+                                          ")");
 }
 
 
@@ -87,6 +98,10 @@ Model Model::open(const std::string& path, bool check_hashes) {
     model.info_.radius = model.mesh_->radius;
     model.info_.has_field = !view.field.empty();
     model.info_.has_marks = !view.seeds.empty();
+    const anim::Rig& rig = model.mesh_->rig;
+    model.info_.joints = uint32_t(view.joints.size);
+    model.info_.morph_targets = uint32_t(view.morph_targets.size);
+    for (size_t c = 0; c < rig.clips.size(); ++c) model.info_.clips.push_back({rig.clip_names[c], double(rig.clips[c].duration)});
     return model;
 }
 
@@ -102,6 +117,7 @@ struct Renderer::State {
     int x = 0, y = 0, width = 1, height = 1;  // the viewport
     UploadTimings timings;
     ModelInfo info;  // the Model's, from its header and section sizes
+    anim::Rig rig;   // the Model's animation (empty for a still file)
 };
 
 Renderer::Renderer(Model& model) {
@@ -117,6 +133,7 @@ Renderer::Renderer(Model& model) {
     state_ = std::make_unique<State>();  // the fill program and the stroke texture
     state_->timings.programs_ms = since(step);
     state_->info = model.info_;
+    state_->rig = model.mesh_->rig;
     step = Clock::now();
     LoadedMesh& mesh = *model.mesh_;
     state_->drawer.set_mesh(upload_mesh(mesh));
@@ -150,6 +167,11 @@ void Renderer::prepare(const InkSettings& settings) {
 void Renderer::draw(const InkSettings& settings, const CameraMatrices& camera, Clear clear) {
     State& state = checked_state();
     check_ink_settings(settings);
+    check_clip(settings, state.info);
+    // The pose first: every pass reads the vertices it writes. The CPU's share is a matrix per
+    // joint and a weight per target; the rest pose is the file's own buffers.
+    if (settings.clip >= 0) state.drawer.pose(anim::evaluate(state.rig, settings.clip, settings.time));
+    else state.drawer.rest_pose();
     if (!target_has_depth())
         throw Failure(kExitUsage, "", "the bound framebuffer has no depth buffer; the renderer needs one (the surface "
                                       "hides the lines behind it)");

@@ -257,6 +257,40 @@ bool SettingsPanel::widget(const Setting& row, RenderSettings& s, const ModelInf
         explain(row);
         return changed;
     }
+    case Widget::clip: {
+        if (model.clips.empty()) {
+            ImGui::TextDisabled("a still file: no clips");
+            return false;
+        }
+        const int current = s.clip;
+        slider_begin();
+        const char* shown = current >= 0 ? model.clips[size_t(current)].name.c_str() : "rest pose";
+        if (ImGui::BeginCombo(row.label, shown)) {
+            for (size_t c = 0; c < model.clips.size(); ++c) {
+                if (ImGui::Selectable(model.clips[c].name.c_str(), int(c) == current) && int(c) != current) {
+                    s.clip = int(c);
+                    s.clip_text = model.clips[c].name;
+                    s.time = 0.0;
+                    changed = true;
+                }
+            }
+            ImGui::EndCombo();
+        }
+        remember(row.flag);
+        explain(row);
+        if (s.clip >= 0) {
+            float t = float(s.time);
+            slider_begin();
+            if (ImGui::SliderFloat("time", &t, 0.0f, float(model.clips[size_t(s.clip)].duration), "%.2f s")) {
+                s.time = double(t);
+                changed = true;
+            }
+            remember("--time");
+            if (ImGui::Button(playing_ ? "pause (Space)" : "play (Space)") && requests_) requests_->toggle_play = true;
+            remember("--clip:play");
+        }
+        return changed;
+    }
     case Widget::ragged: {
         float amount = s.ragged_amount, scale = s.ragged_scale;
         slider_begin();
@@ -292,6 +326,8 @@ bool SettingsPanel::layout(RenderSettings& settings, const PanelInfo& info, Pane
 }
 
 bool SettingsPanel::lay_out(RenderSettings& settings, const PanelInfo& info, PanelRequests& requests) {
+    requests_ = &requests;
+    playing_ = info.playing;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     feed_click();

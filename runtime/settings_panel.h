@@ -19,11 +19,13 @@ struct PanelInfo {
     ModelInfo model;
     double frame_ms = 0.0;
     std::string status;  // the window's status line, if any
+    bool playing = false;  // the clip plays (animated files)
 };
 
 // What the user asked for with the panel's buttons.
 struct PanelRequests {
     bool save_png = false, reload = false, print_settings = false, reset_view = false;
+    bool toggle_play = false;  // the clip's play / pause button
 };
 
 class SettingsPanel {
@@ -63,6 +65,8 @@ private:
     void remember(const std::string& id);  // the last widget's rectangle, for click()
     bool widget(const struct Setting& row, RenderSettings& settings, const ModelInfo& model);
 
+    PanelRequests* requests_ = nullptr;  // the layout's, while it runs
+    bool playing_ = false;               // the layout's PanelInfo::playing
     bool shown_ = true;
     bool measured_ = false;  // the first, unseen frame ImGui sizes its windows in has been laid out
     std::map<std::string, std::pair<float, float>> centers_;  // widget ID to its middle, window pixels

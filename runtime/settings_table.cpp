@@ -325,6 +325,23 @@ std::vector<Setting> make_table() {
     r = row({"--hatch-spacing", "S", "Look", "hatch spacing", "Hatch: stripes this many model radii apart on the surface",
              SettingKind::number, Widget::slider, INKFIN_NUMBER_FIELD(hatch_spacing), {1e-4, 10.0, true}});
     r->slider_low = 0.005f, r->slider_high = 0.2f, r->log_slider = true;
+
+    // Animation (files baked from an animated glTF). The panel's clip widget knows the file's
+    // clips, plays and scrubs.
+    r = row({"--clip", "NAME|INDEX", "Animation", "clip",
+             "The clip to draw, by name or number (emesh info lists them); a file without animation has none",
+             SettingKind::text, Widget::clip});
+    r->format = [](const RenderSettings& s) { return s.clip_text; };
+    r->parse = [](const std::string& text, RenderSettings& s) -> std::string {
+        if (text.empty()) return "--clip: name a clip, or give its number";
+        s.clip_text = text;
+        return {};
+    };
+    r->default_text = "the rest pose headless, unless --time or --frames asks for clip 0; the window plays clip 0";
+    r = row({"--time", "T", "Animation", "time", "Seconds into the clip (with --frames, the first frame's)",
+             SettingKind::number, Widget::none,
+             [](const RenderSettings& s) -> std::optional<float> { return float(s.time); },
+             [](RenderSettings& s, std::optional<float> v) { s.time = double(*v); }, {0.0, 1e6}});
     return t;
 }
 

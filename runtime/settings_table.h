@@ -35,7 +35,7 @@ enum class SettingKind {
 };
 
 // How the panel shows a setting. The composite ones have widgets of their own.
-enum class Widget { none, slider, checkbox, combo, color, passes, light, view, pan, ragged };
+enum class Widget { none, slider, checkbox, combo, color, passes, light, view, pan, ragged, clip };
 
 struct Setting {
     const char* flag;        // "--alpha": the option, --print-settings' word, the panel's tooltip

@@ -177,4 +177,24 @@ static_assert(offsetof(BlendBlock, simplify) == 4);
 static_assert(offsetof(BlendBlock, simplify_levels) == 8);
 static_assert(sizeof(BlendBlock) == 16);
 
+// pose_block.glsl: one dispatch of the pose stage (pose_vertices.comp, pose_evos.comp).
+struct alignas(16) PoseBlock {
+    static constexpr uint32_t kBinding = INKFIN_POSE_BLOCK;
+    uint32_t vertex_count = 0;    // the vertices this dispatch poses (welded, or render)
+    uint32_t welded_count = 0;    // VERT's count: the stride of a morph target's welded deltas
+    uint32_t influences = 0;      // SKIN's K
+    uint32_t target_count = 0;    // morph targets
+    uint32_t render = 0;          // 1: render vertices (through RMAP, normals from RBND / RMPH)
+    uint32_t edge_count = 0;      // pose_evos.comp: EDGE's count
+    uint32_t has_field = 0;       // the drawn vertices' direction field is turned too
+};
+static_assert(offsetof(PoseBlock, vertex_count) == 0);
+static_assert(offsetof(PoseBlock, welded_count) == 4);
+static_assert(offsetof(PoseBlock, influences) == 8);
+static_assert(offsetof(PoseBlock, target_count) == 12);
+static_assert(offsetof(PoseBlock, render) == 16);
+static_assert(offsetof(PoseBlock, edge_count) == 20);
+static_assert(offsetof(PoseBlock, has_field) == 24);
+static_assert(sizeof(PoseBlock) == 32);
+
 }  // namespace inkfin

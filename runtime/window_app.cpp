@@ -34,6 +34,8 @@
 #include "file_watch.h"
 #include "settings_panel.h"
 #include "settings_table.h"
+#include "clip_choice.h"
+#include "clip_playback.h"
 #include "window_controls.h"
 
 namespace inkfin {
@@ -62,7 +64,12 @@ struct WindowState {
     std::string dropped;       // a file dropped since the last frame, until it is taken
     std::string watched;       // --watch: the file shown, or the model a dropped one was baked from
     SettingsPanel* panel = nullptr;  // the settings panel (made after the window's own callbacks)
+    std::optional<ClipPlayback> playback;  // the clip's clock (a still file's never plays)
+    Clock::time_point started = Clock::now();
+    bool test_run = false;  // INKFIN_TEST_KEYS: the clip steps a frame at a time (ClipPlayback)
 };
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 WindowState& state_of(GLFWwindow* window) {
     return *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
@@ -122,6 +129,15 @@ void press(GLFWwindow* window, WindowState& st, ControlKey key) {
         st.controls.toggle_panel = false;
         if (st.panel) st.panel->toggle();
     }
+    ViewControls& c = st.controls;
+    if (st.playback && (c.toggle_play || c.next_clip || c.frame_steps != 0)) {
+        if (c.toggle_play) st.playback->toggle(seconds_since(st.started));
+        if (c.next_clip) st.playback->next_clip();
+        st.playback->step(c.frame_steps);
+        st.title_stale = true;
+    }
+    c.toggle_play = c.next_clip = false;
+    c.frame_steps = 0;
     if (st.controls.help) {
         st.controls.help = false;
         std::printf("%s", kWindowKeysHelp);
@@ -322,6 +338,12 @@ void reload(Renderer& renderer, WindowState& st, LastGood& good, const std::stri
         std::printf("inkview: %s %s\n", same ? "reloaded" : "showing", path.c_str());
         std::fflush(stdout);
         st.shown = path;
+        // The clip goes on when the same file comes back with it; another model starts its first.
+        const ModelInfo info = renderer.info();
+        const int clip = st.playback && same && st.playback->clip() < int(info.clips.size()) ? st.playback->clip()
+                         : info.clips.empty()                                                  ? -1
+                                                                                               : 0;
+        st.playback.emplace(info, clip, 0.0, st.options->frames > 0 || st.test_run);
         st.status = same ? "reloaded" : "showing " + std::filesystem::path(path).filename().string();
         st.status_since = Clock::now();
         st.title_stale = true;
@@ -398,6 +420,11 @@ int run_window(const Options& options, Clock::time_point start) {
     state.panel = &panel;
     state.shown = options.input;
     state.watched = options.input;
+    state.test_run = test_keys.active();
+    // An animated file plays its clip (clip 0 unless --clip says); --frames and the test script
+    // step it a frame at a time so that their pictures repeat.
+    state.playback.emplace(renderer.info(), choose_clip(options, renderer.info(), options.input), options.render.time,
+                           options.frames > 0 || state.test_run);
     if (options.frames == 0 && !test_keys.active()) {
         std::printf("%s", kWindowKeysHelp);
     }
@@ -453,11 +480,21 @@ int run_window(const Options& options, Clock::time_point start) {
                 continue;
             }
             const auto frame_start = Clock::now();
+            ClipPlayback& playback = *state.playback;
+            playback.advance(seconds_since(state.started));
+            controls.settings.clip = playback.clip();
+            controls.settings.time = playback.time();
+            controls.settings.clip_text = playback.clip() >= 0 ? playback.clip_name() : std::string();
             // The panel first: what it changes this frame is drawn this frame.
             PanelRequests asked;
             const PanelInfo info{std::filesystem::path(state.shown).filename().string(), renderer.info(), smoothed_ms,
                                  state.status};
             panel.layout(controls.settings, info, asked);
+            // The panel's clip and time are the playback's from now on (a scrub pauses there).
+            if (controls.settings.clip != playback.clip()) playback.set_clip(controls.settings.clip);
+            else if (controls.settings.time != playback.time()) playback.set_time(controls.settings.time);
+            if (asked.toggle_play) playback.toggle(seconds_since(state.started));
+            controls.settings.time = playback.time();
             if (asked.save_png) controls.screenshot = true;
             if (asked.reload) controls.reload = true;
             if (asked.print_settings) print_command(window.get(), state);
@@ -484,6 +521,10 @@ int run_window(const Options& options, Clock::time_point start) {
             }
             // S and the panel's button save the picture; --screenshot the window as shown, panel and all.
             panel.render();
+            if (playback.playing()) {  // the next frame is due at once (the swap waits for the display)
+                state.needs_redraw = true;
+                state.title_stale = true;
+            }
             // A bake in progress is waited for: a dropped model is shown before the window ends.
             const bool last_frame = ((options.frames > 0 && frame >= options.frames) || test_keys.finished(state)) &&
                                     !drop.busy() && state.dropped.empty();
@@ -500,7 +541,10 @@ int run_window(const Options& options, Clock::time_point start) {
             state.title_stale = false;
             glfwSetWindowTitle(window.get(),
                                window_title(std::filesystem::path(state.shown).filename().string(), smoothed_ms,
-                                            controls.settings.fins, state.status)
+                                            controls.settings.fins,
+                                            state.playback->status() +
+                                                (state.status.empty() || state.playback->status().empty() ? "" : " - ") +
+                                                state.status)
                                    .c_str());
         }
     }

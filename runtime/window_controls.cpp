@@ -47,6 +47,8 @@ std::optional<ControlKey> control_key_named(const std::string& name) {
         {",", ControlKey::simplify_less}, {".", ControlKey::simplify_more}, {"O", ControlKey::toggle_ortho},
         {"Home", ControlKey::reset_view}, {"S", ControlKey::screenshot}, {"R", ControlKey::reload},
         {"H", ControlKey::help}, {"P", ControlKey::print_settings}, {"Tab", ControlKey::toggle_panel},
+        {"Space", ControlKey::toggle_play}, {";", ControlKey::frame_back}, {"'", ControlKey::frame_forward},
+        {"K", ControlKey::next_clip},
     };
     std::string wanted = name;
     if (wanted.size() == 1) wanted[0] = char(std::toupper(static_cast<unsigned char>(wanted[0])));
@@ -77,6 +79,10 @@ bool apply_key(ViewControls& c, ControlKey key, const RenderSettings& start) {
     case ControlKey::help: c.help = true; return false;
     case ControlKey::print_settings: c.print_settings = true; return false;
     case ControlKey::toggle_panel: c.toggle_panel = true; return false;
+    case ControlKey::toggle_play: c.toggle_play = true; return false;
+    case ControlKey::next_clip: c.next_clip = true; return false;
+    case ControlKey::frame_back: --c.frame_steps; return false;
+    case ControlKey::frame_forward: ++c.frame_steps; return false;
     case ControlKey::toggle_fill: s.passes.fill = !s.passes.fill; break;
     case ControlKey::toggle_outline: s.passes.outline = !s.passes.outline; break;
     case ControlKey::toggle_shadow: s.passes.shadow = !s.passes.shadow; break;

@@ -17,12 +17,16 @@ enum class ControlKey {
     quit, toggle_fill, toggle_outline, toggle_shadow, toggle_smooth_silhouette, toggle_marks, toggle_hatch, toggle_ragged, alpha_down, alpha_up, line_thinner, line_wider,
     light_left, light_right, light_up, light_down, next_fin_mode, toggle_creases, simplify_less, simplify_more,
     toggle_ortho, reset_view, screenshot, reload, help, print_settings, toggle_panel,
+    toggle_play, frame_back, frame_forward, next_clip,
 };
 
 struct ViewControls {
     RenderSettings settings;
     // Requests, cleared by the caller.
     bool quit = false, screenshot = false, reload = false, help = false, print_settings = false, toggle_panel = false;
+    // The clip's playback (animated files): a pause or play, frames stepped, the next clip.
+    bool toggle_play = false, next_clip = false;
+    int frame_steps = 0;
 };
 
 constexpr float kOrbitDegPerPixel = 0.4f;

@@ -13,5 +13,6 @@
 #define INKFIN_CONTOUR_BLOCK 5         // contour_block.glsl: extraction and strokes
 #define INKFIN_MARKS_BLOCK 6           // marks_block.glsl
 #define INKFIN_BLEND_BLOCK 7           // blend_block.glsl: --simplify's normal blend
+#define INKFIN_POSE_BLOCK 8            // pose_block.glsl: the animation's pose stage
 
 #endif

@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -93,6 +94,12 @@ struct InkSettings {
     // surface whose smoothed normal faces the viewer left out. 0: the paper's exact shading.
     // Unset: kDefaultSimplify for such files, 0 for others (which have nothing to blend toward).
     std::optional<float> simplify;
+    // Animated files (format 1.4, ModelInfo::clips): the clip drawn, an index into
+    // ModelInfo::clips, or -1 for the rest pose (a still file's only pose); and the time in it,
+    // seconds. A clip holds its first and last keys outside them: to loop, pass the time modulo
+    // its duration. The framing (orbit_camera) stays the rest pose's, so a walk does not zoom.
+    int clip = -1;
+    double time = 0.0;
 };
 
 constexpr float kDefaultSimplify = 0.5f;
@@ -117,6 +124,15 @@ struct ModelInfo {
     bool has_field = false;  // FELD: hatch and marks can draw
     bool has_marks = false;  // SEED: marks can draw
     uint32_t simplify_levels = 0;  // SNRM's smoothing scales: InkSettings::simplify has them to blend toward
+    // Animation (format 1.4): the skin's joints, the morph targets, and the clips (empty for a
+    // still file).
+    uint32_t joints = 0;
+    uint32_t morph_targets = 0;
+    struct Clip {
+        std::string name;
+        double duration = 0.0;  // seconds
+    };
+    std::vector<Clip> clips;
 };
 
 // How a camera frames the model: Framing::sphere, its bounding sphere spans `fit` of half the

@@ -48,6 +48,7 @@ inkfin_add_gtest(test_render
     hash_check_test.cpp
     bad_input_test.cpp
     logic_test.cpp
+    clip_playback_test.cpp
     settings_table_test.cpp
     settings_panel_test.cpp
     edge_case_test.cpp

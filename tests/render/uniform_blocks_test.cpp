@@ -73,6 +73,10 @@ const std::map<std::string, BlockLayout>& cpp_blocks() {
                          INKFIN_MEMBER(MarksBlock, radius), INKFIN_MEMBER(MarksBlock, area_per_seed)),
             INKFIN_BLOCK(BlendBlock, INKFIN_MEMBER(BlendBlock, vertex_count), INKFIN_MEMBER(BlendBlock, simplify),
                          INKFIN_MEMBER(BlendBlock, simplify_levels)),
+            INKFIN_BLOCK(PoseBlock, INKFIN_MEMBER(PoseBlock, vertex_count), INKFIN_MEMBER(PoseBlock, welded_count),
+                         INKFIN_MEMBER(PoseBlock, influences), INKFIN_MEMBER(PoseBlock, target_count),
+                         INKFIN_MEMBER(PoseBlock, render), INKFIN_MEMBER(PoseBlock, edge_count),
+                         INKFIN_MEMBER(PoseBlock, has_field)),
         };
         std::map<std::string, BlockLayout> by_name;
         for (const BlockLayout& block : all) by_name.emplace(block.name, block);
@@ -105,6 +109,8 @@ const std::vector<ProgramCase>& programs() {
          {"FrameBlock", "ContourBlock"}},
         {"marks", {{GL_VERTEX_SHADER, "marks.vert"}, {GL_FRAGMENT_SHADER, "marks.frag"}}, {"FrameBlock", "MarksBlock"}},
         {"blend normals", {{GL_COMPUTE_SHADER, "blend_normals.comp"}}, {"BlendBlock"}},
+        {"pose vertices", {{GL_COMPUTE_SHADER, "pose_vertices.comp"}}, {"PoseBlock"}},
+        {"pose evos", {{GL_COMPUTE_SHADER, "pose_evos.comp"}}, {"PoseBlock"}},
         {"coverage", {{GL_VERTEX_SHADER, "coverage.vert"}, {GL_FRAGMENT_SHADER, "coverage.frag"}}, {"FrameBlock"}},
     };
     return list;

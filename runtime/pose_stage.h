@@ -1,0 +1,31 @@
+// The animation's pose stage on the GPU (format 1.4): before the passes of a posed frame,
+// pose_vertices.comp writes the posed vertices (the drawn ones, and for a file with render
+// vertices the welded ones too) and the turned direction field, and pose_evos.comp builds the
+// fins' EVOs again from the posed welded vertices, so every pass draws the pose as it draws a
+// still mesh. The CPU's part is anim::evaluate(): a matrix per joint and a weight per morph
+// target, uploaded here. A still file never gets here.
+#pragma once
+
+#include "anim/pose.h"
+#include "gl_objects.h"
+#include "gpu_mesh.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
+
+namespace inkfin {
+
+class PoseStage {
+public:
+    // Poses `mesh` with `pose` (its skin matrices and morph weights, as many as the mesh's
+    // joints and targets: Failure kExitInternal otherwise). Needs an animated mesh.
+    void apply(GpuMesh& mesh, const anim::Pose& pose);
+    // Puts the file's rest pose back (nothing when the mesh is not posed).
+    void rest(GpuMesh& mesh);
+
+private:
+    void pose_vertices(GpuMesh& mesh, bool render, const GlBuffer& out);
+    GlProgram vertices_program_, evos_program_;  // compiled on the first pose
+    UniformBuffer<PoseBlock> uniforms_;
+};
+
+}  // namespace inkfin
