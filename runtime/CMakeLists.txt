@@ -93,6 +93,7 @@ add_library(inkfin_render STATIC
   pass_marks.cpp
   pass_hatch.cpp
   frame_drawer.cpp
+  pass_timer.cpp
   normal_blend.cpp
   coverage_mask.cpp
   edge_smoothed_normals.cpp

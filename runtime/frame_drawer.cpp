@@ -39,6 +39,7 @@ void FrameDrawer::prepare(const InkSettings& settings) {
 
 void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewport viewport, bool clear) {
     const int width = viewport.width, height = viewport.height;
+    timer_.start_frame();
     // The target says whether edges can be soft: inkview's --msaa, or the caller's framebuffer.
     GLint samples = 0;
     glGetIntegerv(GL_SAMPLES, &samples);
@@ -64,7 +65,11 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         told_simplify_note_ = true;
     }
     const float wanted = simplify_amount(settings);
-    const float simplify = blend_.apply(mesh_, wanted);
+    float simplify = 0.0f;
+    {
+        TimedPass timed(timer_, mesh_.smoothed_levels > 0 ? "simplify" : nullptr);
+        simplify = blend_.apply(mesh_, wanted);
+    }
     if (wanted > 0.0f && simplify == 0.0f && blend_.too_large(mesh_) && !told_simplify_note_) {
         note("simplify: the mesh's " + std::to_string(mesh_.vertex_count) +
              " vertices pass this GL's storage block size; the shading stays exact");
@@ -105,8 +110,12 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         fill.depth_offset_px = passes.any_line() ? reach_px + 1.0f : 0.0f;
         fill.two_sided = mesh_.has_boundary;
         // Without the fill, lines still need the surface's depth to hide what it hides.
-        fill_.draw(mesh_, fill, /*depth_only=*/!passes.fill);
+        {
+            TimedPass timed(timer_, passes.fill ? "fill" : "depth");
+            fill_.draw(mesh_, fill, /*depth_only=*/!passes.fill);
+        }
         if (passes.hatch) {
+            TimedPass timed(timer_, "hatch");
             HatchSettings hatch;
             hatch.band = settings.hatch_band;
             hatch.spacing = settings.hatch_spacing * std::max(mesh_.radius, 1e-30f);
@@ -116,6 +125,7 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         }
     }
     if (passes.outline) {
+        TimedPass timed(timer_, "outline");
         OutlineSettings outline;
         outline.mode = settings.fins;
         outline.line_width_px = settings.line_width_px;
@@ -133,15 +143,28 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     ContourSettings contour;
     contour.line_width_px = settings.line_width_px;
     contour.taper = settings.line_taper;
-    if (passes.shadow) shadow_.draw(mesh_, frame, contour);
-    if (passes.smooth_silhouette) silhouette_.draw(mesh_, frame, contour);
+    if (passes.shadow) {
+        TimedPass timed(timer_, "shadow");
+        shadow_.draw(mesh_, frame, contour);
+    }
+    if (passes.smooth_silhouette) {
+        TimedPass timed(timer_, "smooth-silhouette");
+        silhouette_.draw(mesh_, frame, contour);
+    }
     if (passes.marks) {
+        TimedPass timed(timer_, "marks");
         MarkSettings marks;
         marks.band = settings.mark_band;
         marks.curvature = settings.mark_curvature;
         marks.size_px = settings.mark_size_px;
         marks_.draw(mesh_, marks);
     }
+    last_passes_ = passes;
+}
+
+uint32_t FrameDrawer::stroke_segment_count() const {
+    return (last_passes_.shadow ? shadow_.segment_count() : 0) +
+           (last_passes_.smooth_silhouette ? silhouette_.segment_count() : 0);
 }
 
 }  // namespace inkfin

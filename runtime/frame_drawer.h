@@ -12,6 +12,7 @@
 #include "pass_hatch.h"
 #include "pass_marks.h"
 #include "pass_outline.h"
+#include "pass_timer.h"
 #include "uniform_blocks.h"
 #include "uniform_buffer.h"
 
@@ -41,8 +42,15 @@ public:
     // The simplification `settings` draws this mesh with (InkSettings::simplify).
     float simplify_amount(const InkSettings& settings) const;
 
+    // The window's panel: each pass's GPU time (off by default), and how many stroke segments
+    // the surface passes drew in the last frame (a read-back: for a display, not a draw loop).
+    PassTimer& timer() { return timer_; }
+    uint32_t stroke_segment_count() const;
+
 private:
     GpuMesh mesh_;
+    PassTimer timer_;
+    PassSelection last_passes_;  // what the last draw drew (for stroke_segment_count)
     UniformBuffer<FrameBlock> frame_uniforms_;  // frame_block.glsl, uploaded at the start of draw()
     NormalBlend blend_;
     CoverageMask coverage_;  // drawn only for the outline's simplification rule

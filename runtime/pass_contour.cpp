@@ -180,11 +180,16 @@ void ContourPass::draw(const GpuMesh& mesh, const FrameBlock& frame, const Conto
     glDepthMask(GL_TRUE);
 }
 
-std::vector<ContourSegment> ContourPass::read_segments() const {
-    if (!draw_command_) return {};  // never drawn
+uint32_t ContourPass::segment_count() const {
+    if (!draw_command_) return 0;
     GLuint command[4] = {};
     glGetNamedBufferSubData(draw_command_.get(), 0, sizeof(command), command);
-    const uint32_t count = std::min(command[0] / 6, capacity_);
+    return std::min(command[0] / 6, capacity_);  // six vertices a segment's quad
+}
+
+std::vector<ContourSegment> ContourPass::read_segments() const {
+    if (!draw_command_) return {};  // never drawn
+    const uint32_t count = segment_count();
     std::vector<ContourSegment> segments(count);
     if (count > 0)
         glGetNamedBufferSubData(segments_.get(), 0, GLsizeiptr(count * sizeof(ContourSegment)), segments.data());

@@ -53,6 +53,8 @@ public:
     void draw(const GpuMesh& mesh, const FrameBlock& frame, const ContourSettings& settings);
     // The segments of the last draw, read back (for tests: --dump-segments).
     std::vector<ContourSegment> read_segments() const;
+    // How many segments the last draw of this pass drew.
+    uint32_t segment_count() const;
     ContourKind kind() const { return kind_; }
 
 private:

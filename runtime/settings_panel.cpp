@@ -84,16 +84,23 @@ bool SettingsPanel::busy() const {
 }
 
 void SettingsPanel::click(const std::string& id) {
-    const auto found = centers_.find(id);
-    if (found == centers_.end()) throw Failure(kExitUsage, "", "INKFIN_TEST_KEYS: the panel shows no widget '" + id + "'");
-    click_at_ = found->second;
+    if (centers_.find(id) == centers_.end())
+        throw Failure(kExitUsage, "", "INKFIN_TEST_KEYS: the panel shows no widget '" + id + "' (folded, or scrolled out of sight)");
+    click_id_ = id;
     click_frame_ = 0;
 }
 
 void SettingsPanel::feed_click() {
     if (click_frame_ < 0) return;
+    // Where the widget was in the last layout, looked up at every step: a line above it that
+    // came or went since the click was asked for (a pass's figures) moves it.
+    const auto found = centers_.find(click_id_);
+    if (found == centers_.end()) {
+        click_frame_ = -1;  // gone from the panel (a section folded): the click is dropped
+        return;
+    }
     ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = ImVec2(click_at_.first, click_at_.second);
+    io.MousePos = ImVec2(found->second.first, found->second.second);
     io.MouseDown[0] = click_frame_ == 1;
     for (int i = 1; i < 5; ++i) io.MouseDown[i] = false;
     click_frame_ = click_frame_ == 2 ? -1 : click_frame_ + 1;
@@ -102,6 +109,7 @@ void SettingsPanel::feed_click() {
 void SettingsPanel::remember(const std::string& id) {
     // The widget's frame (a slider's bar, a box's square) begins at the cursor it was laid out
     // at; a click at its middle hits it (a slider's middle is the middle of its span).
+    if (!ImGui::IsItemVisible()) return;  // scrolled out of the panel or off the window: not clickable
     const float h = ImGui::GetFrameHeight();
     centers_[id] = {widget_x_ + widget_w_ * 0.5f, widget_y_ + h * 0.5f};
 }
@@ -295,6 +303,7 @@ bool SettingsPanel::lay_out(RenderSettings& settings, const PanelInfo& info, Pan
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     feed_click();
+    centers_.clear();  // this layout's widgets only
     ImGui::NewFrame();
     bool changed = false;
     if (shown_) {
@@ -307,6 +316,14 @@ bool SettingsPanel::lay_out(RenderSettings& settings, const PanelInfo& info, Pan
         ImGui::Text("%s", info.file_name.c_str());
         ImGui::Text("%u triangles, %u edges, %u vertices", info.model.triangles, info.model.edges, info.model.vertices);
         ImGui::Text("%.1f ms a frame (%.0f fps)", info.frame_ms, info.frame_ms > 0 ? 1000.0 / info.frame_ms : 0.0);
+        if (ImGui::TreeNodeEx("GPU time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {
+            for (const PassTime& t : info.pass_times) ImGui::Text("%-18s %7.2f ms", t.pass.c_str(), t.ms);
+            ImGui::TreePop();
+        }
+        if (settings.passes.shadow || settings.passes.smooth_silhouette)
+            ImGui::Text("%u stroke segments", info.stroke_segments);
+        else
+            ImGui::TextDisabled("no stroke segments (shadow, smooth-silhouette off)");
         if (!info.status.empty()) ImGui::TextWrapped("%s", info.status.c_str());
         const char* group = nullptr;
         bool open = false;

@@ -6,8 +6,10 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "options.h"
+#include "pass_timer.h"
 
 struct GLFWwindow;
 
@@ -18,6 +20,8 @@ struct PanelInfo {
     std::string file_name;
     ModelInfo model;
     double frame_ms = 0.0;
+    std::vector<PassTime> pass_times;  // the GPU's time of each pass in the last frame
+    uint32_t stroke_segments = 0;      // the shadow and silhouette strokes' segments drawn
     std::string status;  // the window's status line, if any
 };
 
@@ -68,7 +72,7 @@ private:
     std::map<std::string, std::pair<float, float>> centers_;  // widget ID to its middle, window pixels
     float widget_x_ = 0.0f, widget_y_ = 0.0f, widget_w_ = 0.0f;  // the next widget's frame (remember())
     int click_frame_ = -1;  // -1: no click; 0, 1, 2: move, press, release
-    std::pair<float, float> click_at_{0.0f, 0.0f};
+    std::string click_id_;  // the widget being clicked
 };
 
 }  // namespace inkfin

@@ -29,6 +29,7 @@
 #include "msaa_limit.h"
 #include "pass_outline.h"
 #include "png_writer.h"
+#include "render_internals.h"
 #include "view_camera.h"
 #include "drop_bake.h"
 #include "file_watch.h"
@@ -455,8 +456,15 @@ int run_window(const Options& options, Clock::time_point start) {
             const auto frame_start = Clock::now();
             // The panel first: what it changes this frame is drawn this frame.
             PanelRequests asked;
-            const PanelInfo info{std::filesystem::path(state.shown).filename().string(), renderer.info(), smoothed_ms,
-                                 state.status};
+            FrameDrawer& drawer = RenderInternals::drawer(renderer);
+            drawer.timer().enable(panel.shown());
+            PanelInfo info;
+            info.file_name = std::filesystem::path(state.shown).filename().string();
+            info.model = renderer.info();
+            info.frame_ms = smoothed_ms;
+            info.pass_times = drawer.timer().last_frame();
+            info.stroke_segments = panel.shown() ? drawer.stroke_segment_count() : 0;
+            info.status = state.status;
             panel.layout(controls.settings, info, asked);
             if (asked.save_png) controls.screenshot = true;
             if (asked.reload) controls.reload = true;
@@ -465,6 +473,7 @@ int run_window(const Options& options, Clock::time_point start) {
             if (panel.busy()) state.needs_redraw = true;  // a slider held, a menu open: frames keep coming
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             if (!draw_or_go_back(renderer, state, good, width, height)) continue;  // drawn again next turn
+            RenderInternals::drawer(renderer).timer().finish_frame();
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
             smoothed_ms = frame == 0 ? ms : 0.9 * smoothed_ms + 0.1 * ms;
             if (frame == 0 && options.profile)

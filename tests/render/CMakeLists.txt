@@ -49,6 +49,7 @@ inkfin_add_gtest(test_render
     bad_input_test.cpp
     logic_test.cpp
     settings_table_test.cpp
+    pass_timer_test.cpp
     settings_panel_test.cpp
     edge_case_test.cpp
     surface_strokes_test.cpp

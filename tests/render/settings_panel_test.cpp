@@ -17,8 +17,10 @@
 namespace inkfin_test {
 namespace {
 
-const char* const kXvfb = "xvfb-run -a -s '-screen 0 800x600x24'";
-const std::vector<std::string> kWindow = {"--size", "640x480", "--view", "30,20"};
+// Tall enough for the panel's Look section to be in sight without scrolling: a click needs its
+// widget on the screen.
+const char* const kXvfb = "xvfb-run -a -s '-screen 0 800x1000x24'";
+const std::vector<std::string> kWindow = {"--size", "640x900", "--view", "30,20"};
 
 // The last line of `text` that starts with "inkview " (the printed command), without its newline.
 std::string printed_command(const std::string& text) {
@@ -147,7 +149,7 @@ TEST(InkviewPanel, ClicksChangeThePictureAsTheFlagsDoAndThePrintedCommandDrawsIt
     ASSERT_FALSE(command.empty()) << clicked.run.stdout_text;
     EXPECT_NE(command.find("--passes fill,outline,shadow"), std::string::npos) << command;
     EXPECT_NE(command.find("--creases off"), std::string::npos) << command;
-    EXPECT_NE(command.find("--size 640x480"), std::string::npos) << command;
+    EXPECT_NE(command.find("--size 640x900"), std::string::npos) << command;
     const std::string again = scratch_dir() + "panel_printed.png";
     const RunResult run = run_inkview(command_args(command, again));
     ASSERT_EQ(run.exit_code, 0) << command << "\n" << run.stderr_text;
@@ -161,6 +163,11 @@ TEST(InkviewPanel, AClickOnAMissingWidgetIsRefused) {
     const Shot run = window_shot({}, "click:--no-such", "panel_missing");
     EXPECT_NE(run.run.exit_code, 0);
     EXPECT_NE(run.run.stderr_text.find("the panel shows no widget '--no-such'"), std::string::npos) << run.run.stderr_text;
+    // The View section starts folded: its widgets cannot be clicked until it is opened.
+    const Shot folded = window_shot({}, "click:--ortho", "panel_folded");
+    EXPECT_NE(folded.run.exit_code, 0);
+    EXPECT_NE(folded.run.stderr_text.find("the panel shows no widget '--ortho' (folded"), std::string::npos)
+        << folded.run.stderr_text;
 }
 
 // Headless --print-settings: the command printed draws the same PNG, byte for byte, from
