@@ -96,6 +96,7 @@ add_library(inkfin_render STATIC
   pass_hatch.cpp
   frame_drawer.cpp
   pose_stage.cpp
+  pass_timer.cpp
   normal_blend.cpp
   coverage_mask.cpp
   edge_smoothed_normals.cpp
