@@ -92,6 +92,7 @@ std::optional<ControlKey> control_key_for(int glfw_key) {
     switch (glfw_key) {
     case GLFW_KEY_ESCAPE: return control_key_named("Esc");
     case GLFW_KEY_TAB: return control_key_named("Tab");
+    case GLFW_KEY_SPACE: return control_key_named("Space");
     case GLFW_KEY_HOME: return control_key_named("Home");
     case GLFW_KEY_LEFT: return control_key_named("Left");
     case GLFW_KEY_RIGHT: return control_key_named("Right");
