@@ -39,6 +39,10 @@ endif()
 include(GNUInstallDirs)
 add_subdirectory(format)
 add_subdirectory(support)
+# The pose evaluator needs GLM, which the format library alone does not: built for the programs.
+if(INKFIN_BUILD_TOOLS OR INKFIN_BUILD_RUNTIME)
+  add_subdirectory(anim)
+endif()
 
 # What the three command lines share (cli/): the --version text and the number checks. The revision comes from a
 # source generated at every build and rewritten only when `git describe` changes: a commit

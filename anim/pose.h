@@ -41,17 +41,26 @@ struct Pose {
     std::vector<float> morph_weights;
 };
 
-// The rest pose (every node at its rest transform, the default weights) when clip < 0; else the
-// clip at `seconds` (samplers clamp before their first key and after their last: play a loop by
-// passing seconds modulo the clip's duration).
+// The rest pose (every node at its rest transform, the default weights) when clip < 0 (or past
+// the last clip); else the clip at `seconds` (samplers clamp before their first key and after
+// their last: play a loop by passing seconds modulo the clip's duration). Computed in double,
+// rounded to float at the end.
 Pose evaluate(const Rig& rig, int clip, double seconds);
 
 // One sampler's value at `seconds` (components floats; rotations normalized), for the tests.
+// The sampler is taken for a rotation when a rotation channel of the rig names it (by its place
+// in rig.samplers when `sampler` is one of them, else by an equal record): a weights sampler
+// of 4 components must not be slerped. Empty when the sampler has no key or its floats lie
+// outside rig.keys.
 std::vector<float> sample(const Rig& rig, const emesh::Sampler& sampler, double seconds);
+// The same for a sampler of a channel of `path`, said outright.
+std::vector<float> sample(const Rig& rig, const emesh::Sampler& sampler, emesh::ChannelPath path, double seconds);
 
 // The mesh posed on the CPU with SPEC.md's formulas: the welded vertices (VERT's layout) and,
 // when the file has render vertices, the render vertices (RVTX's). A still file (no BIND)
-// gives its VERT and RVTX as they are.
+// gives its VERT and RVTX as they are. Throws std::invalid_argument when the view's animation
+// spans or the pose disagree in their counts (a View from emesh::open() never does) or a vertex
+// names a joint the pose lacks.
 struct PosedMesh {
     std::vector<emesh::Vertex> vertices;
     std::vector<emesh::Vertex> render_vertices;
