@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 
 #include "sample_values.h"
 
@@ -53,9 +54,10 @@ bool sample_values(const Rig& rig, const emesh::Sampler& sampler, bool rotation,
     const bool cubic = sampler.interpolation == uint32_t(Interpolation::cubic_spline);
     // Per key: one value, or CUBICSPLINE's in-tangent, value, out-tangent (glTF's order).
     const uint64_t per_key = cubic ? 3 * c : c;
-    // 64-bit: n and c come from the file (SPEC.md's bound on a sampler's floats).
+    // n and c come from the file: n · (1 + per_key) may not fit 64 bits, so the bound on the
+    // sampler's floats (SPEC.md) is tested as (1 + per_key) > remaining / n, which is the same.
     if (n == 0 || c == 0 || (rotation && c != 4) || sampler.first_float > rig.keys.size() ||
-        n * (1 + per_key) > rig.keys.size() - sampler.first_float)
+        1 + per_key > (rig.keys.size() - sampler.first_float) / n)
         return false;
     const float* times = rig.keys.data() + sampler.first_float;
     const float* values = times + n;
@@ -69,22 +71,29 @@ bool sample_values(const Rig& rig, const emesh::Sampler& sampler, bool rotation,
         if (rotation) normalize(out.data(), 4);
     };
 
+    // Key times are f32, so the time is placed among them as the f32 it rounds to: `--time 0.1`
+    // is then exactly at a key stored as 0.1f (the double 0.1 lies just below it, and STEP would
+    // give the key before). A time past float's range is past every key.
+    const float at = std::fabs(seconds) > double(std::numeric_limits<float>::max())
+                         ? std::copysign(std::numeric_limits<float>::infinity(), float(seconds > 0 ? 1 : -1))
+                         : float(seconds);
     // Clamped: the first value up to the first key (a NaN time too), the last from the last.
-    if (!(seconds > times[0])) {
+    if (!(at > times[0])) {
         copy_key(0);
         return true;
     }
-    if (seconds >= times[n - 1]) {
+    if (at >= times[n - 1]) {
         copy_key(n - 1);
         return true;
     }
     // k: the last key at or before the time, so a time exactly at key k + 1 finds k + 1 (STEP
     // takes that key's value there, as SPEC.md says).
-    const float* after = std::upper_bound(times, times + n, seconds, [](double s, float t) { return s < double(t); });
-    const uint64_t k = uint64_t(after - times) - 1;
+    const uint64_t k = uint64_t(std::upper_bound(times, times + n, at) - times) - 1;
     const double t0 = times[k], t1 = times[k + 1];
     const double interval = t1 - t0;
-    const double u = (seconds - t0) / interval;
+    // In double from here; clamped, as the f32 rounding may put `seconds` a hair outside [t0, t1].
+    // (Times out of order, which the validator refuses, give u = 0 rather than a division by 0.)
+    const double u = interval > 0 ? std::clamp((seconds - t0) / interval, 0.0, 1.0) : 0.0;
 
     if (sampler.interpolation == uint32_t(Interpolation::step)) {
         copy_key(k);
