@@ -8,6 +8,7 @@ add_library(inkfin_format STATIC
   errors.cpp
   xxh64.cpp
   read.cpp
+  read_animation.cpp
   octahedral.cpp
   validate.cpp
   validate_layout.cpp
@@ -16,8 +17,10 @@ add_library(inkfin_format STATIC
   validate_metadata.cpp
   validate_surface.cpp
   validate_render.cpp
+  validate_animation.cpp
   json_text.cpp
   write.cpp
+  write_animation_check.cpp
   write_file.cpp
   atomic_file.cpp
   output_path.cpp

@@ -12,9 +12,10 @@ namespace emesh::detail {
 // Sections that v1 knows: their element size, and whether a file must have them.
 struct KnownSection {
     uint32_t tag;
-    uint32_t stride;
+    uint32_t stride;        // the element size; with stride_step, the largest allowed
     bool required;
-    uint16_t since_minor;  // the minor version that introduced the tag
+    uint16_t since_minor;   // the minor version that introduced the tag
+    uint32_t stride_step = 0;  // not 0: any multiple of it up to `stride` (SKIN: 8 to 64)
 };
 const KnownSection* known_section(uint32_t tag);  // nullptr for a tag v1 does not know
 
@@ -38,5 +39,9 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
 
 // Every vertex and face index in TRIS and EDGE in range, and EVOS as long as EDGE.
 void check_indices(const View& view, Problems& problems);
+
+// read_animation.cpp: the 1.4 sections' togetherness, counts, indices and the enumerations an
+// evaluator sizes its reads by (SPEC.md, "Sections added in version 1.4").
+void check_animation_structure(const View& view, Problems& problems);
 
 }  // namespace emesh::detail

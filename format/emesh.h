@@ -1,4 +1,4 @@
-// emesh.h — the `.emesh` edge-mesh file, version 1.3: layout, reader, writer, validator.
+// emesh.h — the `.emesh` edge-mesh file, version 1.4: layout, reader, writer, validator.
 //
 // This header is the library's documentation; format/SPEC.md is the byte-level specification
 // that it implements. The library depends on the C++ standard library (and POSIX for mmap and
@@ -21,7 +21,7 @@ namespace emesh {
 // Fixed layout. All integers and floats are little-endian; the structs below are the bytes.
 
 constexpr uint16_t kMajorVersion = 1;
-constexpr uint16_t kMinorVersion = 3;  // the newest minor this library reads in full (see SPEC.md)
+constexpr uint16_t kMinorVersion = 4;  // the newest minor this library reads in full (see SPEC.md)
 constexpr uint64_t kSectionAlignment = 4096;  // every section payload starts on this boundary
 constexpr uint32_t kNoIndex = 0xFFFFFFFFu;    // "no face" / "no vertex" in index fields
 
@@ -107,7 +107,7 @@ constexpr uint32_t kTagKeys = make_tag('K', 'E', 'Y', 'S');               // flo
 constexpr uint32_t kMaxInfluences = 8;  // SKIN's K: its stride is 8 * K, K from 1 to 8
 
 // The minor version that introduced a tag: 0 for the 1.0 sections, 1 for FELD and SEED, 2 for
-// RVTX, RMAP and RTRI, 3 for SNRM. The writer stamps a file with the highest minor its sections need, so a
+// RVTX, RMAP and RTRI, 3 for SNRM, 4 for the animation sections. The writer stamps a file with the highest minor its sections need, so a
 // file without the later sections stays a 1.0 (or 1.1) file, byte for byte.
 uint16_t minor_version_of_tag(uint32_t tag);
 

@@ -58,6 +58,10 @@ const char* error_code_name(ErrorCode code) {
         case ErrorCode::render_redundant_split: return "render_redundant_split";
         case ErrorCode::render_triangle_mismatch: return "render_triangle_mismatch";
         case ErrorCode::smoothed_scales_mismatch: return "smoothed_scales_mismatch";
+        case ErrorCode::bad_skin_weights: return "bad_skin_weights";
+        case ErrorCode::bad_animation: return "bad_animation";
+        case ErrorCode::bad_morph_targets: return "bad_morph_targets";
+        case ErrorCode::rest_pose_mismatch: return "rest_pose_mismatch";
     }
     return "unknown";
 }

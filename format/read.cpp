@@ -23,6 +23,18 @@ constexpr KnownSection kKnown[] = {
     {kTagRenderMap, sizeof(uint32_t), false, 2},
     {kTagRenderTriangles, sizeof(Triangle), false, 2},
     {kTagSmoothedNormals, sizeof(uint32_t), false, 3},
+    {kTagNodes, sizeof(Node), false, 4},
+    {kTagJoints, sizeof(Joint), false, 4},
+    {kTagSkin, sizeof(Influence) * kMaxInfluences, false, 4, sizeof(Influence)},
+    {kTagBind, sizeof(Vertex), false, 4},
+    {kTagRenderBind, sizeof(Vec3), false, 4},
+    {kTagMorphTargets, sizeof(MorphTarget), false, 4},
+    {kTagMorphDeltas, sizeof(Vertex), false, 4},
+    {kTagRenderMorphDeltas, sizeof(Vec3), false, 4},
+    {kTagClips, sizeof(Clip), false, 4},
+    {kTagChannels, sizeof(Channel), false, 4},
+    {kTagSamplers, sizeof(Sampler), false, 4},
+    {kTagKeys, sizeof(float), false, 4},
 };
 
 // The render sections mean something only together (a render triangle indexes RVTX, and a
@@ -139,8 +151,9 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
         }
         const KnownSection* k = known_section(e.tag);
         if (!k) continue;  // unknown tags are skipped: the version policy's forward compatibility
-        if (e.stride != k->stride) {
+        if (k->stride_step ? (e.stride % k->stride_step != 0 || e.stride > k->stride) : e.stride != k->stride) {
             problems.add(ErrorCode::bad_stride, name + ": stride " + num(e.stride) + ", version 1 requires " +
+                                                    (k->stride_step ? "a multiple of " + num(k->stride_step) + " up to " : std::string()) +
                                                     num(k->stride));
             continue;
         }
@@ -189,6 +202,23 @@ void check_structure(const uint8_t* data, size_t size, Problems& problems, View&
     span_of(kTagRenderMap, view.render_map);
     span_of(kTagRenderTriangles, view.render_triangles);
     span_of(kTagSmoothedNormals, view.smoothed_normals);
+    span_of(kTagNodes, view.nodes);
+    span_of(kTagJoints, view.joints);
+    span_of(kTagSkin, view.skin);
+    if (const SectionEntry* skin = known_entries[size_t(known_section(kTagSkin) - kKnown)]) {
+        // K influences per welded vertex: the span counts influences, the entry vertices.
+        view.influences_per_vertex = skin->stride / uint32_t(sizeof(Influence));
+        view.skin.size = size_t(skin->count) * view.influences_per_vertex;
+    }
+    span_of(kTagBind, view.bind);
+    span_of(kTagRenderBind, view.render_bind_normals);
+    span_of(kTagMorphTargets, view.morph_targets);
+    span_of(kTagMorphDeltas, view.morph_deltas);
+    span_of(kTagRenderMorphDeltas, view.render_morph_deltas);
+    span_of(kTagClips, view.clips);
+    span_of(kTagChannels, view.channels);
+    span_of(kTagSamplers, view.samplers);
+    span_of(kTagKeys, view.keys);
     out = view;
 }
 
@@ -254,6 +284,7 @@ void check_indices(const View& view, Problems& problems) {
     }
     if (all_indices_in_range(view, uint32_t(nv), uint32_t(nt), uint32_t(nr))) {
         check_counts(view, problems);
+        if (!problems.stop()) check_animation_structure(view, problems);
         return;
     }
     // Bounded reports: a corrupt section can hold millions of bad indices; name the first few.
@@ -326,6 +357,7 @@ void check_indices(const View& view, Problems& problems) {
     if (reported > kMaxReported)
         problems.add(ErrorCode::index_out_of_range, num(bad) + " out-of-range indices in all");
     check_counts(view, problems);
+    if (!problems.stop()) check_animation_structure(view, problems);
 }
 
 }  // namespace detail

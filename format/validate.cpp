@@ -35,6 +35,7 @@ std::vector<Error> validate(const void* data, size_t size) {
     detail::check_field(view, problems);
     detail::check_seeds(view, problems);
     detail::check_render(view, problems);
+    detail::check_animation(view, problems);
     return std::move(problems.list());
 }
 

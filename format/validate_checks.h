@@ -50,5 +50,7 @@ void check_field(const View& view, Problems& problems);
 void check_seeds(const View& view, Problems& problems);
 // validate_render.cpp: RVTX, RMAP and RTRI against VERT and TRIS.
 void check_render(const View& view, Problems& problems);
+// validate_animation.cpp: the 1.4 sections' values, and the bind pose posed at rest against VERT.
+void check_animation(const View& view, Problems& problems);
 
 }  // namespace emesh::detail

@@ -10,10 +10,11 @@
 namespace emesh::detail {
 namespace {
 
-enum class Kind { string, number, count, boolean, object, symmetry, numbers, number_list };
+enum class Kind { string, number, count, boolean, object, symmetry, numbers, number_list, string_list };
 
 // The keys SPEC.md defines, by path. `count`: a non-negative integer; `symmetry`: 2 or 4;
-// `numbers`: an object whose every member is a number; `number_list`: an array of numbers.
+// `numbers`: an object whose every member is a number; `number_list`, `string_list`: an array of
+// numbers, of strings.
 struct DefinedKey {
     const char* path[3];
     Kind kind;
@@ -35,6 +36,7 @@ constexpr DefinedKey kDefinedKeys[] = {
     {{"options", "marks"}, Kind::count},
     {{"options", "simplify_scales"}, Kind::number_list},
     {{"stats"}, Kind::numbers},
+    {{"clips"}, Kind::string_list},
 };
 
 const char* kind_text(Kind kind) {
@@ -47,6 +49,7 @@ const char* kind_text(Kind kind) {
         case Kind::symmetry: return "2 or 4";
         case Kind::numbers: return "an object of numbers";
         case Kind::number_list: return "an array of numbers";
+        case Kind::string_list: return "an array of strings";
     }
     return "?";
 }
@@ -69,6 +72,11 @@ bool has_kind(const JsonValue& v, Kind kind) {
             if (v.type != T::array) return false;
             for (const JsonValue& e : v.items)
                 if (e.type != T::number) return false;
+            return true;
+        case Kind::string_list:
+            if (v.type != T::array) return false;
+            for (const JsonValue& e : v.items)
+                if (e.type != T::string) return false;
             return true;
     }
     return false;

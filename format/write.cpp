@@ -73,7 +73,7 @@ Layout plan_layout(const WriteInput& input) {
     std::memset(&h, 0, sizeof h);
     std::memcpy(h.magic, kMagic, 8);
     h.major = kMajorVersion;
-    // The lowest minor that describes every section written: files without the 1.1, 1.2 or 1.3
+    // The lowest minor that describes every section written: files without the 1.1 to 1.4
     // sections stay 1.0 (or 1.1) files, so old readers' validators and the golden file's bytes
     // are unaffected.
     h.minor = 0;
@@ -134,6 +134,7 @@ void compute_bounds(Span<Vertex> vertices, float bbox_min[3], float bbox_max[3],
 }
 
 std::vector<uint8_t> serialize(const WriteInput& given) {
+    if (Error e = check_animation_input(given)) throw std::invalid_argument("serialize: " + e.message);
     if (Error e = check_render_input(given)) throw std::invalid_argument("serialize: " + e.message);
     const WriteInput input = with_render_sections(given);
     if (const SectionSource* s = section_without_payload(input))

@@ -168,6 +168,7 @@ unsigned writer_threads(const WriteInput& input, size_t pieces) {
 }  // namespace
 
 Error write_file_atomic(const std::string& path, const WriteInput& given) {
+    if (Error e = check_animation_input(given)) return {e.code, "cannot write the animation sections: " + e.message};
     if (Error e = check_render_input(given)) return {e.code, "cannot write the render sections: " + e.message};
     const WriteInput input = with_render_sections(given);
     if (const SectionSource* s = section_without_payload(input))

@@ -22,6 +22,12 @@ const SectionSource* section_without_payload(const WriteInput& input);
 // The error says which rule (missing_section, size_mismatch, duplicate_section).
 Error check_render_input(const WriteInput& input);
 
+// Whether the 1.4 animation sections in `sections` can be written (write_animation_check.cpp):
+// all of a group or none (missing_section), strides (bad_stride), counts against VERT, the
+// render vertices and MTGT (size_mismatch), each tag once (duplicate_section). serialize() and
+// write_file_atomic() call it first, so a writer refuses what open() would.
+Error check_animation_input(const WriteInput& input);
+
 // `input` with its render sections, when it has them, appended to `sections` (RVTX, RMAP, RTRI)
 // and the spans cleared: the one list of sections the layout and the writers below work from.
 WriteInput with_render_sections(const WriteInput& input);

@@ -436,6 +436,6 @@ TEST(ValidatorRules, SpecTableListsEveryCodeWithTheLibrarysName) {
         EXPECT_EQ(cells[1], emesh::error_code_name(ErrorCode(code))) << "code " << code;
         ++rows;
     }
-    EXPECT_EQ(rows, int(ErrorCode::smoothed_scales_mismatch));  // the last code
+    EXPECT_EQ(rows, int(ErrorCode::rest_pose_mismatch));  // the last code
     EXPECT_STREQ(emesh::error_code_name(ErrorCode(rows + 1)), "unknown") << "a code SPEC.md does not list";
 }
