@@ -277,7 +277,7 @@ enum class ErrorCode : uint16_t {
     bad_value = 17,            // a forbidden value no finer code names (an unaligned buffer)
     too_large = 18,            // a count the writer or reader refuses to handle
     // Finer codes of the validator (SPEC.md's table): one per rule, so a tool can tell them apart.
-    reserved_not_zero = 19,    // a flag or reserved field (header, table entry, or bytes of a longer header or entry) is not zero in a file of minor 0 to 3
+    reserved_not_zero = 19,    // a flag or reserved field (header, table entry, or bytes of a longer header or entry) is not zero in a file of minor 0 to 4
     padding_not_zero = 20,     // a byte outside the header, the table and the payloads is not zero
     wrong_minor = 21,          // the minor version is not the lowest that the file's sections need
     file_size_unaligned = 22,  // file_size is not a multiple of 4096
@@ -368,7 +368,10 @@ struct View {
     // Animation (1.4; SPEC.md). Empty for a still file. skin holds influences_per_vertex
     // entries per welded vertex (welded vertex v's are [v * K, v * K + K)); bind parallels
     // vertices, render_bind_normals render_vertices; morph_deltas is morph_targets.size times
-    // vertices.size (target-major), render_morph_deltas the same over render_vertices.
+    // vertices.size (target-major), render_morph_deltas the same over render_vertices. open()
+    // guarantees the groups (SKIN, BIND, NODE, JNTS together; morphs and clips only with them),
+    // every index, and each sampler's extent and components (3, 4, or the node's targets);
+    // values (finite, unit, sorted times) only validate() checks.
     Span<Node> nodes;
     Span<Joint> joints;
     Span<Influence> skin;
@@ -395,7 +398,10 @@ struct View {
 // Checks the header, the table, every known section's stride and size, and every index (triangle
 // and edge vertex and face indices, seed faces, render triangle corners and render map entries in
 // range; FELD as long as VERT; the render sections all three or none, RMAP as long as RVTX and
-// RTRI as TRIS; SNRM 1 to kMaxSmoothedLevels times as long as the drawn vertices), then fills
+// RTRI as TRIS; SNRM 1 to kMaxSmoothedLevels times as long as the drawn vertices; the 1.4
+// sections in their groups, their counts and every index in them, each sampler inside KEYS, its
+// interpolation and each channel's path known and the sampler's components those of the path:
+// what an evaluator follows stays in the file), then fills
 // `out`. Hashes, float finiteness, padding and the render sections'
 // agreement with VERT and TRIS are left to validate(): this is the fast load path. `data` must
 // be 8-byte aligned.
@@ -404,7 +410,8 @@ Error open(const void* data, size_t size, View& out);
 // Everything open() checks, plus per-section and table hashes, overlap, zero padding, finite
 // floats, unit normals, flags, consistency of EVOs with VERT/EDGE and of the header's bounds,
 // unit tangent field directions, seed barycentrics and ids, render vertices against VERT and
-// render triangles against TRIS.
+// render triangles against TRIS, the animation sections' values, and the bind pose posed at
+// rest against VERT and RVTX.
 // Returns every problem found (empty when the file is valid).
 std::vector<Error> validate(const void* data, size_t size);
 

@@ -34,7 +34,8 @@ seed() {  # seed TARGET DIR: copies the seed files for TARGET into DIR
   case $target in
     # Valid small files: the golden cube and tests/fuzz/seeds/emesh (boundary, non-manifold,
     # inconsistent edges, FELD and SEED, baked by inkbake; RVTX, RMAP and RTRI, written by
-    # tests/format/render_sections_test.cpp).
+    # tests/format/render_sections_test.cpp; the 1.4 animation sections, written by
+    # tests/format/animation_sections_test.cpp).
     emesh|emesh_rehashed) find "$root/tests" -name '*.emesh' -size -64k -exec cp {} "$dir/" \; ;;
     *) ext=$target
        find "$root/samples" "$root/tests" -name "*.$ext" -size -256k -exec cp {} "$dir/" \; 2>/dev/null || true

@@ -13,6 +13,7 @@ set(FORMAT_TEST_SOURCES
   golden_test.cpp
   surface_sections_test.cpp
   render_sections_test.cpp
+  animation_sections_test.cpp
   smoothed_normals_test.cpp
   mapped_file_test.cpp
   large_file_test.cpp
