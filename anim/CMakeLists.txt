@@ -8,6 +8,9 @@ add_library(inkfin_anim STATIC
   skeleton.cpp
   pose_mesh.cpp
 )
-target_include_directories(inkfin_anim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# "anim/pose.h" from the project's root (the runtime), "pose.h" within; a static library exported
+# with the renderer, which links it privately: no installed headers.
+target_include_directories(inkfin_anim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(inkfin_anim PUBLIC inkfin_format glm::glm)
 set_target_properties(inkfin_anim PROPERTIES POSITION_INDEPENDENT_CODE ON)

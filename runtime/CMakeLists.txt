@@ -150,7 +150,7 @@ add_library(inkview_app STATIC
   settings_panel.cpp
 )
 target_link_libraries(inkview_app
-  PUBLIC inkview_logic inkfin_render inkfin_format inkfin_support inkfin_cli
+  PUBLIC inkview_logic inkfin_render inkfin_anim inkfin_format inkfin_support inkfin_cli
   PRIVATE PkgConfig::INKFIN_EPOXY PkgConfig::INKFIN_STB glfw glm::glm)
 
 # The two backends, as their authors wrote them (so not held to our warnings). The GL one finds

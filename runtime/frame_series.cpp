@@ -22,7 +22,7 @@ void render_series(Renderer& renderer, const OffscreenFramebuffer& framebuffer, 
         const RenderSettings frame = frame_settings(i);
         framebuffer.bind();
         renderer.draw(frame, matrices_of(view_camera(frame, renderer.info(), frame.width, frame.height)));
-        check_gl(std::string("drawing a ") + label + " frame");
+        check_gl(label);
         framebuffer.resolve();
         sequence.add(read_pixels(frame.width, frame.height));
         progress.update(label, double(i + 1) / count);

@@ -49,6 +49,7 @@ inkfin_add_gtest(test_render
     bad_input_test.cpp
     logic_test.cpp
     clip_playback_test.cpp
+    pose_stage_test.cpp
     settings_table_test.cpp
     pass_timer_test.cpp
     settings_panel_test.cpp

@@ -1,5 +1,7 @@
 #include "in_process.h"
 
+#include "clip_choice.h"
+
 #include <cstdlib>
 #include <memory>
 
@@ -52,6 +54,7 @@ Picture draw_in_process(const std::string& mesh, const std::vector<std::string>&
         if (!parsed.options.fins_given) settings.fins = inkfin::default_fin_mode();
         inkfin::Model model = inkfin::Model::open(mesh, !parsed.options.ignore_hashes);
         inkfin::Renderer renderer(model);
+        settings.clip = inkfin::choose_clip(parsed.options, renderer.info(), mesh);  // as the headless program does
         renderer.resize(settings.width, settings.height);
         inkfin::OffscreenFramebuffer target(settings.width, settings.height, settings.msaa);
         target.bind();
