@@ -1,5 +1,6 @@
 // `inkview FILE --headless -o OUT.png`: EGL surfaceless context, offscreen framebuffer, PNG.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iterator>
 #include <string>
@@ -21,6 +22,7 @@
 #include "output_path.h"
 #include "segment_dump.h"
 #include "frame_sequence.h"
+#include "anim/pose.h"
 #include "clip_choice.h"
 #include "frame_series.h"
 
@@ -30,6 +32,48 @@ namespace {
 
 double milliseconds_since(Clock::time_point since) {
     return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+// --bench on an animated file, after the still cases: the pose stage alone (the clip evaluated on
+// the CPU, the vertices, field and EVOs posed on the GPU) and whole posed frames, each frame a new
+// time of clip 0, so nothing is reused. Its own rounds: a still frame after a posed one would pay
+// for putting the rest pose back.
+void run_pose_bench(Renderer& renderer, RenderSettings still, const Camera& camera, int frames, double fill_ms) {
+    FrameDrawer& drawer = RenderInternals::drawer(renderer);
+    const ModelInfo info = renderer.info();
+    const double duration = info.clips[0].duration > 0.0 ? info.clips[0].duration : 1.0;
+    const anim::Rig& rig = RenderInternals::rig(renderer);
+    RenderSettings posed = still;
+    posed.clip = 0;
+    RenderSettings everything = posed;
+    everything.passes.shadow = everything.passes.smooth_silhouette = true;
+    std::vector<double> pose_ms, frame_ms, all_ms;
+    for (int i = -1; i < frames; ++i) {  // -1: the warm-up (programs compiled)
+        const double t = std::fmod(0.37 * duration + i * (1.0 / 30.0), duration);
+        auto start = Clock::now();
+        drawer.pose(anim::evaluate(rig, 0, t));
+        glFinish();
+        if (i >= 0) pose_ms.push_back(milliseconds_since(start));
+        posed.time = t + 0.5 / 30.0;
+        start = Clock::now();
+        renderer.draw(posed, matrices_of(camera));
+        glFinish();
+        if (i >= 0) frame_ms.push_back(milliseconds_since(start));
+        everything.time = t + 0.75 / 30.0;
+        start = Clock::now();
+        renderer.draw(everything, matrices_of(camera));
+        glFinish();
+        if (i >= 0) all_ms.push_back(milliseconds_since(start));
+    }
+    auto report = [&](const char* name, std::vector<double>& times) {
+        std::sort(times.begin(), times.end());
+        std::fprintf(stderr, "bench: %-40s median %8.2f ms  fastest %8.2f ms  (fastest %.2fx fill)\n", name,
+                     times[times.size() / 2], times.front(), fill_ms > 0 ? times.front() / fill_ms : 0.0);
+    };
+    report("pose stage (clip 0, a new time each frame)", pose_ms);
+    report("posed fill+outline (pulled)", frame_ms);
+    report("posed fill+outline+shadow+silhouette", all_ms);
+    renderer.draw(still, matrices_of(camera));  // the rest pose again
 }
 
 // --bench: each pass alone, each fin mode, and all together, N frames of each. The cases take
@@ -108,6 +152,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         std::fprintf(stderr, "bench: %-40s median %8.2f ms  fastest %8.2f ms  (fastest %.2fx fill)\n", c.name,
                      median, c.times.front(), fill_ms > 0 ? c.times.front() / fill_ms : 0.0);
     }
+    if (!renderer.info().clips.empty()) run_pose_bench(renderer, settings_of(cases[5]), camera, frames, fill_ms);
     const uint32_t edges = mesh.edge_count;
     std::fprintf(stderr, "bench: GPU memory: mesh buffers %zu bytes (EVO section %zu); fin extra: paper %zu, "
                  "pulled %zu, geometry %zu\n",

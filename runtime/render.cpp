@@ -188,5 +188,6 @@ Renderer::State& Renderer::checked_state() const {
 
 FrameDrawer& RenderInternals::drawer(Renderer& renderer) { return renderer.state_->drawer; }
 const UploadTimings& RenderInternals::timings(const Renderer& renderer) { return renderer.state_->timings; }
+const anim::Rig& RenderInternals::rig(const Renderer& renderer) { return renderer.state_->rig; }
 
 }  // namespace inkfin

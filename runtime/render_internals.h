@@ -3,6 +3,7 @@
 // Not installed: a program embedding the renderer has no use for these.
 #pragma once
 
+#include "anim/pose.h"
 #include "frame_drawer.h"
 #include "inkfin/render.h"
 #include "loaded_mesh.h"
@@ -19,6 +20,7 @@ struct UploadTimings {
 struct RenderInternals {
     static FrameDrawer& drawer(Renderer& renderer);
     static const UploadTimings& timings(const Renderer& renderer);
+    static const anim::Rig& rig(const Renderer& renderer);  // the model's animation (empty: a still file)
 };
 
 }  // namespace inkfin

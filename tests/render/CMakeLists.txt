@@ -50,6 +50,7 @@ inkfin_add_gtest(test_render
     logic_test.cpp
     clip_playback_test.cpp
     pose_stage_test.cpp
+    animation_test.cpp
     settings_table_test.cpp
     pass_timer_test.cpp
     settings_panel_test.cpp
