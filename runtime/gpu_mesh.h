@@ -96,7 +96,18 @@ struct GpuMesh {
                size_t(edge_count) * kEvoStride + (field ? size_t(vertex_count) * kFieldStride : 0) +
                size_t(seed_count) * kSeedStride + (crease_bits ? (size_t(edge_count) + 31) / 32 * 4 : 0) +
                (file_vertices ? size_t(vertex_count) * kVertexStride : 0) +
-               size_t(smoothed_levels) * (size_t(vertex_count) + size_t(edge_count)) * 4;
+               size_t(smoothed_levels) * (size_t(vertex_count) + size_t(edge_count)) * 4 + animation_bytes();
+    }
+    // The pose stage's inputs and the copies it rewrites (0 for a still file).
+    size_t animation_bytes() const {
+        if (!animated()) return 0;
+        const Animation& a = animation;
+        const size_t welded = a.welded_count, render = welded_vertices ? vertex_count : 0;
+        // Per welded vertex BIND, SKIN, MRPH (and the posed copy when split); per render vertex
+        // RBND, RMPH, RMAP; per edge EDGE and the file's EVOs beside the posed ones.
+        return welded * (24 + 8 * size_t(a.influences_per_vertex) + 24 * size_t(a.target_count) + (render ? 24 : 0)) +
+               render * (12 + 12 * size_t(a.target_count) + 4) + size_t(edge_count) * (32 + kEvoStride) +
+               size_t(a.joint_count) * 64 + size_t(a.target_count) * 4 + (file_field ? size_t(vertex_count) * kFieldStride : 0);
     }
 };
 
