@@ -13,6 +13,9 @@ by `emesh export`, so every tool reads the same file. For each size, in the same
          smallest mesh), and against what a viewer without a bake does: import the OBJ and build
          the edges (inkbake's import + bake stages);
   draw   frame time per pass at 1024x1024 (inkview --bench), and the fin modes' GPU memory;
+  anim   a generated skinned tube (scripts/make_skinned_tube.py, 100k to 1.6M triangles, one clip)
+         baked from GLB: the pose stage's cost (the clip on the CPU, vertices and fins posed on
+         the GPU) against a still fill+outline frame of the same mesh, and posed frames;
   peer   Blender's Freestyle (silhouette, border, crease) rendering the same OBJ at the same size:
          its line time (render with Freestyle - render without) against inkview's
          (fill+outline - fill).
@@ -23,6 +26,7 @@ ratios, because this kind of shared machine has slow spells that last several ru
 Writes OUT/bench.md (the tables), OUT/bench.json and OUT/bench.png (cost against size).
 
   scripts/bench.py [--small] [--out DIR] [--bin DIR] [--max-level N] [--runs N] [--reuse-draw JSON]
+                   [--animation-only]
 """
 import argparse
 import json
@@ -170,6 +174,45 @@ def measure_draw(tools, emesh_path, work, frames, has_marks):
     mesh = re.search(r"mesh buffers (\d+) bytes", out)
     result["mesh_gpu_bytes"] = int(mesh.group(1)) if mesh else None
     return result
+
+
+ANIMATED_TRIANGLES = [100_000, 400_000, 1_600_000]
+POSE_CASES = {"pose_ms": "pose stage (clip 0, a new time each frame)", "still_ms": "fill+outline (pulled)",
+              "posed_ms": "posed fill+outline (pulled)", "posed_all_ms": "posed fill+outline+shadow+silhouette"}
+
+
+def measure_animated(tools, work, triangles, frames):
+    """The pose stage against a still frame, on a skinned tube of about `triangles` triangles."""
+    glb, emesh_path = work / ("tube_%d.glb" % triangles), work / ("tube_%d.emesh" % triangles)
+    run([sys.executable, ROOT / "scripts" / "make_skinned_tube.py", glb, "--triangles", triangles])
+    run([tools.inkbake, glb, "-o", emesh_path, "--quiet"])
+    info = json.loads(run([tools.emesh, "info", emesh_path, "--json"])[1])
+    out = run([tools.inkview, emesh_path, "--headless", "-o", work / "tube.png", "--size", "1024x1024",
+               "--bench", frames])[1]
+    row = {"triangles": info["triangles"], "joints": info.get("joints"),
+           "anim_bytes": sum(section_bytes(info, tag) or 0 for tag in ("NODE", "JNTS", "SKIN", "BIND", "CLIP", "CHAN",
+                                                                  "SAMP", "KEYS"))}
+    for key, name in POSE_CASES.items():
+        row[key] = number(r"bench: %s\s+median\s+([\d.]+) ms" % re.escape(name), out)
+    glb.unlink()
+    emesh_path.unlink()
+    return row
+
+
+def animation_table(rows, machine):
+    lines = ["**Animation**: the pose stage (a skinned tube, 8 joints, a new time of its clip every frame) "
+             "against a still fill+outline frame of the same mesh, 1024×1024, " + machine + "; medians", "",
+             "| triangles | pose stage ms | still fill+outline ms | posed fill+outline ms | pose / still frame "
+             "| posed, every surface pass ms | animation bytes / vertex |",
+             "|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        share = r["pose_ms"] / r["still_ms"] if r.get("pose_ms") and r.get("still_ms") else None
+        vertices = r["triangles"] / 2.0
+        lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (
+            "{:,}".format(r["triangles"]), fmt(r.get("pose_ms"), 2), fmt(r.get("still_ms"), 2),
+            fmt(r.get("posed_ms"), 2), "%.0f%%" % (100 * share) if share is not None else "–",
+            fmt(r.get("posed_all_ms"), 2), fmt(r["anim_bytes"] / vertices, 0) if r.get("anim_bytes") else "–"))
+    return "\n".join(lines) + "\n"
 
 
 def measure_blender(tools, obj, work, runs):
@@ -375,6 +418,8 @@ def main():
                              "after work on the converter, when the renderer did not change; the report says so")
     parser.add_argument("--from-json", type=Path,
                         help="no measuring: redo the tables and the plot from an earlier run's bench.json")
+    parser.add_argument("--animation-only", action="store_true",
+                        help="only the Animation table (the skinned tubes), written to OUT/animation.md")
     args = parser.parse_args()
 
     if args.from_json:
@@ -382,6 +427,8 @@ def main():
         args.out.mkdir(parents=True, exist_ok=True)
         report = "## inkfin benchmark\n\n" + tables(saved["rows"], saved["fixed_context_ms"], saved.get("machine", "?"),
                                                      saved.get("peer_missing"))
+        if saved.get("animated"):
+            report += "\n" + animation_table(saved["animated"], saved.get("machine", "?"))
         report += saved.get("notes", "")
         (args.out / "bench.md").write_text(report)
         plot(saved["rows"], saved["fixed_context_ms"], args.out / "bench.png", saved.get("machine", "?"),
@@ -399,6 +446,14 @@ def main():
     args.out.mkdir(parents=True, exist_ok=True)
     work = args.out / "work"
     work.mkdir(exist_ok=True)
+    animated_sizes = [20_000] if args.small else ANIMATED_TRIANGLES
+    if args.animation_only:
+        machine = machine_name(tools, work)
+        animated = [measure_animated(tools, work, n, 2 if args.small else 5) for n in animated_sizes]
+        report = "## inkfin benchmark: animation\n\n" + animation_table(animated, machine)
+        (args.out / "animation.md").write_text(report)
+        print(report)
+        return
     levels = [0] if args.small else list(range(args.max_level + 1))
     blender_version = None
     peer_missing = None if tools.blender else "Blender not installed"
@@ -450,6 +505,7 @@ def main():
         if draw_file != emesh_path:
             draw_file.unlink()
     machine = machine_name(tools, work)
+    animated = [measure_animated(tools, work, n, 2 if args.small else 5) for n in animated_sizes]
     notes = ""
     if not tools.gltfpack:
         notes += "\ngltfpack is not installed (Debian: gltfpack): its columns are empty.\n"
@@ -464,11 +520,12 @@ def main():
     if "NVIDIA" not in machine:
         notes += ("\nNot measured: an NVIDIA GPU at 1920×1080 for 1M–10M triangles (no such machine was at hand; "
                   "inkview --headless --bench runs there unchanged).\n")
-    report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine, peer_missing) + notes
+    report = "## inkfin benchmark\n\n" + tables(rows, fixed_ms, machine, peer_missing) + "\n" + \
+        animation_table(animated, machine) + notes
     (args.out / "bench.md").write_text(report)
     (args.out / "bench.json").write_text(json.dumps({"fixed_context_ms": fixed_ms, "machine": machine, "notes": notes,
                                                      "run": this_run(machine), "peer_missing": peer_missing,
-                                                     "rows": rows}, indent=1))
+                                                     "rows": rows, "animated": animated}, indent=1))
     plotted = plot(rows, fixed_ms, args.out / "bench.png", machine, bool(args.reuse_draw))
     print(report)
     print("bench: wrote %s%s" % (args.out / "bench.md", " and bench.png" if plotted else ""))
