@@ -287,7 +287,13 @@ TEST(InkviewCommandLine, MarkAndHatchOptionsParseAndAreChecked) {
 TEST(InkviewCommandLine, HeadlessNeedsAnOutputAndWindowOptionsStayInTheWindow) {
     EXPECT_EQ(parse({"m.emesh", "--headless"}).exit_code, 1);
     EXPECT_EQ(parse({"m.emesh", "-o", "x.png"}).exit_code, 1);
-    EXPECT_EQ(parse({"m.emesh", "--headless", "-o", "x.png", "--frames", "3"}).exit_code, 1);
+    EXPECT_EQ(parse({"m.emesh", "--headless", "-o", "x.png", "--screenshot", "y.png"}).exit_code, 1);
+    // Headless, --frames is a clip's frames (the file must be animated: checked once it is open).
+    const inkfin::ParseResult clip = parse({"m.emesh", "--headless", "-o", "x_%02d.png", "--frames", "3"});
+    ASSERT_FALSE(clip.exit_code);
+    EXPECT_EQ(clip.options.clip_frames, 3);
+    EXPECT_EQ(clip.options.frames, 0);
+    EXPECT_EQ(parse({"m.emesh", "--headless", "-o", "x_%02d.png", "--frames", "3", "--turntable", "4"}).exit_code, 1);
     const inkfin::ParseResult shot = parse({"m.emesh", "--screenshot", "x.png"});
     ASSERT_FALSE(shot.exit_code);
     EXPECT_EQ(shot.options.frames, 1) << "a screenshot alone draws one frame and quits";
@@ -358,7 +364,7 @@ TEST(InkviewCommandLine, VersionSaysProgramFormatAndRevision) {
     const std::string out = ::testing::internal::GetCapturedStdout();
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_TRUE(std::regex_match(out, std::regex(R"(inkview [0-9]+\.[0-9]+\.[0-9]+ \(revision [^ ()]+\)\n)"
-                                                 R"(\.emesh format: reads 1\.x \(1\.3 and older in full\)\n)")))
+                                                 R"(\.emesh format: reads 1\.x \(1\.4 and older in full\)\n)")))
         << out;
 }
 

@@ -42,6 +42,7 @@ const NumberContract kNumbers[] = {
     {"--mark-curvature", 0, kNone, false, false, "4"},
     {"--hatch-band", 0, 2, false, false, "0.15"},
     {"--hatch-spacing", 1e-4, 10, true, false, "0.025"},
+    {"--time", 0, 1e6, false, false, "0"},
 };
 
 std::string number_text(double v) {
@@ -114,7 +115,8 @@ TEST(InkviewSettingsTable, EveryNumberRowHasAContractAndEachDefaultIsTheContract
         EXPECT_EQ(inkfin::setting_value(row, r.options.render), contract->default_value) << row.flag;
         EXPECT_EQ(row.range.low, contract->low) << row.flag;
         EXPECT_EQ(row.range.high, contract->high) << row.flag;
-        // The panel's slider lies inside the range; the keys' step does too.
+        // The panel's slider lies inside the range.
+        if (row.widget != inkfin::Widget::slider) continue;
         EXPECT_TRUE(row.range.contains(row.slider_low) || row.range.open_low) << row.flag;
         EXPECT_TRUE(row.range.contains(row.slider_high)) << row.flag;
         EXPECT_LT(row.slider_low, row.slider_high) << row.flag;
