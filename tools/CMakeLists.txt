@@ -74,5 +74,5 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(inkbake inkbake_main.cpp gltf_buffer_inputs.cpp depfile.cpp)
 target_link_libraries(inkbake PRIVATE inkbake_core inkfin_support inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-add_executable(emesh emesh_main.cpp emesh_info.cpp emesh_dump.cpp emesh_export.cpp)
-target_link_libraries(emesh PRIVATE inkfin_format inkfin_support inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(emesh emesh_main.cpp emesh_info.cpp emesh_dump.cpp emesh_export.cpp emesh_export_pose.cpp)
+target_link_libraries(emesh PRIVATE inkfin_format inkfin_anim inkfin_support inkfin_cli CLI11::CLI11 nlohmann_json::nlohmann_json)

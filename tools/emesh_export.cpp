@@ -1,7 +1,8 @@
 // emesh_export.cpp — `emesh export FILE OUT.obj`: the baked mesh back out as a Wavefront OBJ
 // (positions, the baked normals, triangles), e.g. to hand a subdivided and cleaned mesh to
-// another tool. Written atomically, in 1 MiB chunks, floats in their shortest exact form; "-"
-// writes it to standard output. The output name is checked before the file is mapped.
+// another tool; with --time, the mesh posed at that time of a clip (emesh_export_pose.cpp).
+// Written atomically, in 1 MiB chunks, floats in their shortest exact form; "-" writes it to
+// standard output. The output name is checked before the file is mapped.
 #include <charconv>
 #include <cstdio>
 #include <string>
@@ -59,13 +60,21 @@ int check_export_output(const std::string& path, const std::string& output) {
     return fail(refusal.exit_code(), output, refusal.message);
 }
 
-int run_export(const std::string& path, const emesh::View& view, const std::string& output) {
+int run_export(const std::string& path, const emesh::View& view, const std::string& output,
+               const ExportPose& request) {
+    // Posed before the output is opened: a refused pose leaves nothing behind.
+    std::vector<emesh::Vertex> posed;
+    if (request.posed) {
+        if (const int refused = posed_vertices(path, view, request, posed)) return refused;
+    }
+    const emesh::Span<emesh::Vertex> vertices = request.posed ? emesh::Span<emesh::Vertex>{posed.data(), posed.size()}
+                                                              : view.vertices;
     const emesh::Error error = emesh::write_output(output, [&](int fd) -> emesh::Error {
         ChunkedWriter out(fd);
         out.text("# exported by emesh from ");
         out.text(path.c_str());
         out.text("\n");
-        for (const emesh::Vertex& v : view.vertices) {
+        for (const emesh::Vertex& v : vertices) {
             out.line("v", v.position);
             out.line("vn", v.normal);
             if (emesh::Error e = out.flush()) return e;

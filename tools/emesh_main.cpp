@@ -5,7 +5,8 @@
 //   emesh dump FILE KIND --json     a section's contents (vertices, render_vertices, triangles,
 //                                   edges, metadata, field, marks, smoothed_normals)
 //   emesh export FILE OUT.obj       the mesh as a Wavefront OBJ (positions, normals, triangles);
-//                                   OUT "-" is standard output
+//     [--clip NAME|INDEX] [--time T] OUT "-" is standard output; --time: posed at T seconds of
+//                                   the clip (the first by default), else the rest pose
 //
 // Exit codes: 0 ok, 1 usage, 2 I/O, 3 invalid file.
 #include <CLI/CLI.hpp>
@@ -39,13 +40,13 @@ int check_command(int argc, char** argv) {
 
 // The subcommand on an already mapped file.
 int run_command(const std::string& path, const emesh::MappedFile& file, bool validate, bool info,
-                const std::string& kind, bool json, const std::string& export_path) {
+                const std::string& kind, bool json, const std::string& export_path, const ExportPose& pose) {
     if (validate) return run_validate(path, file, json);
     emesh::View view;
     if (emesh::Error e = emesh::open(file.data(), file.size(), view))
         return fail(inkfin::kExitInvalidFile, path, std::string(emesh::error_code_name(e.code)) + ": " + e.message);
     if (info) return run_info(path, view, json);
-    if (!export_path.empty()) return run_export(path, view, export_path);
+    if (!export_path.empty()) return run_export(path, view, export_path, pose);
     return run_dump(path, view, kind);
 }
 
@@ -80,6 +81,14 @@ int main(int argc, char** argv) {
     CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");
     exporter->add_option("file", path, "The .emesh file")->required();
     exporter->add_option("output", export_path, "The .obj to write (replaced atomically; a symlink is written through), or - for standard output")->required();
+    ExportPose export_pose;
+    std::string time_text;
+    CLI::Option* time_option = exporter->add_option("--time", time_text,
+                                             "Pose the mesh at T seconds of the clip (clamped to its keys); "
+                                             "without it, the rest pose")->type_name("T");
+    exporter->add_option("--clip", export_pose.clip, "The clip --time poses, by name or index (default: the first)")
+        ->type_name("NAME|INDEX")
+        ->needs(time_option);
     if (check_command(argc, argv) != inkfin::kExitOk) return inkfin::kExitUsage;
     try {
         app.parse(argc, argv);
@@ -102,13 +111,17 @@ int main(int argc, char** argv) {
     // check after the command turns that into an I/O error (what was printed is then not to be
     // trusted, and the exit code says so).
     emesh::install_truncation_guard();
-    if (*exporter)
+    if (*exporter) {
         if (const int refused = check_export_output(path, export_path)) return refused;
+        export_pose.posed = time_option->count() > 0;
+        if (export_pose.posed)
+            if (const int refused = check_export_time(path, time_text, export_pose.seconds)) return refused;
+    }
     emesh::MappedFile file;
     // Validation reads every byte: map all pages at once instead of faulting them in one by one.
     const auto prefault = *validate ? emesh::MappedFile::Prefault::all : emesh::MappedFile::Prefault::lazy;
     if (emesh::Error e = file.map(path, prefault)) return fail(inkfin::kExitIo, path, e.message);
-    const int status = run_command(path, file, bool(*validate), bool(*info), kind, json, export_path);
+    const int status = run_command(path, file, bool(*validate), bool(*info), kind, json, export_path, export_pose);
     if (emesh::Error e = file.check_unchanged()) return fail(inkfin::kExitIo, path, e.message);
     return status;
 }

@@ -16,7 +16,8 @@ inkfin_add_gtest(test_cli
     usage_messages_test.cpp
     depfile_test.cpp
     hard_edges_cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
+    emesh_export_time_test.cpp
+  LIBS nlohmann_json::nlohmann_json inkfin_format)
 add_dependencies(test_cli inkbake emesh)
 # The git the build's revision came from (empty when there was none), to check --version against.
 if(GIT_FOUND)
