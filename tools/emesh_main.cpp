@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
             {"vertices", "render_vertices", "triangles", "edges", "metadata", "field", "marks", "smoothed_normals"}));
     dump->add_flag("--json", json, "JSON output (the only format)");
     std::string export_path;
-    CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles)");
+    CLI::App* exporter = app.add_subcommand("export", "Write the mesh as a Wavefront OBJ (positions, normals, triangles), at rest or posed (--time)");
     exporter->add_option("file", path, "The .emesh file")->required();
     exporter->add_option("output", export_path, "The .obj to write (replaced atomically; a symlink is written through), or - for standard output")->required();
     ExportPose export_pose;
