@@ -30,7 +30,8 @@ struct Rig {
 
     static Rig from(const emesh::View& view);
     bool empty() const { return joints.empty(); }
-    // A clip by name, or by index written as a number ("0", "2"); -1 when there is none such.
+    // A clip by name, or by index written as a number ("0", "2"); -1 when there is none such. A
+    // name wins: a clip named "2" is that clip, wherever it is.
     int find_clip(const std::string& name_or_index) const;
 };
 
@@ -43,8 +44,9 @@ struct Pose {
 
 // The rest pose (every node at its rest transform, the default weights) when clip < 0 (or past
 // the last clip); else the clip at `seconds` (samplers clamp before their first key and after
-// their last: play a loop by passing seconds modulo the clip's duration). Computed in double,
-// rounded to float at the end.
+// their last: play a loop by passing seconds modulo the clip's duration). `seconds` is placed
+// among the keys as the f32 it rounds to (key times are f32: a time typed as 0.1 is at a key
+// stored as 0.1f). Computed in double, rounded to float at the end.
 Pose evaluate(const Rig& rig, int clip, double seconds);
 
 // One sampler's value at `seconds` (components floats; rotations normalized), for the tests.
