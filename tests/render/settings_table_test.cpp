@@ -96,7 +96,7 @@ TEST(InkviewSettingsTable, EveryNumberIsRefusedJustOutsideItsRangeAndTakesItsEnd
             if (!closed || end == kNone) continue;
             const inkfin::ParseResult r = parse({"m.emesh", "--headless", "-o", "o.png", c.flag, number_text(end)});
             ASSERT_FALSE(r.exit_code) << end;
-            EXPECT_EQ(inkfin::setting_value(inkfin::setting_named(c.flag), r.options.render), number_text(end));
+            EXPECT_EQ(std::stod(inkfin::setting_value(inkfin::setting_named(c.flag), r.options.render)), end);
         }
     }
 }
