@@ -69,6 +69,20 @@ size_t render_vertex_count(const emesh::View& view) {
 
 }  // namespace
 
+// The clips as `emesh info` lists them: META's names when it holds one string per clip, else
+// "clip N" (SPEC.md), and each duration in seconds.
+json clip_list(const emesh::View& view, const Metadata& meta) {
+    const emesh::JsonValue* names = meta.valid ? meta.value.find("clips") : nullptr;
+    const bool named = names && names->type == emesh::JsonValue::Type::array && names->items.size() == view.clips.size;
+    json list = json::array();
+    for (size_t i = 0; i < view.clips.size; ++i) {
+        const bool has_name = named && names->items[i].type == emesh::JsonValue::Type::string;
+        list.push_back({{"name", has_name ? names->items[i].string : "clip " + std::to_string(i)},
+                        {"duration", view.clips[i].duration}});
+    }
+    return list;
+}
+
 int run_info(const std::string& path, const emesh::View& view, bool as_json) {
     const emesh::Header& h = *view.header;
     const EdgeCounts c = count_edges(view);
@@ -77,6 +91,7 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
     json metadata = nullptr;
     if (meta.valid) metadata = json::parse(view.metadata.begin(), view.metadata.end(), nullptr, false);
     if (metadata.is_discarded()) metadata = nullptr;
+    const json clips = clip_list(view, meta);
     if (as_json) {
         json out = {
             {"file", path},
@@ -95,6 +110,9 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
             {"bbox_min", {h.bbox_min[0], h.bbox_min[1], h.bbox_min[2]}},
             {"bbox_max", {h.bbox_max[0], h.bbox_max[1], h.bbox_max[2]}},
             {"radius", h.radius},
+            {"joints", view.joints.size},
+            {"morph_targets", view.morph_targets.size},
+            {"clips", clips},
             {"sections", section_table(view)},
             {"metadata", metadata},
         };
@@ -115,6 +133,12 @@ int run_info(const std::string& path, const emesh::View& view, bool as_json) {
            (unsigned long long)c.crease, (unsigned long long)c.diagonal, (unsigned long long)c.inconsistent);
     printf("  bounds     [%g, %g, %g] .. [%g, %g, %g], radius %g\n", h.bbox_min[0], h.bbox_min[1], h.bbox_min[2],
            h.bbox_max[0], h.bbox_max[1], h.bbox_max[2], h.radius);
+    if (view.animated()) {
+        printf("  animation  %zu joints (%u influences a vertex), %zu morph targets, %zu clips\n", view.joints.size,
+               view.influences_per_vertex, view.morph_targets.size, view.clips.size);
+        for (const json& clip : clips)
+            printf("  clip       %s, %g s\n", clip["name"].get<std::string>().c_str(), clip["duration"].get<double>());
+    }
     const emesh::JsonValue* source = meta.value.find("source");
     if (source && source->type == emesh::JsonValue::Type::string)
         printf("  source     %s\n", source->string.c_str());
