@@ -14,7 +14,7 @@ enum class EmeshUse { reads, writes };
 
 // Two lines (no final line break), e.g.
 //   inkbake 0.1.0 (revision 5ad1215-dirty)
-//   .emesh format: writes 1.0 to 1.3 (the lowest minor a file's sections need), reads 1.x (1.3 and older in full)
+//   .emesh format: writes 1.0 to 1.4 (the lowest minor a file's sections need), reads 1.x (1.4 and older in full)
 std::string version_text(const char* program, EmeshUse use);
 
 }  // namespace inkfin

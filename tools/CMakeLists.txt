@@ -20,6 +20,8 @@ add_library(inkbake_import STATIC
   import/gltf_json_prepass.cpp
   import/gltf_load.cpp
   import/gltf_primitive.cpp
+  import/gltf_rig.cpp
+  import/gltf_posed.cpp
   import/gltf_scene.cpp
   import/gltf_transform.cpp
   import/file_bytes.cpp
@@ -49,6 +51,7 @@ add_library(inkbake_core STATIC
   bake/direction_field.cpp
   bake/smoothed_normals.cpp
   bake/poisson_seeds.cpp
+  bake/animation_bake.cpp
   bake/bake.cpp
   bake/metadata.cpp
 )

@@ -77,6 +77,11 @@ void print_stats(const std::string& output, const inkbake::BakedMesh& m, double 
                m.field.size(), (unsigned long long)s.field_undirected_vertices);
     if (!m.seeds.empty())
         printf("  seeds       %zu, closest two %.6g apart\n", m.seeds.size(), s.seed_spacing);
+    if (!m.animation.empty())
+        printf("  animation   %zu joints (%u influences a vertex), %zu morph targets, %zu clips; %llu source vertices "
+               "welded with other skin or morph data (the first kept)\n",
+               m.animation.joints.size(), m.animation.influences, m.animation.targets.size(), m.animation.clips.size(),
+               (unsigned long long)s.animation_differing_sources);
     printf("  time        import %.1f ms, bake %.1f ms, write %.1f ms\n", import_ms, bake_ms, write_ms);
     printf("  stages     ");
     for (const inkbake::StageTime& t : m.stage_times) printf(" %s %.1f ms", t.stage, t.ms);

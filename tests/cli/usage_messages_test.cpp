@@ -69,8 +69,8 @@ TEST(EmeshUsage, AnUnknownCommandIsNamedWithTheList) {
 // "inkbake 0.1.0 (revision v0.1-3-gabc1234-dirty)" then the format line.
 void expect_version_shape(const std::string& program, const std::string& out, bool writes) {
     const std::string format_line =
-        writes ? R"(\.emesh format: writes 1\.0 to 1\.3 \(the lowest minor a file's sections need\), reads 1\.x \(1\.3 and older in full\))"
-               : R"(\.emesh format: reads 1\.x \(1\.3 and older in full\))";
+        writes ? R"(\.emesh format: writes 1\.0 to 1\.4 \(the lowest minor a file's sections need\), reads 1\.x \(1\.4 and older in full\))"
+               : R"(\.emesh format: reads 1\.x \(1\.4 and older in full\))";
     const std::regex shape(program + R"( [0-9]+\.[0-9]+\.[0-9]+ \(revision ([^ ()]+)\)\n)" + format_line + "\n");
     std::smatch match;
     ASSERT_TRUE(std::regex_match(out, match, shape)) << out;

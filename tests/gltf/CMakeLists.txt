@@ -15,3 +15,11 @@ inkfin_add_gtest(test_gltf
     gltf_bad_files_test.cpp
   LIBS inkbake_import nlohmann_json::nlohmann_json
 )
+
+# Animated glTF through the whole bake into format 1.4 (the bake pipeline and the format).
+inkfin_add_gtest(test_gltf_bake
+  SOURCES
+    gltf_test_support.cpp
+    gltf_animation_bake_test.cpp
+  LIBS inkbake_core nlohmann_json::nlohmann_json
+)

@@ -203,6 +203,19 @@ TEST(GltfBadInput, BrokenSectionsTheBakeIgnoresCannotFailTheLoad) {
     EXPECT_TRUE(
         has_warning(result.soup, "textures, cameras, lights ignored: only geometry is baked"))
         << all_warnings(result.soup);
+    // Skins are kept since format 1.4; a malformed one is dropped by name instead.
+    EXPECT_TRUE(has_warning(result.soup, "skins dropped: skin 0 has no list of joints")) << all_warnings(result.soup);
+}
+
+TEST(GltfBadInput, AMalformedAnimationIsDroppedNotTheFile) {
+    TempDir dir;
+    Json doc = one_triangle_document();
+    doc["animations"] = Json::array({{{"channels", Json::array({{{"sampler", 0}}})}, {"samplers", Json::array()}}});
+    const Imported result = import_document(dir, doc);
+    ASSERT_FALSE(result.error) << result.error.message;
+    EXPECT_EQ(result.soup.polygon_count(), 1u);
+    EXPECT_TRUE(has_warning(result.soup, "animation 0 dropped: its channels or samplers lack required fields"))
+        << all_warnings(result.soup);
 }
 
 TEST(GltfBadInput, GpuInstancingIsReportedAsIgnored) {

@@ -147,14 +147,14 @@ TEST(GltfSamples, ExternalBufferWithMorphTargetsAndAnimation) {
     ASSERT_FALSE(cube.error) << cube.error.message;
     EXPECT_EQ(cube.soup.positions.size(), 24u);
     EXPECT_EQ(cube.soup.polygon_count(), 12u);
-    // A cube of half-size 0.01, turned 180 degrees about (0, 1, -1) and scaled by 100; the base
-    // shape, not a morph target, is what is baked.
+    // A cube of half-size 0.01, turned 180 degrees about (0, 1, -1) and scaled by 100; its
+    // default weights are 0, so the rest pose is the base shape. The targets and the clip are
+    // kept (the bake's tests check what becomes of them).
     expect_bounds(cube.soup, {-1, -1, -1}, {1, 1, 1}, 1e-4f);
     expect_outward_winding(cube.soup, {0, 0, 0});
     expect_normals_agree_with_winding(cube.soup);
-    EXPECT_TRUE(has_warning(cube.soup, "morph targets ignored: baked as the base shape"))
-        << all_warnings(cube.soup);
-    EXPECT_TRUE(has_warning(cube.soup, "animations ignored")) << all_warnings(cube.soup);
+    ASSERT_TRUE(cube.soup.animation) << all_warnings(cube.soup);
+    EXPECT_FALSE(has_warning(cube.soup, "ignored: baked")) << all_warnings(cube.soup);
 }
 
 TEST(GltfSamples, FoxHasNoNormalsAndNoIndices) {
@@ -169,9 +169,9 @@ TEST(GltfSamples, FoxHasNoNormalsAndNoIndices) {
     for (uint32_t c = 0; c < fox.soup.corner_position.size(); ++c) {
         ASSERT_EQ(fox.soup.corner_position[c], c);
     }
-    EXPECT_TRUE(has_warning(fox.soup, "skins ignored: baked in bind pose"))
-        << all_warnings(fox.soup);
-    EXPECT_TRUE(has_warning(fox.soup, "animations ignored")) << all_warnings(fox.soup);
+    // The skin and the clips are kept (soup.animation), no longer ignored with a warning.
+    EXPECT_TRUE(fox.soup.animation) << all_warnings(fox.soup);
+    EXPECT_FALSE(has_warning(fox.soup, "ignored: baked")) << all_warnings(fox.soup);
 }
 
 TEST(GltfSamples, CountsOfTheOtherSamples) {

@@ -202,16 +202,21 @@ TEST(GltfScene, WithoutScenesEveryRootNodeIsShownOnce) {
     EXPECT_EQ(result.soup.positions[6].x, 9.0f);
 }
 
-TEST(GltfScene, SkinnedMeshIsBakedInBindPoseIgnoringItsNodeTransform) {
+// glTF 2.0: a skinned mesh is placed by its joints (global transform times inverse bind
+// matrix), its own node's transform ignored. Here the joint is an untransformed node 1 without
+// inverse bind matrices: the mesh stays where its vertices are, whatever node 0 says. (It has
+// no JOINTS_0 either, so its vertices' weights sum to 0: SPEC.md binds them to its own node so
+// that at rest they stay at their bind positions.)
+TEST(GltfScene, SkinnedMeshIgnoresItsNodeTransform) {
     TempDir dir;
-    Json doc = scene_document(Json::array({{{"mesh", 0}, {"skin", 0}, {"translation", {7, 7, 7}}}}),
-                              Json::array({{{"nodes", {0}}}}));
-    doc["skins"] = Json::array({{{"joints", {0}}}});
+    Json doc = scene_document(Json::array({{{"mesh", 0}, {"skin", 0}, {"translation", {7, 7, 7}}}, Json::object()}),
+                              Json::array({{{"nodes", {0, 1}}}}));
+    doc["skins"] = Json::array({{{"joints", {1}}}});
     const Imported result = import_document(dir, doc);
     ASSERT_FALSE(result.error) << result.error.message;
     expect_point(result.soup.positions[1], {1, 0, 0});
-    EXPECT_TRUE(has_warning(result.soup, "skins ignored: baked in bind pose"))
-        << all_warnings(result.soup);
+    EXPECT_TRUE(result.soup.animation);
+    EXPECT_FALSE(has_warning(result.soup, "skins ignored")) << all_warnings(result.soup);
 }
 
 TEST(GltfScene, DeepHierarchyNeedsNoDeepRecursion) {

@@ -358,7 +358,7 @@ TEST(InkviewCommandLine, VersionSaysProgramFormatAndRevision) {
     const std::string out = ::testing::internal::GetCapturedStdout();
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_TRUE(std::regex_match(out, std::regex(R"(inkview [0-9]+\.[0-9]+\.[0-9]+ \(revision [^ ()]+\)\n)"
-                                                 R"(\.emesh format: reads 1\.x \(1\.3 and older in full\)\n)")))
+                                                 R"(\.emesh format: reads 1\.x \(1\.4 and older in full\)\n)")))
         << out;
 }
 

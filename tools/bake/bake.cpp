@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
+#include "animation_bake.h"
 #include "creases.h"
 #include "curvature.h"
 #include "diagonals.h"
@@ -20,6 +22,7 @@
 #include "topology.h"
 #include "triangulate.h"
 #include "weld.h"
+#include "soup_animation.h"
 
 namespace inkbake {
 namespace {
@@ -92,14 +95,27 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     st.input_positions = soup.positions.size();
     st.input_polygons = soup.polygon_count();
 
+    std::shared_ptr<SoupAnimation> animation = std::move(soup.animation);
+    if (animation && options.subdivide_levels > 0) {
+        out.warnings.push_back("animation dropped: --subdivide makes new vertices, which have no skin or morph data");
+        animation.reset();
+    }
     if (options.up == UpAxis::z) {
         turn_z_up_to_y_up(soup.positions);
         turn_z_up_to_y_up(soup.normals);
+        if (animation) turn_rig_z_up_to_y_up(*animation);
     }
 
     stage("weld", 0.1);
     WeldResult weld = weld_positions(soup.positions, options.weld_epsilon);
     st.welded_positions = weld.positions.size();
+    // The first source position of each welded one gives it its animation data.
+    std::vector<uint32_t> first_source;
+    if (animation) {
+        first_source.assign(weld.positions.size(), emesh::kNoIndex);
+        for (size_t i = weld.remap.size(); i-- > 0;) first_source[weld.remap[i]] = uint32_t(i);
+        st.animation_differing_sources = count_differing_sources(*animation, weld.remap, first_source);
+    }
     for (const Vec3f& p : soup.positions)
         if (!finite(p)) ++st.nonfinite_positions;
 
@@ -175,9 +191,11 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
     for (const SoupTriangle& t : tris)
         for (uint32_t v : t.v) compact[v] = 0;
     out.vertices.reserve(size_t(std::count(compact.begin(), compact.end(), 0u)));
+    std::vector<uint32_t> source_of_vertex;
     for (size_t i = 0; i < compact.size(); ++i) {
         if (compact[i] == emesh::kNoIndex) continue;
         compact[i] = uint32_t(out.vertices.size());
+        if (animation) source_of_vertex.push_back(first_source[i]);
         emesh::Vertex v{};
         v.position[0] = weld.positions[i].x;
         v.position[1] = weld.positions[i].y;
@@ -268,6 +286,13 @@ BakeError bake(PolygonSoup&& soup, const BakeOptions& options, BakedMesh& out, c
                                                 split ? out.render_triangles : out.triangles, options.simplify_scales,
                                                 double(radius));
     }
+    if (animation) {
+        stage("animation", 0.97);
+        out.animation = bake_animation(*animation, source_of_vertex, out.vertices, out.render_vertices, out.render_map);
+        if (st.animation_differing_sources)
+            out.warnings.push_back(plural(st.animation_differing_sources, "source vertex", "source vertices") +
+                                   " welded into a vertex with other skin or morph data: the first in source order kept");
+    }
     stage("done", 1.0);
     return {};
 }
@@ -293,6 +318,31 @@ emesh::Error write_baked(const std::string& path, const BakedMesh& mesh, const s
     if (!mesh.smoothed_normals.empty())
         input.sections.push_back({emesh::kTagSmoothedNormals, sizeof(uint32_t), mesh.smoothed_normals.size(),
                                   mesh.smoothed_normals.data()});
+    // Skins, morph targets and clips make a 1.4 file; a still source has none of them.
+    const BakedAnimation& a = mesh.animation;
+    if (!a.empty()) {
+        auto add = [&](uint32_t tag, uint32_t stride, uint64_t count, const void* data) {
+            input.sections.push_back({tag, stride, count, data});
+        };
+        add(emesh::kTagNodes, sizeof(emesh::Node), a.nodes.size(), a.nodes.data());
+        add(emesh::kTagJoints, sizeof(emesh::Joint), a.joints.size(), a.joints.data());
+        add(emesh::kTagSkin, uint32_t(sizeof(emesh::Influence)) * a.influences, mesh.vertices.size(), a.skin.data());
+        add(emesh::kTagBind, sizeof(emesh::Vertex), a.bind.size(), a.bind.data());
+        if (!mesh.render_vertices.empty())
+            add(emesh::kTagRenderBind, sizeof(emesh::Vec3), a.render_bind.size(), a.render_bind.data());
+        if (!a.targets.empty()) {
+            add(emesh::kTagMorphTargets, sizeof(emesh::MorphTarget), a.targets.size(), a.targets.data());
+            add(emesh::kTagMorphDeltas, sizeof(emesh::Vertex), a.morph_deltas.size(), a.morph_deltas.data());
+            if (!mesh.render_vertices.empty())
+                add(emesh::kTagRenderMorphDeltas, sizeof(emesh::Vec3), a.render_morph_deltas.size(), a.render_morph_deltas.data());
+        }
+        if (!a.clips.empty()) {
+            add(emesh::kTagClips, sizeof(emesh::Clip), a.clips.size(), a.clips.data());
+            add(emesh::kTagChannels, sizeof(emesh::Channel), a.channels.size(), a.channels.data());
+            add(emesh::kTagSamplers, sizeof(emesh::Sampler), a.samplers.size(), a.samplers.data());
+            add(emesh::kTagKeys, sizeof(float), a.keys.size(), a.keys.data());
+        }
+    }
     // A smooth mesh has none, and stays a 1.0 or 1.1 file byte for byte; with them it is 1.2.
     input.render_vertices = {mesh.render_vertices.data(), mesh.render_vertices.size()};
     input.render_map = {mesh.render_map.data(), mesh.render_map.size()};

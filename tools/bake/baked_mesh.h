@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "animation_bake.h"
 #include "emesh.h"
 #include "polygon_soup.h"
 #include "uninitialized_allocator.h"
@@ -63,6 +64,9 @@ struct BakeStats {
     uint64_t dropped_given_normals = 0;     // given normals ignored because the surface was subdivided
     uint64_t field_undirected_vertices = 0; // vertices where the field solve gave no direction
     double seed_spacing = 0;                // every two seeds are at least this far apart (3D)
+    // Source positions welded into a vertex whose skin or morph data differ from the first
+    // one's (which the vertex keeps): SPEC.md's "first in source order" rule.
+    uint64_t animation_differing_sources = 0;
 };
 
 // Wall-clock milliseconds per bake stage, for -v; never written into the file (bakes must be
@@ -90,6 +94,8 @@ struct BakedMesh {
     // SNRM: the drawn vertices' normals (render_vertices when there are any, else vertices)
     // smoothed at each of BakeOptions::simplify_scales; empty without.
     std::vector<uint32_t> smoothed_normals;
+    // Format 1.4's skins, morph targets and clips; empty for a still source.
+    BakedAnimation animation;
     BakeStats stats;
     std::vector<StageTime> stage_times;
     std::vector<std::string> warnings;

@@ -130,7 +130,16 @@ std::string bake_metadata(const std::string& source_name, const BakeOptions& o, 
         snprintf(buf, sizeof buf, "%.9g", s.seed_spacing);
         j += "," + field("seeds", m.seeds.size()) + ",\"seed_spacing\":" + buf;
     }
+    const BakedAnimation& a = m.animation;
+    if (!a.empty())
+        j += "," + field("joints", a.joints.size()) + "," + field("morph_targets", a.targets.size()) + "," +
+             field("clips", a.clips.size()) + "," + field("animation_differing_sources", s.animation_differing_sources);
     j += "}";
+    if (!a.empty()) {  // the clips' names, in CLIP order (SPEC.md)
+        j += ",\"clips\":[";
+        for (size_t i = 0; i < a.clip_names.size(); ++i) j += (i ? "," : "") + json_string(sanitize_utf8(a.clip_names[i]));
+        j += "]";
+    }
     j += "}";
     return j;
 }

@@ -9,7 +9,11 @@
 //   gltf_scene         node graph checks, default scene, world transforms
 //   gltf_primitive     modes to triangles, through gltf_accessor (checked reads) or gltf_draco
 //   gltf_geometry      world-space placement into the soup
+//   gltf_rig           skins, nodes, morph targets and clips (format 1.4's rig), and each
+//                      instance posed at rest into the soup with its animation data
+//                      (gltf_posed), for a file that has any of them
 // Everything that can fail on bad data runs before the soup is touched.
+#include <memory>
 #include <new>
 #include <utility>
 
@@ -20,8 +24,10 @@
 #include "gltf_json_prepass.h"
 #include "gltf_load.h"
 #include "gltf_primitive.h"
+#include "gltf_rig.h"
 #include "gltf_scene.h"
 #include "importers.h"
+#include "soup_animation.h"
 
 namespace inkbake {
 namespace {
@@ -30,6 +36,9 @@ namespace {
 struct DecodedScene {
     std::vector<gltf::MeshInstance> instances;
     std::vector<gltf::MeshGeometry> meshes;  // indexed like the file's meshes
+    // With skins, morph targets or clips: the rig and how each instance is bound to it.
+    std::shared_ptr<SoupAnimation> rig;
+    std::vector<gltf::InstanceBinding> bindings;
 };
 
 ImportError decode_scene(const std::string& path, DecodedScene& scene,
@@ -50,6 +59,7 @@ ImportError decode_scene(const std::string& path, DecodedScene& scene,
     if (ImportError error = gltf::collect_mesh_instances(model, scene.instances, warnings)) {
         return error;
     }
+    const bool animated = gltf::has_animation(model, scene.instances);
     scene.meshes.resize(model.meshes.size());
     std::vector<bool> decoded(model.meshes.size(), false);
     gltf::SkippedModes skipped;
@@ -58,10 +68,15 @@ ImportError decode_scene(const std::string& path, DecodedScene& scene,
         if (decoded[mesh]) continue;
         decoded[mesh] = true;
         ImportError error =
-            gltf::decode_mesh(model, instance.mesh, scene.meshes[mesh], skipped, warnings);
+            gltf::decode_mesh(model, instance.mesh, animated, scene.meshes[mesh], skipped, warnings);
         if (error) return error;
     }
     skipped.describe(warnings);
+    if (animated) {
+        scene.rig = std::make_shared<SoupAnimation>();
+        if (ImportError error = gltf::build_rig(model, scene.instances, scene.meshes, *scene.rig, scene.bindings, warnings))
+            return error;
+    }
     return {};
 }
 
@@ -76,8 +91,20 @@ ImportError import_into(const std::string& path, PolygonSoup& out) {
     }
     if (ImportError error = gltf::check_fits(out, growth)) return error;
     gltf::reserve(out, growth);
-    for (const gltf::MeshInstance& instance : scene.instances) {
-        gltf::append_instance(scene.meshes[size_t(instance.mesh)], instance.world, out);
+    if (scene.rig && out.positions.empty()) {
+        // The soup's positions are then the rest pose, each with its animation data.
+        for (size_t i = 0; i < scene.instances.size(); ++i) {
+            const int mesh = scene.instances[i].mesh;
+            if (ImportError error = gltf::append_posed_instance(scene.meshes[size_t(mesh)], scene.bindings[i], mesh,
+                                                                *scene.rig, out))
+                return error;
+        }
+        out.animation = std::move(scene.rig);
+    } else {
+        if (scene.rig) warnings.push_back("animation dropped: the soup already holds another file's positions");
+        for (const gltf::MeshInstance& instance : scene.instances) {
+            gltf::append_instance(scene.meshes[size_t(instance.mesh)], instance.world, out);
+        }
     }
     for (std::string& warning : warnings) out.warnings.push_back(std::move(warning));
     return {};
@@ -121,7 +148,10 @@ ImportError import_gltf(const std::string& path, PolygonSoup& out) {
     } catch (...) {
         error = invalid_input("unexpected failure");
     }
-    if (error) before.restore(out);
+    if (error) {
+        before.restore(out);
+        out.animation.reset();  // only an animated import sets it, and only on success
+    }
     return error;
 }
 

@@ -148,7 +148,21 @@ bool index_component_allowed(int t) {
 }
 
 int component_count(int type) {
-    return type == TINYGLTF_TYPE_SCALAR ? 1 : type == TINYGLTF_TYPE_VEC3 ? 3 : 0;
+    switch (type) {
+        case TINYGLTF_TYPE_SCALAR: return 1;
+        case TINYGLTF_TYPE_VEC3: return 3;
+        case TINYGLTF_TYPE_VEC4: return 4;
+        case TINYGLTF_TYPE_MAT4: return 16;
+        default: return 0;
+    }
+}
+
+// Animation data and weights: FLOAT, or normalized integers (KHR_mesh_quantization and the
+// animation section allow them for weights and rotations; read_element_floats checks the flag).
+bool float_or_normalized_allowed(int t) { return vec3_component_allowed(t); }
+
+bool joint_component_allowed(int t) {
+    return t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 }
 
 // An accessor whose layout and bounds have been checked, ready to be walked.
@@ -293,6 +307,43 @@ ImportError read_vec3_attribute(const tinygltf::Model& model, int accessor,
                       read_component(p + step, type, normalized),
                       read_component(p + 2 * step, type, normalized)};
         }
+    });
+}
+
+ImportError read_element_floats(const tinygltf::Model& model, int accessor, const std::string& where,
+                                int type, std::vector<float>& out) {
+    const ElementRule rule{"animation data or weights", type, &float_or_normalized_allowed};
+    CheckedAccessor checked;
+    if (ImportError error = check_accessor(model, accessor, where, rule, checked)) return error;
+    const int component = checked.accessor->componentType;
+    const bool normalized = checked.accessor->normalized;
+    if (component != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized) {
+        return invalid_input(checked.what + ": component type " + component_name(component) +
+                             " must be normalized here");
+    }
+    // A MAT4 of FLOAT has no column padding; integer MAT4s are refused by the rule's type use.
+    if (type == TINYGLTF_TYPE_MAT4 && component != TINYGLTF_COMPONENT_TYPE_FLOAT) {
+        return invalid_input(checked.what + ": MAT4 must be FLOAT");
+    }
+    const size_t n = size_t(component_count(type)), step = component_size(component);
+    out.assign(checked.count * n, 0.0f);
+    return for_each_element(checked, [&](size_t i, const unsigned char* p) {
+        if (!p) return;
+        for (size_t c = 0; c < n; ++c) out[i * n + c] = read_component(p + c * step, component, normalized);
+    });
+}
+
+ImportError read_joint_indices(const tinygltf::Model& model, int accessor, const std::string& where,
+                               std::vector<uint32_t>& out) {
+    static const ElementRule rule{"JOINTS", TINYGLTF_TYPE_VEC4, &joint_component_allowed};
+    CheckedAccessor checked;
+    if (ImportError error = check_accessor(model, accessor, where, rule, checked)) return error;
+    const int component = checked.accessor->componentType;
+    const size_t step = component_size(component);
+    out.assign(checked.count * 4, 0);
+    return for_each_element(checked, [&](size_t i, const unsigned char* p) {
+        if (!p) return;
+        for (size_t c = 0; c < 4; ++c) out[i * 4 + c] = read_uint(p + c * step, component);
     });
 }
 

@@ -36,5 +36,16 @@ ImportError read_vec3_attribute(const tinygltf::Model& model, int accessor,
 ImportError read_indices(const tinygltf::Model& model, int accessor, const std::string& where,
                          std::vector<uint32_t>& out);
 
+// An accessor of `type` (TINYGLTF_TYPE_SCALAR, VEC3, VEC4 or MAT4) as floats, the components of
+// each element in order: FLOAT, or normalized integers (weights, quantized rotations); MAT4 only
+// as FLOAT. Sparse accessors are applied.
+ImportError read_element_floats(const tinygltf::Model& model, int accessor, const std::string& where,
+                                int type, std::vector<float>& out);
+
+// A JOINTS_n attribute: VEC4 of UNSIGNED_BYTE or UNSIGNED_SHORT, four per element. Not
+// range-checked here: only the skin knows how many joints there are.
+ImportError read_joint_indices(const tinygltf::Model& model, int accessor, const std::string& where,
+                               std::vector<uint32_t>& out);
+
 }  // namespace gltf
 }  // namespace inkbake

@@ -19,8 +19,10 @@ constexpr const char* kDracoExtension = "KHR_draco_mesh_compression";
 
 // Decodes positions, normals (when the extension maps NORMAL) and triangles. `where` starts
 // error messages ("mesh 0 primitive 0").
+// The stream's triangles, POSITION and NORMAL; with `animation`, also every JOINTS_n and
+// WEIGHTS_n set the extension maps (PrimitiveGeometry's layout).
 ImportError decode_draco_primitive(const tinygltf::Model& model, const tinygltf::Value& extension,
-                                   const std::string& where, PrimitiveGeometry& out);
+                                   const std::string& where, bool animation, PrimitiveGeometry& out);
 
 }  // namespace gltf
 }  // namespace inkbake

@@ -18,6 +18,14 @@ struct PrimitiveGeometry {
     std::vector<Vec3f> positions;
     std::vector<Vec3f> normals;       // empty, or one per position
     std::vector<uint32_t> triangles;  // three indices into positions per triangle, glTF winding
+    // Read only from a file with skins, morph targets or clips (decode_mesh's `animation`):
+    // JOINTS_n and WEIGHTS_n of every set n, 4 per set and position, position by position
+    // (position p's are [p * 4 * influence_sets, ...)); and per morph target its POSITION and
+    // NORMAL deltas, each empty or one per position.
+    size_t influence_sets = 0;
+    std::vector<uint32_t> joints;
+    std::vector<float> weights;
+    std::vector<std::vector<Vec3f>> target_positions, target_normals;
 };
 
 struct MeshGeometry {

@@ -117,16 +117,7 @@ void for_each_primitive(Json& root, Visit visit) {
 }
 
 void note_ignored_features(Json& root, std::vector<std::string>& warnings) {
-    if (has_nonempty_array(root, "skins")) warnings.push_back("skins ignored: baked in bind pose");
-    bool morph_targets = false;
-    for_each_primitive(root, [&](Json& primitive) {
-        morph_targets = morph_targets || has_nonempty_array(primitive, "targets");
-    });
-    if (morph_targets) warnings.push_back("morph targets ignored: baked as the base shape");
-    if (has_nonempty_array(root, "animations")) {
-        warnings.push_back("animations ignored: baked with the nodes' static transforms");
-    }
-
+    // Skins, morph targets and animations are kept (gltf_rig.h): nothing to say about them.
     std::string appearance;
     auto add = [&](const char* what) {
         appearance += (appearance.empty() ? "" : ", ") + std::string(what);
@@ -150,14 +141,69 @@ void note_ignored_features(Json& root, std::vector<std::string>& warnings) {
 
 void remove_ignored_features(Json& root) {
     for (const char* key :
-         {"images", "textures", "samplers", "materials", "animations", "skins", "cameras"}) {
+         {"images", "textures", "samplers", "materials", "cameras"}) {
         root.erase(key);
     }
     auto extensions = root.find("extensions");
     if (extensions != root.end() && extensions->is_object()) {
         extensions->erase("KHR_lights_punctual");
     }
-    // A skinned node keeps its `skin` index: the importer reads it to know the mesh is skinned.
+    // "samplers" here are the textures'; an animation's samplers live inside it and stay.
+}
+
+bool is_integer(const Json& object, const char* key) {
+    auto it = object.find(key);
+    return it != object.end() && it->is_number_integer();
+}
+
+// tinygltf refuses a whole file for one malformed skin or animation, which the bake could lose
+// with a warning instead. An animation without its required fields is removed (nothing refers
+// to animations by index); a malformed skin removes every skin and the nodes' references to
+// them (skins are referred to by index), leaving the meshes placed by their nodes.
+void drop_malformed_animation(Json& root, std::vector<std::string>& warnings) {
+    auto skins = root.find("skins");
+    if (skins != root.end()) {
+        bool malformed = !skins->is_array();
+        for (size_t i = 0; !malformed && i < skins->size(); ++i) {
+            const Json& skin = (*skins)[i];
+            malformed = !skin.is_object() || !skin.contains("joints") || !skin["joints"].is_array() || skin["joints"].empty();
+            for (size_t j = 0; !malformed && j < skin["joints"].size(); ++j) malformed = !skin["joints"][j].is_number_integer();
+            if (malformed) warnings.push_back("skins dropped: skin " + std::to_string(i) + " has no list of joints");
+        }
+        if (malformed) {
+            root.erase("skins");
+            auto nodes = root.find("nodes");
+            if (nodes != root.end() && nodes->is_array())
+                for (Json& node : *nodes)
+                    if (node.is_object()) node.erase("skin");
+        }
+    }
+    auto animations = root.find("animations");
+    if (animations == root.end()) return;
+    if (!animations->is_array()) {
+        warnings.push_back("animations dropped: \"animations\" is not an array");
+        root.erase("animations");
+        return;
+    }
+    Json kept = Json::array();
+    for (size_t a = 0; a < animations->size(); ++a) {
+        const Json& anim = (*animations)[a];
+        bool ok = anim.is_object() && anim.contains("channels") && anim["channels"].is_array() && anim.contains("samplers") &&
+                  anim["samplers"].is_array();
+        for (size_t c = 0; ok && c < anim["channels"].size(); ++c) {
+            const Json& ch = anim["channels"][c];
+            ok = ch.is_object() && is_integer(ch, "sampler") && ch.contains("target") && ch["target"].is_object() &&
+                 ch["target"].contains("path") && ch["target"]["path"].is_string();
+        }
+        for (size_t s = 0; ok && s < anim["samplers"].size(); ++s) {
+            const Json& sm = anim["samplers"][s];
+            ok = sm.is_object() && is_integer(sm, "input") && is_integer(sm, "output");
+        }
+        if (ok) kept.push_back(anim);
+        else warnings.push_back("animation " + std::to_string(a) + " dropped: its channels or samplers lack required fields");
+    }
+    // Nothing refers to an animation by index; an unnamed one kept is named by its new place.
+    (*animations) = std::move(kept);
 }
 
 // The indices of a Draco primitive live in the Draco stream; the accessor that stands for them
@@ -189,6 +235,7 @@ ImportError prepare_json(const char* json, size_t size, std::string& prepared,
 
     note_ignored_features(root, warnings);
     remove_ignored_features(root);
+    drop_malformed_animation(root, warnings);
     drop_draco_index_accessors(root);
     prepared = root.dump(-1, ' ', false, Json::error_handler_t::replace);
     return {};

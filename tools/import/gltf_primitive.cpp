@@ -79,13 +79,67 @@ ImportError decode_indexed(const tinygltf::Model& model, const tinygltf::Primiti
     return {};
 }
 
+// JOINTS_n with WEIGHTS_n for n = 0, 1, ... while both are there, and every morph target's
+// POSITION and NORMAL deltas: all one per position.
+ImportError decode_animation_attributes(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                                        const std::string& where, PrimitiveGeometry& out) {
+    const size_t n = out.positions.size();
+    std::vector<std::vector<uint32_t>> joints;
+    std::vector<std::vector<float>> weights;
+    for (int set = 0;; ++set) {
+        auto j = primitive.attributes.find("JOINTS_" + std::to_string(set));
+        auto w = primitive.attributes.find("WEIGHTS_" + std::to_string(set));
+        if (j == primitive.attributes.end() || w == primitive.attributes.end()) break;
+        const std::string jn = where + ": " + j->first, wn = where + ": " + w->first;
+        joints.emplace_back();
+        weights.emplace_back();
+        if (ImportError e = read_joint_indices(model, j->second, jn, joints.back())) return e;
+        if (ImportError e = read_element_floats(model, w->second, wn, TINYGLTF_TYPE_VEC4, weights.back())) return e;
+        if (joints.back().size() != 4 * n || weights.back().size() != 4 * n) {
+            return invalid_input(jn + " and " + w->first + " have " + std::to_string(joints.back().size() / 4) + " and " +
+                                 std::to_string(weights.back().size() / 4) + " elements, POSITION has " + std::to_string(n));
+        }
+    }
+    const size_t sets = joints.size();
+    out.influence_sets = sets;
+    out.joints.resize(n * 4 * sets);
+    out.weights.resize(n * 4 * sets);
+    for (size_t p = 0; p < n; ++p)
+        for (size_t s = 0; s < sets; ++s)
+            for (size_t c = 0; c < 4; ++c) {
+                out.joints[(p * sets + s) * 4 + c] = joints[s][p * 4 + c];
+                out.weights[(p * sets + s) * 4 + c] = weights[s][p * 4 + c];
+            }
+    for (size_t t = 0; t < primitive.targets.size(); ++t) {
+        const auto& target = primitive.targets[t];
+        out.target_positions.emplace_back();
+        out.target_normals.emplace_back();
+        for (const char* name : {"POSITION", "NORMAL"}) {
+            auto it = target.find(name);
+            if (it == target.end()) continue;
+            std::vector<Vec3f>& deltas = name[0] == 'P' ? out.target_positions.back() : out.target_normals.back();
+            const std::string what = where + ": target " + std::to_string(t) + " " + name;
+            if (ImportError e = read_vec3_attribute(model, it->second, what, deltas)) return e;
+            if (deltas.size() != n) {
+                return invalid_input(what + " has " + std::to_string(deltas.size()) + " elements, POSITION has " +
+                                     std::to_string(n));
+            }
+        }
+    }
+    return {};
+}
+
 ImportError decode_primitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                             const std::string& where, PrimitiveGeometry& out,
+                             const std::string& where, bool animation, PrimitiveGeometry& out,
                              std::vector<std::string>& warnings) {
     auto draco = primitive.extensions.find(kDracoExtension);
     if (draco != primitive.extensions.end()) {
         // The stream holds the connectivity as triangles, whatever the mode says.
-        return decode_draco_primitive(model, draco->second, where, out);
+        if (animation && !primitive.targets.empty()) {
+            // Draco reorders the points, and the targets' accessors follow the original order.
+            warnings.push_back(where + ": morph targets of a Draco primitive dropped (their order is not the stream's)");
+        }
+        return decode_draco_primitive(model, draco->second, where, animation, out);
     }
     auto position = primitive.attributes.find("POSITION");
     if (position == primitive.attributes.end()) {
@@ -108,6 +162,9 @@ ImportError decode_primitive(const tinygltf::Model& model, const tinygltf::Primi
         return invalid_input(where + ": " + std::to_string(out.positions.size()) +
                              " vertices, more than 32-bit indices can address");
     }
+    if (animation) {
+        if (ImportError error = decode_animation_attributes(model, primitive, where, out)) return error;
+    }
     if (primitive.indices != -1) return decode_indexed(model, primitive, where, out, warnings);
     note_leftover_vertices(primitive.mode, out.positions.size(), false, where, warnings);
     triangulate(
@@ -126,7 +183,7 @@ void SkippedModes::describe(std::vector<std::string>& warnings) const {
     }
 }
 
-ImportError decode_mesh(const tinygltf::Model& model, int mesh_index, MeshGeometry& out,
+ImportError decode_mesh(const tinygltf::Model& model, int mesh_index, bool animation, MeshGeometry& out,
                         SkippedModes& skipped, std::vector<std::string>& warnings) {
     const tinygltf::Mesh& mesh = model.meshes[size_t(mesh_index)];
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
@@ -143,7 +200,7 @@ ImportError decode_mesh(const tinygltf::Model& model, int mesh_index, MeshGeomet
                                  " is not a glTF primitive mode");
         }
         PrimitiveGeometry geometry;
-        if (ImportError error = decode_primitive(model, primitive, where, geometry, warnings)) {
+        if (ImportError error = decode_primitive(model, primitive, where, animation, geometry, warnings)) {
             return error;
         }
         if (!geometry.triangles.empty()) out.primitives.push_back(std::move(geometry));

@@ -23,8 +23,9 @@ struct SkippedModes {
 };
 
 // Decodes every primitive of mesh `mesh_index` (which must be in range). Index values are
-// checked against the primitive's vertex count.
-ImportError decode_mesh(const tinygltf::Model& model, int mesh_index, MeshGeometry& out,
+// checked against the primitive's vertex count. With `animation` (the file has skins, morph
+// targets or clips) the skin attributes and morph targets are read too.
+ImportError decode_mesh(const tinygltf::Model& model, int mesh_index, bool animation, MeshGeometry& out,
                         SkippedModes& skipped, std::vector<std::string>& warnings);
 
 }  // namespace gltf

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct Vec3f {
 
 constexpr uint32_t kNoNormal = 0xFFFFFFFFu;
 
+struct SoupAnimation;  // soup_animation.h
+
 struct PolygonSoup {
     std::vector<Vec3f> positions;      // as read (world space for scenes), may hold NaN/inf
     std::vector<Vec3f> normals;        // given normals, indexed by corner_normal
@@ -26,6 +29,9 @@ struct PolygonSoup {
     std::vector<uint32_t> corner_position;  // indices into positions, checked by the importer
     std::vector<uint32_t> corner_normal;    // empty, or one per corner (kNoNormal where none)
     std::vector<std::string> warnings;      // one line each, no file name, no "warning:" prefix
+    // Skins, morph targets and clips (glTF only); null for a still source. Per position, so
+    // positions are then the rest pose (soup_animation.h).
+    std::shared_ptr<SoupAnimation> animation;
 
     size_t polygon_count() const { return face_offsets.size() - 1; }
     // Appends one polygon; `normals` may be null (no given normals for it).
