@@ -51,6 +51,8 @@ inkfin_add_gtest(test_render
     clip_playback_test.cpp
     pose_stage_test.cpp
     animation_test.cpp
+    animated_sphere_test.cpp
+    animated_gltf.cpp
     settings_table_test.cpp
     pass_timer_test.cpp
     settings_panel_test.cpp
