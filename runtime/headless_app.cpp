@@ -178,7 +178,7 @@ int run_headless(const Options& options, Clock::time_point start) {
         check_segment_dump_output(options.dump_segments, {options.input, options.output});
     }
     if (options.print_settings) {  // the command that draws this again, before the drawing
-        std::printf("%s\n", print_settings_command(options.input, options.output, options.render).c_str());
+        std::printf("%s\n", print_settings_command(options.input, options.output, options.render, options.ignore_hashes).c_str());
         std::fflush(stdout);
     }
     // The file's structure is checked before there is a context: a malformed file never meets GL.

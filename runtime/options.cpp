@@ -131,8 +131,10 @@ ParseResult parse_options(int argc, char** argv) {
         ->check(cli::whole_from(0, 1e9))
         ->group(window_group);
     std::string panel_text = "on";
-    app.add_option("--panel", panel_text, "The settings panel at the start: on or off (Tab shows and hides it) (default: on)")
-        ->check(CLI::IsMember({"on", "off"}))
+    app.add_option("--panel", panel_text, "The settings panel at the start, on or off; Tab shows and hides it (default: on)")
+        ->check(CLI::Validator(
+            [](std::string& text) { return text == "on" || text == "off" ? std::string() : "expected on or off, got '" + text + "'"; },
+            ""))
         ->type_name("on|off")
         ->group(window_group);
     app.add_flag("--print-settings", options.print_settings,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
@@ -67,6 +68,8 @@ SettingsPanel::SettingsPanel(GLFWwindow* window, bool shown) : shown_(shown) {
     io.IniFilename = nullptr;  // no imgui.ini in the user's folder: the window remembers nothing
     io.LogFilename = nullptr;
     ImGui::StyleColorsDark();
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    software_renderer_ = renderer && (std::strstr(renderer, "llvmpipe") || std::strstr(renderer, "softpipe"));
     if (!ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true) || !ImGui_ImplOpenGL3_Init("#version 450 core"))
         throw Failure(kExitInternal, "", "the settings panel (Dear ImGui) could not start");
 }
@@ -109,9 +112,14 @@ void SettingsPanel::feed_click() {
 void SettingsPanel::remember(const std::string& id) {
     // The widget's frame (a slider's bar, a box's square) begins at the cursor it was laid out
     // at; a click at its middle hits it (a slider's middle is the middle of its span).
-    if (!ImGui::IsItemVisible()) return;  // scrolled out of the panel or off the window: not clickable
     const float h = ImGui::GetFrameHeight();
-    centers_[id] = {widget_x_ + widget_w_ * 0.5f, widget_y_ + h * 0.5f};
+    const ImVec2 middle(widget_x_ + widget_w_ * 0.5f, widget_y_ + h * 0.5f);
+    // Only where a click lands on it: its middle in the panel's visible part and on the window.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    if (!ImGui::IsRectVisible(ImVec2(middle.x - 1, middle.y - 1), ImVec2(middle.x + 1, middle.y + 1)) || middle.y >= display.y ||
+        middle.x >= display.x)
+        return;
+    centers_[id] = {middle.x, middle.y};
 }
 
 bool SettingsPanel::widget(const Setting& row, RenderSettings& s, const ModelInfo& model) {
@@ -233,7 +241,8 @@ bool SettingsPanel::widget(const Setting& row, RenderSettings& s, const ModelInf
         remember("--light:azimuth");
         explain(row);
         slider_begin();
-        moved = ImGui::SliderFloat("light elevation", &angles.y, -90.0f, 90.0f, "%.1f deg") || moved;
+        moved = ImGui::SliderFloat("light elevation", &angles.y, -90.0f, 90.0f, "%.1f deg", ImGuiSliderFlags_AlwaysClamp) ||
+                moved;
         remember("--light:elevation");
         explain(row);
         if (moved) s.light = light_from_angles(angles);
@@ -249,7 +258,9 @@ bool SettingsPanel::widget(const Setting& row, RenderSettings& s, const ModelInf
         remember("--view:azimuth");
         explain(row);
         slider_begin();
-        changed = ImGui::SliderFloat("elevation", &s.elevation_deg, -90.0f, 90.0f, "%.1f deg") || changed;
+        // AlwaysClamp: a typed value (ctrl+click) stays within --view's -90..90 too.
+        changed = ImGui::SliderFloat("elevation", &s.elevation_deg, -90.0f, 90.0f, "%.1f deg", ImGuiSliderFlags_AlwaysClamp) ||
+                  changed;
         remember("--view:elevation");
         explain(row);
         return changed;
@@ -353,6 +364,9 @@ bool SettingsPanel::lay_out(RenderSettings& settings, const PanelInfo& info, Pan
         ImGui::Text("%u triangles, %u edges, %u vertices", info.model.triangles, info.model.edges, info.model.vertices);
         ImGui::Text("%.1f ms a frame (%.0f fps)", info.frame_ms, info.frame_ms > 0 ? 1000.0 / info.frame_ms : 0.0);
         if (ImGui::TreeNodeEx("GPU time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {
+            // A software renderer (llvmpipe) runs most of a frame at its end: its per-pass times are
+            // rough, the frame time above is the figure.
+            if (software_renderer_) ImGui::TextDisabled("(a software renderer: rough)");
             for (const PassTime& t : info.pass_times) ImGui::Text("%-18s %7.2f ms", t.pass.c_str(), t.ms);
             ImGui::TreePop();
         }

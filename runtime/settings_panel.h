@@ -72,7 +72,8 @@ private:
     PanelRequests* requests_ = nullptr;  // the layout's, while it runs
     bool playing_ = false;               // the layout's PanelInfo::playing
     bool shown_ = true;
-    bool measured_ = false;  // the first, unseen frame ImGui sizes its windows in has been laid out
+    bool measured_ = false;
+    bool software_renderer_ = false;  // llvmpipe: the per-pass times are rough  // the first, unseen frame ImGui sizes its windows in has been laid out
     std::map<std::string, std::pair<float, float>> centers_;  // widget ID to its middle, window pixels
     float widget_x_ = 0.0f, widget_y_ = 0.0f, widget_w_ = 0.0f;  // the next widget's frame (remember())
     int click_frame_ = -1;  // -1: no click; 0, 1, 2: move, press, release

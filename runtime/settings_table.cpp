@@ -206,11 +206,11 @@ std::vector<Setting> make_table() {
 
     // Output. The window's size and samples are the window's: no widget.
     Setting* r = row({"--size", "WxH", "Output", "size",
-                      "Image size in pixels (a window without --size shrinks to fit the screen)", SettingKind::text,
+                      "Image size in pixels; a window without --size shrinks to fit the screen", SettingKind::text,
                       Widget::none});
     r->format = [](const RenderSettings& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); };
     r->parse = parse_size;
-    r = row({"--background", "RRGGBB", "Output", "paper", "Paper color in hex", SettingKind::text, Widget::color});
+    r = row({"--background", "RRGGBB", "Output", "paper", "Paper color in hex, with or without a leading #", SettingKind::text, Widget::color});
     r->format = format_background;
     r->parse = parse_background;
     r = row({"--msaa", "N", "Output", "samples",
@@ -288,7 +288,7 @@ std::vector<Setting> make_table() {
     r->choices = {"on", "off"};  // the panel's box: ticked is the first
     r = row({"--crease-angle", "DEG", "Look", "crease angle",
              "Draw as creases the edges whose two face normals differ by more than DEG degrees, instead of the "
-             "baked ones",
+             "baked ones (not with --creases off)",
              SettingKind::number, Widget::slider,
              [](const RenderSettings& s) { return s.crease_angle_deg; },
              [](RenderSettings& s, std::optional<float> v) { s.crease_angle_deg = v; }, {0.0, 180.0}});
@@ -384,6 +384,7 @@ const Setting& setting_named(const std::string& flag) {
 }
 
 std::string exact_float_text(float value) {
+    if (value == 0.0f) return "0";  // -0 too: it draws what 0 draws
     char text[32];
     for (int digits = 6; digits <= 9; ++digits) {
         std::snprintf(text, sizeof text, "%.*g", digits, double(value));
@@ -430,20 +431,28 @@ std::string setting_help(const Setting& setting) {
 void step_setting(const Setting& setting, RenderSettings& settings, int direction) {
     const float step = setting.key_step;
     const float from = setting.get(settings).value_or(setting.unset_value);
-    // On the step's grid, so that stepping back and forth lands on the same values and reaches
-    // the range's ends and 0 exactly (not a float's residue beside them).
-    double value = (std::round(double(from) / step) + direction) * double(step);
+    // The next point of the step's grid in the key's direction, so that stepping back and forth
+    // lands on the same values and reaches the range's ends and 0 exactly (not a float's residue
+    // beside them); from a value off the grid (a slider's), the nearest grid point that way. A
+    // float's rounding (0.35 is 7.0000001 steps) is not a step.
+    const double k = double(from) / step;
+    double value = (direction > 0 ? std::floor(k + 1e-4) + 1.0 : std::ceil(k - 1e-4) - 1.0) * double(step);
     const NumberRange& r = setting.range;
-    if (value < r.low || (r.open_low && value <= r.low)) value = r.open_low ? r.low + step : r.low;
-    if (value > r.high || (r.open_high && value >= r.high)) value = r.open_high ? r.high - step : r.high;
+    // An open bottom (a line's width): the first step above it, unless the value is already
+    // below that, where a key that thins must not widen it.
+    if (value < r.low || (r.open_low && value <= r.low)) value = r.open_low ? std::min(double(from), r.low + step) : r.low;
+    if (value > r.high || (r.open_high && value >= r.high)) value = r.open_high ? std::max(double(from), r.high - step) : r.high;
     setting.set(settings, float(value));
 }
 
 std::string print_settings_command(const std::string& input, const std::string& output,
-                                   const RenderSettings& settings) {
-    std::string line = "inkview " + quoted(input) + " --headless -o " + quoted(output);
+                                   const RenderSettings& settings, bool ignore_hashes) {
+    std::string line = "inkview " + quoted(input) + (ignore_hashes ? " --ignore-hashes" : "") + " --headless -o " +
+                       quoted(output);
     for (const Setting& s : settings_table()) {
         if (is_default(s, settings)) continue;
+        // Creases off draws none, whatever angle the window remembers for C to bring back.
+        if (!settings.creases && std::string(s.flag) == "--crease-angle") continue;
         if (s.kind == SettingKind::flag) {
             line += std::string(" ") + s.flag;  // is not its default: on
         } else {

@@ -88,11 +88,14 @@ std::string setting_help(const Setting& setting);
 void step_setting(const Setting& setting, RenderSettings& settings, int direction);
 
 // The command line that draws `settings` headless into `output`: `inkview FILE --headless -o
-// OUT` and every setting that is not its default, quoted for a POSIX shell where needed.
+// OUT` (with --ignore-hashes when the run had it) and every setting that is not its default,
+// quoted for a POSIX shell where needed. With creases off, no crease angle (the options refuse
+// the pair).
 std::string print_settings_command(const std::string& input, const std::string& output,
-                                   const RenderSettings& settings);
+                                   const RenderSettings& settings, bool ignore_hashes = false);
 
-// The shortest decimal text that reads back as exactly `value` (printf %g at 6 to 9 digits).
+// The shortest decimal text that reads back as exactly `value` (printf %g at 6 to 9 digits);
+// "0" for -0 as well.
 std::string exact_float_text(float value);
 
 // --ragged's parts' ranges, shared by its parse and the panel's two sliders.

@@ -82,7 +82,7 @@ void print_command(GLFWwindow* window, const WindowState& st) {
     RenderSettings shown = st.controls.settings;
     glfwGetFramebufferSize(window, &shown.width, &shown.height);
     const std::string output = std::filesystem::path(st.shown).stem().string() + ".png";
-    std::printf("%s\n", print_settings_command(st.shown, output, shown).c_str());
+    std::printf("%s\n", print_settings_command(st.shown, output, shown, st.options->ignore_hashes).c_str());
     std::fflush(stdout);
 }
 

@@ -254,17 +254,37 @@ TEST(InkviewSettingsTable, PrintedCommandReadsBackToTheSameSettingsBitForBit) {
               "inkview m.emesh --headless -o o.png --ortho --alpha 0.5 --creases off");
     expect_same_settings(read_back(inkfin::print_settings_command("m.emesh", "o.png", off)), off);
     EXPECT_EQ(inkfin::print_settings_command("m.emesh", "o.png", RenderSettings{}), "inkview m.emesh --headless -o o.png");
+    // Creases off with an angle the window keeps for C: the line leaves the angle out (the
+    // options refuse the two together), and --ignore-hashes comes along when the run had it.
+    RenderSettings angle_off;
+    angle_off.creases = false;
+    angle_off.crease_angle_deg = 30.0f;
+    EXPECT_EQ(inkfin::print_settings_command("m.emesh", "o.png", angle_off, /*ignore_hashes=*/true),
+              "inkview m.emesh --ignore-hashes --headless -o o.png --creases off");
+    RenderSettings zero;
+    zero.azimuth_deg = -0.0f;
+    EXPECT_EQ(inkfin::print_settings_command("m.emesh", "o.png", zero), "inkview m.emesh --headless -o o.png")
+        << "-0 is 0";
 }
 
 TEST(InkviewSettingsTable, KeysStepOnTheGridAndStopAtTheRange) {
     RenderSettings s;
     const inkfin::Setting& alpha = inkfin::setting_named("--alpha");
-    s.alpha = 0.33f;  // off the grid (a slider's value): the next key lands on it
+    s.alpha = 0.35f;  // on the grid: one step each way
     inkfin::step_setting(alpha, s, +1);
     EXPECT_FLOAT_EQ(s.alpha, 0.4f);
     inkfin::step_setting(alpha, s, -1);
     EXPECT_FLOAT_EQ(s.alpha, 0.35f);
+    s.alpha = 0.37f;  // a step down from off the grid: the grid point below, not two
+    inkfin::step_setting(alpha, s, -1);
+    EXPECT_FLOAT_EQ(s.alpha, 0.35f);
+    s.alpha = 0.33f;
+    inkfin::step_setting(alpha, s, +1);
+    EXPECT_FLOAT_EQ(s.alpha, 0.35f);
     const inkfin::Setting& width = inkfin::setting_named("--line-width");
+    s.line_width_px = 0.3f;
+    inkfin::step_setting(width, s, -1);
+    EXPECT_FLOAT_EQ(s.line_width_px, 0.3f) << "thinner never widens a line already below a step";
     s.line_width_px = 255.9f;
     inkfin::step_setting(width, s, +1);
     EXPECT_EQ(s.line_width_px, 256.0f) << "the range's closed top";
