@@ -52,6 +52,7 @@ inkfin_add_gtest(test_render
     pose_stage_test.cpp
     animation_test.cpp
     animated_sphere_test.cpp
+    posed_still_test.cpp
     animated_gltf.cpp
     settings_table_test.cpp
     pass_timer_test.cpp

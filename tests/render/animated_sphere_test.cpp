@@ -37,30 +37,6 @@ Picture shifted(const Picture& p, int dx) {
     return out;
 }
 
-// Ink pixels of `a` with no ink of `b` within `reach` pixels, both ways: where the lines are, not
-// how the brush inks them (its texture is parameterized about the rest pose's centre, so a moved
-// stroke carries another stretch of the texture).
-long ink_without_partner(const Picture& a, const Picture& b, int reach) {
-    long missing = 0;
-    for (const auto& [from, to] : {std::pair<const Picture*, const Picture*>{&a, &b}, {&b, &a}})
-        for (int y = 0; y < from->height; ++y)
-            for (int x = 0; x < from->width; ++x) {
-                if (!from->is_ink(x, y, 128)) continue;
-                bool found = false;
-                for (int dy = -reach; dy <= reach && !found; ++dy)
-                    for (int dx = -reach; dx <= reach && !found; ++dx) found = to->is_ink(x + dx, y + dy, 128);
-                missing += !found;
-            }
-    return missing;
-}
-
-long ink_pixels(const Picture& p) {
-    long n = 0;
-    for (int y = 0; y < p.height; ++y)
-        for (int x = 0; x < p.width; ++x) n += p.is_ink(x, y, 128);
-    return n;
-}
-
 TEST(AnimatedSphere, EveryLineFollowsTheMovingSurface) {
     if (!file_exists(inkbake_path())) GTEST_SKIP() << "inkbake is not built";
     const TestMesh sphere = make_uv_sphere(32, 16);
@@ -88,7 +64,7 @@ TEST(AnimatedSphere, EveryLineFollowsTheMovingSurface) {
         const Picture rest = draw(still, passes, {}, "sphere_still.png");
         const Picture turned = draw(animated, passes, {"--time", "1"}, "sphere_turned.png");
         const Picture moved = draw(animated, passes, {"--time", "2"}, "sphere_moved.png");
-        const long ink = ink_pixels(rest);
+        const long ink = count_ink(rest);
         ASSERT_GT(ink, 300) << "there is ink";
         // The same sphere, turned onto itself: the ink where the still sphere's is.
         EXPECT_LE(ink_without_partner(turned, rest, 1), ink / 100) << "of " << ink << " ink pixels";

@@ -167,6 +167,27 @@ long count_differing(const Picture& a, const Picture& b, int level) {
     return count;
 }
 
+long ink_without_partner(const Picture& a, const Picture& b, int reach) {
+    long missing = 0;
+    for (const auto& [from, to] : {std::pair<const Picture*, const Picture*>{&a, &b}, {&b, &a}})
+        for (int y = 0; y < from->height; ++y)
+            for (int x = 0; x < from->width; ++x) {
+                if (!from->is_ink(x, y, 128)) continue;
+                bool found = false;
+                for (int dy = -reach; dy <= reach && !found; ++dy)
+                    for (int dx = -reach; dx <= reach && !found; ++dx) found = to->is_ink(x + dx, y + dy, 128);
+                missing += !found;
+            }
+    return missing;
+}
+
+long count_ink(const Picture& p) {
+    long n = 0;
+    for (int y = 0; y < p.height; ++y)
+        for (int x = 0; x < p.width; ++x) n += p.is_ink(x, y, 128);
+    return n;
+}
+
 Picture render_program_256(const std::string& mesh, const std::vector<std::string>& extra, const std::string& name,
                            std::string* stderr_text) {
     const std::string out = scratch_dir() + name;

@@ -45,5 +45,9 @@ Picture render_program_256(const std::string& mesh, const std::vector<std::strin
 Picture draw_256(const std::string& mesh, const std::vector<std::string>& extra, std::string* stderr_text = nullptr);
 // Pixels differing by more than `level` in any channel; -1 when the sizes differ.
 long count_differing(const Picture& a, const Picture& b, int level);
+// Ink pixels (darker than 128) of `a` with no ink of `b` within `reach` pixels, and of `b`
+// without `a`'s: where two pictures' lines are, not how the brush inks them.
+long ink_without_partner(const Picture& a, const Picture& b, int reach);
+long count_ink(const Picture& p);
 
 }  // namespace inkfin_test
