@@ -1,7 +1,11 @@
 // gltf_posed.cpp — one mesh instance of an animated file into the soup at its rest pose, with
 // each position's influences, bind position and morph deltas (gltf_rig.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <unordered_map>
+#include <utility>
 
 #include "file_bytes.h"
 #include "gltf_rig.h"
@@ -50,12 +54,26 @@ struct Weighted {
     float weight;
 };
 
+// The bits of a float, for comparing positions exactly (+0 and -0 differ; both come from one
+// source value here, so they never meet).
+uint32_t float_bits(float value) {
+    uint32_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    return bits;
+}
+
 }  // namespace
 
 ImportError append_posed_instance(const MeshGeometry& mesh, InstanceBinding& binding, int mesh_index,
                                   SoupAnimation& rig, PolygonSoup& soup) {
     const bool mirrored = !binding.skinned && linear_determinant(binding.node_rest_global) < 0.0;
     std::vector<Weighted> weighted;
+    // One source position, one rest position, within an instance: source vertices there with
+    // different weights (a seam's two sides) pose to rest a rounding apart, since the joints'
+    // rest skin matrices are the identity only to float precision, and must still weld into one
+    // vertex rather than split the seam into a false boundary. The first one's rest position is
+    // every one's (the bake's rule gives the welded vertex the first one's data as well).
+    std::unordered_map<uint64_t, std::vector<std::pair<std::array<uint32_t, 3>, Vec3f>>> rest_at_position;
     for (size_t prim = 0; prim < mesh.primitives.size(); ++prim) {
         const PrimitiveGeometry& g = mesh.primitives[prim];
         const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(prim);
@@ -124,6 +142,20 @@ ImportError append_posed_instance(const MeshGeometry& mesh, InstanceBinding& bin
             float* out[3] = {&p.x, &p.y, &p.z};
             for (int e = 0; e < 3; ++e)
                 *out[e] = narrow_to_float(m[size_t(e)] * b[0] + m[size_t(4 + e)] * b[1] + m[size_t(8 + e)] * b[2] + m[size_t(12 + e)]);
+            {
+                std::array<uint32_t, 3> key;
+                for (int e = 0; e < 3; ++e) key[size_t(e)] = float_bits(float(b[e]));
+                const uint64_t hash = (uint64_t(key[0]) * 0x9E3779B97F4A7C15ull) ^ (uint64_t(key[1]) << 21) ^ key[2];
+                auto& bucket = rest_at_position[hash];
+                bool found = false;
+                for (const auto& [seen, rest] : bucket)
+                    if (seen == key) {
+                        p = rest;
+                        found = true;
+                        break;
+                    }
+                if (!found) bucket.push_back({key, p});
+            }
             soup.positions.push_back(p);
             if (!g.normals.empty()) soup.normals.push_back(cofactor_normal(m, n));
             // Per-position animation data: K entries (padded later), the bind position, deltas.
