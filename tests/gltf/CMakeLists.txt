@@ -23,3 +23,13 @@ inkfin_add_gtest(test_gltf_bake
     gltf_animation_bake_test.cpp
   LIBS inkbake_core nlohmann_json::nlohmann_json
 )
+
+# `emesh export --time` of the animated samples against a pose worked out from the glTF file by
+# the test's own reader and glTF 2.0 math (no inkfin code), so it runs the built programs.
+inkfin_add_gtest(test_gltf_pose_export
+  SOURCES
+    independent_gltf_pose.cpp
+    gltf_pose_export_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+)
+add_dependencies(test_gltf_pose_export inkbake emesh)
