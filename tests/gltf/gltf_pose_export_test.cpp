@@ -97,14 +97,10 @@ struct Sample {
     size_t clips;  // how many clips the file has (glTF animations)
 };
 
-class PoseExport : public ::testing::TestWithParam<Sample> {};
-
-TEST_P(PoseExport, MatchesTheIndependentPoseAtEveryTime) {
-    const Sample sample = GetParam();
-    const std::string source = testdata(sample.file);
-    if (!inkfin_test::file_exists(source)) GTEST_SKIP() << "test data not found: " << source;
+// Bakes `source`, exports its rest pose and every clip at every instant, and compares them.
+void check_pose_export(const std::string& source, const Sample& sample) {
     const GltfPose gltf(source);
-    ASSERT_EQ(gltf.clip_count(), sample.clips);
+    ASSERT_EQ(gltf.clip_count(), sample.clips) << sample.file;
 
     const std::string dir = inkfin_test::fresh_dir("pose_export");
     const std::string baked = dir + "/baked.emesh";
@@ -177,7 +173,7 @@ TEST_P(PoseExport, MatchesTheIndependentPoseAtEveryTime) {
             }
             std::printf("[pose] %s clip %zu t=%s (%s): worst %.3g diagonal (against the nearest candidate %.3g)\n",
                         sample.file, clip, at.text.c_str(), at.what.c_str(), worst, worst_nearest);
-            ::testing::Test::RecordProperty(std::string(GetParam().name) + "_clip" + std::to_string(clip) + "_t" + at.text,
+            ::testing::Test::RecordProperty(std::string(sample.name) + "_clip" + std::to_string(clip) + "_t" + at.text,
                                             std::to_string(worst));
             const Vec3& got = posed[worst_vertex];
             const Vec3& want = expected[worst_source];
@@ -188,6 +184,46 @@ TEST_P(PoseExport, MatchesTheIndependentPoseAtEveryTime) {
                 << worst << " diagonals apart";
         }
     }
+}
+
+class PoseExport : public ::testing::TestWithParam<Sample> {};
+
+TEST_P(PoseExport, MatchesTheIndependentPoseAtEveryTime) {
+    const std::string source = testdata(GetParam().file);
+    if (!inkfin_test::file_exists(source)) GTEST_SKIP() << "test data not found: " << source;
+    check_pose_export(source, GetParam());
+}
+
+// No sample at hand has a CUBICSPLINE sampler: simple_skin with its rotation keys made cubic,
+// in-tangents and out-tangents that differ from key to key (and a rotation normalized after
+// the Hermite step), in an external buffer beside a copy of its JSON.
+TEST(PoseExportCubic, ACubicSplineRotationMatchesTheIndependentPose) {
+    const std::string source = testdata("gltf/simple_skin.gltf");
+    if (!inkfin_test::file_exists(source)) GTEST_SKIP() << "test data not found: " << source;
+    nlohmann::json doc = nlohmann::json::parse(inkfin_test::read_file(source));
+    nlohmann::json& sampler = doc["animations"][0]["samplers"][0];
+    const size_t keys = doc["accessors"][size_t(sampler["input"])]["count"];
+    std::vector<float> values;  // per key: in-tangent, value, out-tangent (VEC4 each)
+    for (size_t k = 0; k < keys; ++k) {
+        const double angle = 0.3 * double(k) - 0.8;  // rotations about z, half angle
+        const float in[4] = {0.1f, 0.0f, float(0.4 + 0.05 * double(k)), -0.2f};
+        const float value[4] = {0.0f, 0.0f, float(std::sin(angle)), float(std::cos(angle))};
+        const float out[4] = {0.0f, -0.1f, float(0.6 - 0.07 * double(k)), 0.15f};
+        values.insert(values.end(), in, in + 4);
+        values.insert(values.end(), value, value + 4);
+        values.insert(values.end(), out, out + 4);
+    }
+    const std::string dir = inkfin_test::fresh_dir("pose_cubic");
+    inkfin_test::write_file(dir + "/cubic.bin", std::string(reinterpret_cast<const char*>(values.data()),
+                                                            values.size() * sizeof(float)));
+    const size_t buffer = doc["buffers"].size(), view = doc["bufferViews"].size(), accessor = doc["accessors"].size();
+    doc["buffers"].push_back({{"uri", "cubic.bin"}, {"byteLength", values.size() * sizeof(float)}});
+    doc["bufferViews"].push_back({{"buffer", buffer}, {"byteLength", values.size() * sizeof(float)}});
+    doc["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", keys * 3}, {"type", "VEC4"}});
+    sampler["output"] = accessor;
+    sampler["interpolation"] = "CUBICSPLINE";
+    inkfin_test::write_file(dir + "/cubic.gltf", doc.dump());
+    check_pose_export(dir + "/cubic.gltf", Sample{"CubicSkin", "simple_skin.gltf made CUBICSPLINE", 1});
 }
 
 // Issue 14: welding by position stays the rule, so seams do not become false boundaries: every
