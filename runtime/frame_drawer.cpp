@@ -30,6 +30,8 @@ float FrameDrawer::simplify_amount(const InkSettings& settings) const {
 }
 
 void FrameDrawer::prepare(const InkSettings& settings) {
+    if (settings.passes.outline && mesh_.animation.posed && !outline_.reads_posed_edges(mesh_, settings.fins))
+        pose_stage_.build_evos(mesh_);
     blend_.apply(mesh_, simplify_amount(settings));
     if (settings.passes.outline) outline_.prepare(mesh_, settings.fins);
     if (settings.passes.shadow) shadow_.prepare(mesh_);
@@ -142,6 +144,9 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     }
     if (passes.outline) {
         TimedPass timed(timer_, "outline");
+        // A posed mesh's fins read EDGE through the posed vertices, but paper fins (or a mesh past
+        // the storage block size) need the EVOs built again for this pose.
+        if (mesh_.animation.posed && !outline_.reads_posed_edges(mesh_, settings.fins)) pose_stage_.build_evos(mesh_);
         OutlineSettings outline;
         outline.mode = settings.fins;
         outline.line_width_px = settings.line_width_px;

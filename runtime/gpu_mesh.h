@@ -79,7 +79,8 @@ struct GpuMesh {
         uint32_t joint_count = 0;
         uint32_t target_count = 0;
         bool posed = false;            // the buffers hold a pose, not the file's rest pose
-        uint64_t pose_serial = 0;      // changes with every pose drawn (paper fins rebuild then)
+        bool evos_stale = false;       // posed, but `evos` still the last pose's (PoseStage::build_evos)
+        uint64_t evos_serial = 0;      // changes whenever `evos` are written (paper fins expand them again)
     } animation;
     bool animated() const { return bool(animation.bind); }
     GlBuffer welded_vertices;  // animated, with render vertices: the posed welded vertices

@@ -24,6 +24,8 @@ constexpr GLuint kCoverageUnit = 3;  // fin_common.glsl's u_coverage
 // fin_common.glsl's crease rules and the binding of its CreaseBits buffer.
 constexpr GLint kShaderNoCreases = 0, kShaderBakedCreases = 1, kShaderCreaseByAngle = 2;
 constexpr GLuint kCreaseBitsBinding = 5;
+constexpr GLuint kPosedEdgesBinding = 7;     // fin_common.glsl's FinEdges
+constexpr GLuint kPosedVerticesBinding = 8;  // and FinVertices
 
 constexpr size_t kPaperCornerBytes = 19 * sizeof(float);  // the EVO and its corner index
 constexpr size_t kPaperBytesPerEdge = 4 * kPaperCornerBytes + 6 * sizeof(uint32_t);
@@ -153,7 +155,7 @@ void OutlinePass::expand_paper_layout(const GpuMesh& mesh) {
         glDispatchCompute((count + kExpandGroupSize - 1) / kExpandGroupSize, 1, 1);
     }
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT);
-    paper_pose_serial_ = mesh.animation.pose_serial;
+    paper_evos_serial_ = mesh.animation.evos_serial;
 }
 
 void OutlinePass::prepare(const GpuMesh& mesh, FinMode mode) {
@@ -161,7 +163,7 @@ void OutlinePass::prepare(const GpuMesh& mesh, FinMode mode) {
     if (mesh.edge_count == 0 || !mesh.evos) return;
     if (mode == FinMode::paper && !paper_corners_) build_paper_layout(mesh);
     // An animated mesh's EVOs change with its pose: its corners are expanded again.
-    if (mode == FinMode::paper && paper_pose_serial_ != mesh.animation.pose_serial) expand_paper_layout(mesh);
+    if (mode == FinMode::paper && paper_evos_serial_ != mesh.animation.evos_serial) expand_paper_layout(mesh);
     if (mode == FinMode::pulled) {
         check_storage_limit(size_t(kPulledBatchEdges) * GpuMesh::kEvoStride, "--fins pulled (a batch of EVOs)");
         if (!pulled_pattern_) {
@@ -178,6 +180,14 @@ void OutlinePass::prepare(const GpuMesh& mesh, FinMode mode) {
 float simplify_drop_facing(float simplify) {
     const float full = std::clamp(simplify / kSimplifyDropFull, 0.0f, 1.0f);
     return 1.0f - (1.0f - kSimplifyDropFacing) * full;
+}
+
+bool OutlinePass::reads_posed_edges(const GpuMesh& mesh, FinMode mode) const {
+    // Pulled and geometry fins read each corner's vertices through EDGE; paper fins need their
+    // EVOs (they are expanded into corners). Both buffers are read whole by one binding.
+    const size_t limit = size_t(std::max(max_storage_block_bytes_, 0));
+    return mesh.animation.posed && mode != FinMode::paper && mesh.animation.edges &&
+           size_t(mesh.edge_count) * 32 <= limit && size_t(mesh.animation.welded_count) * GpuMesh::kVertexStride <= limit;
 }
 
 bool OutlinePass::simplification_applies(const GpuMesh& mesh, float simplify) const {
@@ -210,6 +220,12 @@ void OutlinePass::draw(const GpuMesh& mesh, const FrameBlock& frame, const Outli
     if (drop) {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeSmoothedBinding, mesh.edge_smoothed_normals.get());
         glBindTextureUnit(kCoverageUnit, settings.coverage);
+    }
+    if (reads_posed_edges(mesh, settings.mode)) {
+        block.evo_from_edges = 1;
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPosedEdgesBinding, mesh.animation.edges.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPosedVerticesBinding,
+                         (mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices).get());
     }
     block.depth_bias = kFinDepthBias;
     block.stroke_period = stroke_.aspect * settings.line_width_px;

@@ -64,6 +64,10 @@ public:
     // the edges' smoothed normals within this GL's storage block size): the coverage mask is
     // drawn only then.
     bool simplification_applies(const GpuMesh& mesh, float simplify) const;
+    // A posed mesh drawn in `mode` reads its fins through EDGE from the posed vertices, so its
+    // EVOs need not be written again for the frame (false for paper fins, or beyond the GL's
+    // storage block size: then the pose stage's EVOs are read).
+    bool reads_posed_edges(const GpuMesh& mesh, FinMode mode) const;
     // GPU memory the mode needs beyond the mesh's own buffers (its EVO section included there).
     static size_t extra_bytes(FinMode mode, uint32_t edge_count);
 
@@ -81,7 +85,7 @@ private:
     GlVertexArray evo_vertex_array_;       // geometry: the EVO section as attributes
     GlVertexArray paper_vertex_array_;     // paper: the expanded corners and their indices
     GlBuffer paper_corners_, paper_indices_;
-    uint64_t paper_pose_serial_ = 0;  // the mesh's pose_serial the corners were expanded from
+    uint64_t paper_evos_serial_ = 0;  // the mesh's evos_serial the corners were expanded from
     GlBuffer pulled_pattern_;  // pulled: the two triangles of kPulledBatchEdges fins, shared by all batches
     GLint max_storage_block_bytes_ = 0;
 };

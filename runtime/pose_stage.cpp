@@ -62,7 +62,6 @@ void PoseStage::apply(GpuMesh& mesh, const anim::Pose& pose) {
                                              std::to_string(pose.morph_weights.size()) + " targets for a mesh of " +
                                              std::to_string(a.joint_count) + " and " + std::to_string(a.target_count));
     if (!vertices_program_) vertices_program_ = build_program({{GL_COMPUTE_SHADER, "pose_vertices.comp"}});
-    if (!evos_program_) evos_program_ = build_program({{GL_COMPUTE_SHADER, "pose_evos.comp"}});
     if (!pose.skin.empty())
         glNamedBufferSubData(a.skin_matrices.get(), 0, GLsizeiptr(pose.skin.size() * sizeof(glm::mat4)), pose.skin.data());
     if (!pose.morph_weights.empty())
@@ -74,22 +73,31 @@ void PoseStage::apply(GpuMesh& mesh, const anim::Pose& pose) {
     const GlBuffer& welded = mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices;
     pose_vertices(mesh, /*render=*/false, welded);
     if (mesh.welded_vertices) pose_vertices(mesh, /*render=*/true, mesh.vertices);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    // Read next as vertex attributes (fill, hatch) and as storage (the rest).
+    glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    a.evos_stale = true;
+    check_gl("posing the mesh");
+    a.posed = true;
+    mesh.simplify_applied = -1.0f;  // the drawn normals are the pose's, blended by no amount
+}
 
+void PoseStage::build_evos(GpuMesh& mesh) {
+    GpuMesh::Animation& a = mesh.animation;
+    if (!a.evos_stale) return;
+    if (!evos_program_) evos_program_ = build_program({{GL_COMPUTE_SHADER, "pose_evos.comp"}});
     PoseBlock block;
     block.edge_count = mesh.edge_count;
     uniforms_.upload(block);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, a.edges.get());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, welded.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, (mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices).get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mesh.evos.get());
     glUseProgram(evos_program_.get());
     if (mesh.edge_count > 0) glDispatchCompute(groups_for(mesh.edge_count), 1, 1);
-    // Read next as vertex attributes (fill, hatch, paper fins) and as storage (the rest).
-    glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    check_gl("posing the mesh");
-    a.posed = true;
-    ++a.pose_serial;
-    mesh.simplify_applied = -1.0f;  // the drawn normals are the pose's, blended by no amount
+    // Read next as vertex attributes (geometry fins) and as storage (pulled fins, paper's expansion).
+    glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    check_gl("building the posed EVOs");
+    a.evos_stale = false;
+    ++a.evos_serial;
 }
 
 void PoseStage::rest(GpuMesh& mesh) {
@@ -101,7 +109,8 @@ void PoseStage::rest(GpuMesh& mesh) {
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     check_gl("putting the rest pose back");
     a.posed = false;
-    ++a.pose_serial;
+    a.evos_stale = false;  // the file's own again
+    ++a.evos_serial;
     mesh.simplify_applied = 0.0f;  // the file's normals again
 }
 

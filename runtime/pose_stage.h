@@ -1,8 +1,8 @@
 // The animation's pose stage on the GPU (format 1.4): before the passes of a posed frame,
 // pose_vertices.comp writes the posed vertices (the drawn ones, and for a file with render
-// vertices the welded ones too) and the turned direction field, and pose_evos.comp builds the
-// fins' EVOs again from the posed welded vertices, so every pass draws the pose as it draws a
-// still mesh. The CPU's part is anim::evaluate(): a matrix per joint and a weight per morph
+// vertices the welded ones too) and the turned direction field; the fins read EDGE through the
+// posed welded vertices (pulled, geometry) or, for paper fins, pose_evos.comp builds their EVOs
+// again, so every pass draws the pose as it draws a still mesh. The CPU's part is anim::evaluate(): a matrix per joint and a weight per morph
 // target, uploaded here. A still file never gets here.
 #pragma once
 
@@ -19,6 +19,9 @@ public:
     // Poses `mesh` with `pose` (its skin matrices and morph weights, as many as the mesh's
     // joints and targets: Failure kExitInternal otherwise). Needs an animated mesh.
     void apply(GpuMesh& mesh, const anim::Pose& pose);
+    // The fins' EVOs built again from the posed welded vertices (pose_evos.comp), when a pass
+    // needs them (paper fins; the others read EDGE itself): apply() leaves them stale.
+    void build_evos(GpuMesh& mesh);
     // Puts the file's rest pose back (nothing when the mesh is not posed).
     void rest(GpuMesh& mesh);
 

@@ -87,6 +87,7 @@ struct alignas(16) FinBlock {
     float drop_facing = 0.0f;
     float simplify = 0.0f;
     uint32_t simplify_levels = 0;
+    uint32_t evo_from_edges = 0;  // a posed mesh: the fins read EDGE and the posed vertices
 };
 static_assert(offsetof(FinBlock, half_width) == 0);
 static_assert(offsetof(FinBlock, crease_cos) == 4);
@@ -99,6 +100,7 @@ static_assert(offsetof(FinBlock, edge_count) == 28);
 static_assert(offsetof(FinBlock, drop_facing) == 32);
 static_assert(offsetof(FinBlock, simplify) == 36);
 static_assert(offsetof(FinBlock, simplify_levels) == 40);
+static_assert(offsetof(FinBlock, evo_from_edges) == 44);
 static_assert(sizeof(FinBlock) == 48);
 
 // paper_expand_block.glsl: one slice of the paper layout's expansion.

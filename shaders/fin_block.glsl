@@ -14,4 +14,5 @@ layout(std140, binding = INKFIN_FIN_BLOCK) uniform FinBlock {
     float drop_facing;    // simplification: see silhouette_dropped (1: none)
     float simplify;       // S, 0..1 (simplify.glsl); 0 where the drop rule does not run
     uint simplify_levels; // SNRM's levels (0: nothing to blend)
+    uint evo_from_edges;  // 1: a posed mesh's fins read through EDGE (fin_common.glsl's evo_from_edges)
 } fins;

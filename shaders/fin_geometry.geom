@@ -18,7 +18,8 @@ flat out float v_length_px;
 flat out vec2 v_u_frame;
 
 void main() {
-    Evo e = Evo(evo_in[0].v0, evo_in[0].v1, evo_in[0].v2, evo_in[0].v3, evo_in[0].n0, evo_in[0].n1);
+    Evo e = fins.evo_from_edges == 1u ? evo_from_edges(evo_in[0].edge)
+                                      : Evo(evo_in[0].v0, evo_in[0].v1, evo_in[0].v2, evo_in[0].v3, evo_in[0].n0, evo_in[0].n1);
     if (!fin_is_drawn(e, evo_in[0].edge)) return;
     const int kStripCorners[4] = int[4](3, 0, 2, 1);
     for (int i = 0; i < 4; ++i) {

@@ -22,8 +22,9 @@ vec3 evo_vec3(int edge, int field) {
 
 void main() {
     int edge = gl_VertexID / 4;
-    Evo e = Evo(evo_vec3(edge, 0), evo_vec3(edge, 1), evo_vec3(edge, 2), evo_vec3(edge, 3),
-                evo_vec3(edge, 4), evo_vec3(edge, 5));
+    Evo e = fins.evo_from_edges == 1u ? evo_from_edges(fins.first_edge + uint(edge))
+                                      : Evo(evo_vec3(edge, 0), evo_vec3(edge, 1), evo_vec3(edge, 2), evo_vec3(edge, 3),
+                                            evo_vec3(edge, 4), evo_vec3(edge, 5));
     FinVertex fin;
     if (fin_is_drawn(e, fins.first_edge + uint(edge))) {
         fin = fin_vertex(e, gl_VertexID % 4);

@@ -70,6 +70,7 @@ TEST(PoseStage, TheGpuPoseIsTheCpuPoseAtEveryTime) {
         inkfin::InkSettings look;
         look.clip = 0;
         look.time = t;
+        look.fins = inkfin::FinMode::paper;  // the fins that need the EVOs built again (the others read EDGE)
         renderer.draw(look, inkfin::orbit_camera(renderer.info(), 30.0f, 20.0f, 64, 64));
         const inkfin::anim::PosedMesh cpu = inkfin::anim::pose_mesh(view, inkfin::anim::evaluate(rig, 0, t));
         const auto drawn = read_buffer<emesh::Vertex>(mesh.vertices.get(), view.render_vertices.size);
@@ -125,10 +126,11 @@ TEST(PoseStage, EveryPassMovesWithTheClipAndRepeats) {
         EXPECT_GT(count_differing(a, b, 0), 200) << "two times of the clip, two pictures";
         EXPECT_EQ(count_differing(a, a_again, 0), 0) << "the same time, the same picture";
     }
-    // Paper, pulled and geometry fins draw the same posed outline (their EVOs are the posed ones).
-    EXPECT_EQ(count_differing(draw_at({"--fins", "paper", "--time", "0.6"}, "pose_paper.png"),
-                              draw_at({"--fins", "geometry", "--time", "0.6"}, "pose_geometry.png"), 0),
-              0);
+    // Paper fins (EVOs built again for the pose) and pulled and geometry fins (the posed vertices
+    // read through EDGE) draw the same posed outline.
+    const Picture paper = draw_at({"--fins", "paper", "--time", "0.6"}, "pose_paper.png");
+    EXPECT_EQ(count_differing(paper, draw_at({"--fins", "geometry", "--time", "0.6"}, "pose_geometry.png"), 0), 0);
+    EXPECT_EQ(count_differing(paper, draw_at({"--fins", "pulled", "--time", "0.6"}, "pose_pulled.png"), 0), 0);
 }
 
 TEST(PoseStage, AClipOnAStillFileOrOutOfRangeIsRefusedByName) {

@@ -57,7 +57,7 @@ const std::map<std::string, BlockLayout>& cpp_blocks() {
                          INKFIN_MEMBER(FinBlock, two_sided), INKFIN_MEMBER(FinBlock, crease_rule),
                          INKFIN_MEMBER(FinBlock, first_edge), INKFIN_MEMBER(FinBlock, edge_count),
                          INKFIN_MEMBER(FinBlock, drop_facing), INKFIN_MEMBER(FinBlock, simplify),
-                         INKFIN_MEMBER(FinBlock, simplify_levels)),
+                         INKFIN_MEMBER(FinBlock, simplify_levels), INKFIN_MEMBER(FinBlock, evo_from_edges)),
             INKFIN_BLOCK(PaperExpandBlock, INKFIN_MEMBER(PaperExpandBlock, first_edge),
                          INKFIN_MEMBER(PaperExpandBlock, edge_count)),
             INKFIN_BLOCK(ContourBlock, INKFIN_MEMBER(ContourBlock, param_center),
