@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include "inkfin/failure.h"
 #include "thread_count.h"
@@ -21,6 +23,15 @@ void truncate_for_test(const LoadedMesh& mesh) {
     if (!bytes || !*bytes) return;
     if (::truncate(mesh.path.c_str(), off_t(std::strtoll(bytes, nullptr, 10))) != 0)
         throw Failure(kExitIo, mesh.path, "test truncation failed");
+}
+
+// The importers' formats (inkbake's): a file named so is a model to bake, not a damaged .emesh.
+bool is_model_source(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* known : {".obj", ".ply", ".off", ".stl", ".gltf", ".glb"})
+        if (extension == known) return true;
+    return false;
 }
 
 }  // namespace
@@ -54,9 +65,13 @@ LoadedMesh load_mesh(const std::string& path, bool check_hashes) {
     LoadedMesh mesh;
     mesh.path = path;
     if (emesh::Error error = mesh.file.map(path, emesh::MappedFile::Prefault::all)) throw Failure(kExitIo, path, error.message);
-    if (emesh::Error error = emesh::open(mesh.file.data(), mesh.file.size(), mesh.view))
-        throw Failure(kExitInvalidFile, path,
-                      std::string(emesh::error_code_name(error.code)) + ": " + error.message);
+    if (emesh::Error error = emesh::open(mesh.file.data(), mesh.file.size(), mesh.view)) {
+        std::string message = std::string(emesh::error_code_name(error.code)) + ": " + error.message;
+        // A model given where a baked file is wanted: say how to get one.
+        if (error.code == emesh::ErrorCode::bad_magic && is_model_source(path))
+            message += "; bake it first: inkbake " + path + " -o MODEL.emesh (or drop it on the window)";
+        throw Failure(kExitInvalidFile, path, message);
+    }
 
     // The camera is built from the header's bounds; open() leaves float checks to validate(),
     // so the few floats this program does compute with are checked here.

@@ -94,6 +94,17 @@ TEST(InkviewBadInput, WrongMagicIsInvalid) {
     expect_clean_failure(write_bytes("magic.emesh", bytes), 3, "magic");
 }
 
+// A model given where a baked file is wanted: the error says how to bake it.
+TEST(InkviewBadInput, AModelFileIsRefusedWithHowToBakeIt) {
+    const std::string obj = scratch_dir() + "unbaked.obj";
+    write_obj(obj, {make_cube()});
+    const RunResult run = run_inkview({obj, "--headless", "-o", scratch_dir() + "unbaked.png"});
+    EXPECT_EQ(run.exit_code, 3);
+    EXPECT_EQ(run.stderr_text, "inkview: error: " + obj + ": bad_magic: not an .emesh file (magic bytes differ); bake it first: "
+                               "inkbake " + obj + " -o MODEL.emesh (or drop it on the window)\n");
+    EXPECT_FALSE(file_exists(scratch_dir() + "unbaked.png"));
+}
+
 // A triangle index past the vertex count must be refused before any buffer is made.
 TEST(InkviewBadInput, IndexOutOfRangeIsInvalid) {
     std::vector<uint8_t> bytes = sphere_bytes();
