@@ -39,9 +39,9 @@ set(INKFIN_SHADERS
   coverage.vert
   coverage.frag
 )
-set(INKFIN_SHADER_INCLUDES fin_common.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
+set(INKFIN_SHADER_INCLUDES fin_common.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
   uniform_bindings.glsl frame_block.glsl fill_block.glsl hatch_block.glsl fin_block.glsl
-  paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl)
+  paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl)
 
 set(INKFIN_EMBED_INPUTS)
 foreach(shader IN LISTS INKFIN_SHADERS)

@@ -1,5 +1,7 @@
 #include "pass_outline.h"
 
+#include "pose_stage.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -24,8 +26,6 @@ constexpr GLuint kCoverageUnit = 3;  // fin_common.glsl's u_coverage
 // fin_common.glsl's crease rules and the binding of its CreaseBits buffer.
 constexpr GLint kShaderNoCreases = 0, kShaderBakedCreases = 1, kShaderCreaseByAngle = 2;
 constexpr GLuint kCreaseBitsBinding = 5;
-constexpr GLuint kPosedEdgesBinding = 7;     // fin_common.glsl's FinEdges
-constexpr GLuint kPosedVerticesBinding = 8;  // and FinVertices
 
 constexpr size_t kPaperCornerBytes = 19 * sizeof(float);  // the EVO and its corner index
 constexpr size_t kPaperBytesPerEdge = 4 * kPaperCornerBytes + 6 * sizeof(uint32_t);
@@ -223,8 +223,8 @@ void OutlinePass::draw(const GpuMesh& mesh, const FrameBlock& frame, const Outli
     }
     if (reads_posed_edges(mesh, settings.mode)) {
         block.evo_from_edges = 1;
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPosedEdgesBinding, mesh.animation.edges.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPosedVerticesBinding,
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEvoEdgesBinding, mesh.animation.edges.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEvoVerticesBinding,
                          (mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices).get());
     }
     block.depth_bias = kFinDepthBias;

@@ -88,8 +88,10 @@ void PoseStage::build_evos(GpuMesh& mesh) {
     PoseBlock block;
     block.edge_count = mesh.edge_count;
     uniforms_.upload(block);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, a.edges.get());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, (mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices).get());
+    // evo_from_edges.glsl's bindings (the fins read the same two there).
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEvoEdgesBinding, a.edges.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEvoVerticesBinding,
+                     (mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices).get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mesh.evos.get());
     glUseProgram(evos_program_.get());
     if (mesh.edge_count > 0) glDispatchCompute(groups_for(mesh.edge_count), 1, 1);

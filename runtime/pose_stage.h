@@ -14,6 +14,11 @@
 
 namespace inkfin {
 
+// shaders/evo_from_edges.glsl's storage bindings: EDGE and the posed welded vertices, bound by the
+// outline for posed fins and by build_evos().
+constexpr GLuint kEvoEdgesBinding = 7;
+constexpr GLuint kEvoVerticesBinding = 8;
+
 class PoseStage {
 public:
     // Poses `mesh` with `pose` (its skin matrices and morph weights, as many as the mesh's

@@ -1,35 +1,35 @@
 #version 450 core
-// The fins' Edge Vertex Objects again from the posed welded vertices, as the bake builds them
-// (tools/bake/evo.cpp): v0, v1, v2 and v3 (v2 again for an edge that is always drawn) and the
-// normals at v0 and v1, read through EDGE's indices. Every frame of an animated file, after
-// pose_vertices.comp; a still file keeps its baked EVOS.
+// The fins' Edge Vertex Objects again from the posed welded vertices (evo_from_edges.glsl), for
+// paper fins, which expand EVOs into corners; pulled and geometry fins read EDGE themselves.
+// After pose_vertices.comp; a still file keeps its baked EVOS.
 
 layout(local_size_x = 64) in;
 
 #include "pose_block.glsl"
 
-layout(std430, binding = 0) readonly buffer Edges { uint edge_words[]; };            // EDGE: 8 per edge
-layout(std430, binding = 1) readonly buffer PosedVertices { float posed_floats[]; }; // welded: 6 per vertex
-layout(std430, binding = 2) writeonly buffer Evos { float evo_floats[]; };           // 18 per edge
+struct Evo {
+    vec3 v0, v1, v2, v3, n0, n1;
+};
+#include "evo_from_edges.glsl"
 
-const uint kEdgeAlwaysDraw = 32u;  // emesh::kEdgeAlwaysDraw
+layout(std430, binding = 2) writeonly buffer Evos { float evo_floats[]; };  // 18 per edge
 
-void copy3(uint to, uint vertex, uint offset) {
-    for (uint k = 0u; k < 3u; ++k) evo_floats[to + k] = posed_floats[6u * vertex + offset + k];
+void store3(uint at, vec3 v) {
+    evo_floats[at] = v.x;
+    evo_floats[at + 1u] = v.y;
+    evo_floats[at + 2u] = v.z;
 }
 
 void main() {
     uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
     for (uint e = gl_GlobalInvocationID.x; e < pose.edge_count; e += stride) {
-        uint v0 = edge_words[8u * e], v1 = edge_words[8u * e + 1u], v2 = edge_words[8u * e + 2u];
-        uint flags = edge_words[8u * e + 6u];
-        uint v3 = (flags & kEdgeAlwaysDraw) != 0u ? v2 : edge_words[8u * e + 3u];
+        Evo evo = evo_from_edges(e);
         uint o = 18u * e;
-        copy3(o, v0, 0u);
-        copy3(o + 3u, v1, 0u);
-        copy3(o + 6u, v2, 0u);
-        copy3(o + 9u, v3, 0u);
-        copy3(o + 12u, v0, 3u);
-        copy3(o + 15u, v1, 3u);
+        store3(o, evo.v0);
+        store3(o + 3u, evo.v1);
+        store3(o + 6u, evo.v2);
+        store3(o + 9u, evo.v3);
+        store3(o + 12u, evo.n0);
+        store3(o + 15u, evo.n1);
     }
 }
