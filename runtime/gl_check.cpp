@@ -1,5 +1,7 @@
 #include "gl_check.h"
 
+#include <algorithm>
+
 #include <epoxy/gl.h>
 
 #include <cstdio>
@@ -60,6 +62,10 @@ const char* gl_renderer_name() {
 const char* gl_version_name() {
     const GLubyte* name = glGetString(GL_VERSION);
     return name ? reinterpret_cast<const char*>(name) : "unknown version";
+}
+
+unsigned compute_groups(size_t count, unsigned group_size, unsigned max_groups) {
+    return unsigned(std::min((count + group_size - 1) / group_size, size_t(max_groups)));
 }
 
 }  // namespace inkfin

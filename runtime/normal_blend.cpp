@@ -2,13 +2,13 @@
 
 #include <algorithm>
 
+#include "gl_check.h"
 #include "shader_program.h"
 
 namespace inkfin {
 namespace {
 
 constexpr GLuint kGroupSize = 64;      // blend_normals.comp's local_size_x
-constexpr GLuint kMaxGroups = 65535;   // the minimum GL guarantees on x; the shader strides past it
 
 }  // namespace
 
@@ -34,7 +34,7 @@ float NormalBlend::apply(GpuMesh& mesh, float amount) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh.vertices.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mesh.smoothed_normals.get());
     glUseProgram(program_.get());
-    glDispatchCompute(std::min<GLuint>((mesh.vertex_count + kGroupSize - 1) / kGroupSize, kMaxGroups), 1, 1);
+    glDispatchCompute(compute_groups(mesh.vertex_count, kGroupSize), 1, 1);
     // Read next as vertex attributes (fill, hatch) and as storage (strokes, marks).
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     mesh.simplify_applied = amount;

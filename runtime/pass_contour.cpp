@@ -112,14 +112,10 @@ void ContourPass::prepare(const GpuMesh& mesh) {
 }
 
 void ContourPass::extract(const GpuMesh& mesh) {
-    auto groups_for = [](uint32_t count) {
-        return std::min<GLuint>((count + kExtractGroupSize - 1) / kExtractGroupSize, kMaxExtractGroups);
-    };
-
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mesh.vertices.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, vertex_values_.get());
     glUseProgram(values_program_.get());
-    glDispatchCompute(groups_for(mesh.vertex_count), 1, 1);
+    glDispatchCompute(compute_groups(mesh.vertex_count, kExtractGroupSize, kMaxExtractGroups), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 
     glNamedBufferSubData(draw_command_.get(), 0, sizeof(kEmptyDrawCommand), kEmptyDrawCommand);
@@ -130,7 +126,7 @@ void ContourPass::extract(const GpuMesh& mesh) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5,
                      mesh.triangle_boundary_edges ? mesh.triangle_boundary_edges.get() : vertex_values_.get());
     glUseProgram(extract_program_.get());
-    glDispatchCompute(groups_for(mesh.triangle_count), 1, 1);
+    glDispatchCompute(compute_groups(mesh.triangle_count, kExtractGroupSize, kMaxExtractGroups), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
 }
 

@@ -11,10 +11,7 @@ namespace inkfin {
 
 namespace {
 
-constexpr GLuint kGroupSize = 64;      // local_size_x of both programs
-constexpr GLuint kMaxGroups = 65535;   // the least GL_MAX_COMPUTE_WORK_GROUP_COUNT allows; the shaders loop past it
-
-GLuint groups_for(uint32_t count) { return std::clamp<GLuint>((count + kGroupSize - 1) / kGroupSize, 1, kMaxGroups); }
+constexpr unsigned kGroupSize = 64;  // local_size_x of both programs
 
 void copy_buffer(const GlBuffer& from, const GlBuffer& to, size_t bytes) {
     if (from && to && bytes > 0) glCopyNamedBufferSubData(from.get(), to.get(), 0, 0, GLsizeiptr(bytes));
@@ -51,7 +48,7 @@ void PoseStage::pose_vertices(GpuMesh& mesh, bool render, const GlBuffer& out) {
     bind(9, mesh.file_field, a.bind);
     bind(10, block.has_field ? mesh.field : out, out);
     glUseProgram(vertices_program_.get());
-    glDispatchCompute(groups_for(block.vertex_count), 1, 1);
+    glDispatchCompute(compute_groups(block.vertex_count, kGroupSize), 1, 1);
 }
 
 void PoseStage::apply(GpuMesh& mesh, const anim::Pose& pose) {
@@ -94,7 +91,7 @@ void PoseStage::build_evos(GpuMesh& mesh) {
                      (mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices).get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mesh.evos.get());
     glUseProgram(evos_program_.get());
-    if (mesh.edge_count > 0) glDispatchCompute(groups_for(mesh.edge_count), 1, 1);
+    if (mesh.edge_count > 0) glDispatchCompute(compute_groups(mesh.edge_count, kGroupSize), 1, 1);
     // Read next as vertex attributes (geometry fins) and as storage (pulled fins, paper's expansion).
     glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     check_gl("building the posed EVOs");
