@@ -38,10 +38,26 @@ set(INKFIN_SHADERS
   pose_evos.comp
   coverage.vert
   coverage.frag
+  contour_link.comp
+  chain_args.comp
+  chain_nodes.comp
+  chain_cycles.comp
+  chain_rank_init.comp
+  chain_rank.comp
+  chain_length.comp
+  chain_vote.comp
+  chain_vote_pick.comp
+  chain_vote_mean.comp
+  chain_final.comp
+  chain_stroke.vert
+  chain_stroke.frag
+  chain_ids.vert
+  chain_ids.frag
 )
 set(INKFIN_SHADER_INCLUDES fin_common.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
   uniform_bindings.glsl frame_block.glsl fill_block.glsl hatch_block.glsl fin_block.glsl
-  paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl)
+  paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl
+  chain_block.glsl chain_common.glsl chain_structs.glsl chain_jump_buffers.glsl chain_history.glsl)
 
 set(INKFIN_EMBED_INPUTS)
 foreach(shader IN LISTS INKFIN_SHADERS)
@@ -92,6 +108,8 @@ add_library(inkfin_render STATIC
   pass_fill.cpp
   pass_outline.cpp
   pass_contour.cpp
+  stroke_chains.cpp
+  depth_copy.cpp
   pass_marks.cpp
   pass_hatch.cpp
   frame_drawer.cpp
@@ -139,6 +157,7 @@ add_library(inkview_app STATIC
   framebuffer.cpp
   msaa_limit.cpp
   segment_dump.cpp
+  chain_dump.cpp
   png_writer.cpp
   child_process.cpp
   ffmpeg_encoder.cpp

@@ -164,6 +164,12 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     ContourSettings contour;
     contour.line_width_px = settings.line_width_px;
     contour.taper = settings.line_taper;
+    contour.chained = settings.chained_strokes;
+    contour.min_stroke_px = settings.min_stroke_px;
+    contour.viewport_x = viewport.x;
+    contour.viewport_y = viewport.y;
+    if (contour.chained && (passes.shadow || passes.smooth_silhouette))
+        contour.depth = depth_copy_.copy(viewport.x, viewport.y, width, height);
     if (passes.shadow) {
         TimedPass timed(timer_, "shadow");
         shadow_.draw(mesh_, frame, contour);

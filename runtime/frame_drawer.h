@@ -5,6 +5,7 @@
 #include "camera.h"
 #include "gpu_mesh.h"
 #include "coverage_mask.h"
+#include "depth_copy.h"
 #include "inkfin/render.h"
 #include "normal_blend.h"
 #include "pass_contour.h"
@@ -44,6 +45,12 @@ public:
     // The surface strokes' segments as the last draw extracted them (empty when not drawn).
     std::vector<ContourSegment> shadow_segments() const { return shadow_.read_segments(); }
     std::vector<ContourSegment> silhouette_segments() const { return silhouette_.read_segments(); }
+    // The chained strokes as the last draw drew them (--dump-strokes; empty when not chained).
+    std::vector<DrawnStroke> shadow_strokes() const { return shadow_.read_strokes(); }
+    std::vector<DrawnStroke> silhouette_strokes() const { return silhouette_.read_strokes(); }
+    // The GL calls the chain stage issued for each surface pass in the last draw (a test's
+    // evidence that they do not grow with the mesh).
+    int chain_gl_calls() const { return shadow_.chain_gl_calls() + silhouette_.chain_gl_calls(); }
 
     // The simplification `settings` draws this mesh with (InkSettings::simplify).
     float simplify_amount(const InkSettings& settings) const;
@@ -61,6 +68,7 @@ private:
     NormalBlend blend_;
     PoseStage pose_stage_;
     CoverageMask coverage_;  // drawn only for the outline's simplification rule
+    DepthCopy depth_copy_;   // for the chained strokes' visibility
     bool told_simplify_note_ = false;  // why --simplify cannot apply is said once per mesh
     FillPass fill_;
     OutlinePass outline_;

@@ -2,7 +2,9 @@
 
 #include <functional>
 
+#include "chain_dump.h"
 #include "clip_choice.h"
+#include "frame_names.h"
 #include "frame_sequence.h"
 #include "gl_check.h"
 #include "progress.h"
@@ -18,17 +20,20 @@ void render_series(Renderer& renderer, const OffscreenFramebuffer& framebuffer, 
                    const std::function<RenderSettings(int)>& frame_settings) {
     FrameSequence sequence(options.output, count, settings.width, settings.height, options.fps);
     Progress progress(true);
+    std::vector<std::string> dumps;  // --dump-strokes: written after the pictures, all or none
     for (int i = 0; i < count; ++i) {
         const RenderSettings frame = frame_settings(i);
         framebuffer.bind();
         renderer.draw(frame, matrices_of(view_camera(frame, renderer.info(), frame.width, frame.height)));
         check_gl(label);
+        if (!options.dump_strokes.empty()) dumps.push_back(stroke_dump_text(drawn_strokes(renderer, frame)));
         framebuffer.resolve();
         sequence.add(read_pixels(frame.width, frame.height));
         progress.update(label, double(i + 1) / count);
     }
     progress.update("writing", 1.0);
     sequence.commit();
+    for (size_t i = 0; i < dumps.size(); ++i) write_stroke_dump(numbered_name(options.dump_strokes, int(i)), dumps[i]);
     progress.finish();
 }
 

@@ -130,6 +130,32 @@ size_t add_hard_edges(const emesh::View& view, std::vector<uint32_t>& bits) {
     return hard;
 }
 
+// The triangle across each side of each triangle (see GpuMesh::triangle_neighbours), from the
+// EDGE section: a pass over the edges with two faces, where both faces draw the edge with the
+// same render vertices (a hard edge stays unlinked, as the strokes end there).
+std::vector<uint32_t> triangle_neighbours(const emesh::View& view) {
+    std::vector<uint32_t> across(view.triangles.size * 3, emesh::kNoIndex);
+    const bool split = view.render_triangles.size == view.triangles.size && view.render_triangles.size > 0;
+    for (size_t e = 0; e < view.edges.size; ++e) {
+        const emesh::Edge& edge = view.edges.data[e];
+        if (edge.f1 == emesh::kNoIndex) continue;
+        const emesh::Triangle& welded0 = view.triangles.data[edge.f0];
+        const emesh::Triangle& welded1 = view.triangles.data[edge.f1];
+        const uint32_t a0 = corner_of(welded0, edge.v0), b0 = corner_of(welded0, edge.v1);
+        const uint32_t a1 = corner_of(welded1, edge.v0), b1 = corner_of(welded1, edge.v1);
+        if (a0 == 3 || b0 == 3 || a1 == 3 || b1 == 3) continue;
+        if (split) {
+            const emesh::Triangle& render0 = view.render_triangles.data[edge.f0];
+            const emesh::Triangle& render1 = view.render_triangles.data[edge.f1];
+            if (render0.v[a0] != render1.v[a1] || render0.v[b0] != render1.v[b1]) continue;
+        }
+        auto slot = [](uint32_t a, uint32_t b) { return (a + 1) % 3 == b ? a : b; };
+        across[3 * size_t(edge.f0) + slot(a0, b0)] = edge.f1;
+        across[3 * size_t(edge.f1) + slot(a1, b1)] = edge.f0;
+    }
+    return across;
+}
+
 // FELD per render vertex: each takes its welded vertex's sample (the passes index the field by
 // the vertex they draw). A copy, made only for files with render vertices and a field.
 std::vector<emesh::FieldSample> field_per_render_vertex(const emesh::View& view) {
@@ -231,6 +257,11 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
         gpu.triangle_boundary_edges = create_buffer();
         glNamedBufferStorage(gpu.triangle_boundary_edges.get(), GLsizeiptr(boundary.size() * sizeof(uint32_t)),
                              boundary.data(), 0);
+    }
+    {
+        const std::vector<uint32_t> across = triangle_neighbours(view);
+        gpu.triangle_neighbours = buffer_from_section(emesh::Span<uint32_t>{across.data(), across.size()},
+                                                      "the triangles' neighbours");
     }
     // From 1.2 on, CREASE is the bake's decision of what to draw (SPEC.md); in a 1.0 or 1.1 file
     // it only says an edge is sharper than the bake's crease angle, which on a scan flags its

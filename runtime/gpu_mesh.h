@@ -33,6 +33,10 @@ struct GpuMesh {
     // so it reads has_boundary.
     GlBuffer triangle_boundary_edges;
     bool has_boundary = false;     // some edge has one triangle: the surface is open, both sides show
+    // Per triangle corner k (3 uints a triangle), the triangle across its edge (v[k], v[k+1]), or
+    // 0xffffffff at a boundary, a hard edge or an edge of more than two triangles: where the
+    // surface strokes' pieces are linked into chains (contour_link.comp). From EDGE at load.
+    GlBuffer triangle_neighbours;
     uint32_t hard_edge_count = 0;  // edges where the render vertices split
     // One bit per edge (bit e % 32 of word e / 32): the bake flagged edge e CREASE. From the EDGE
     // section at load, in files of minor 2 or later (where CREASE is the bake's decision); 0 when

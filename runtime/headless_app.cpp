@@ -21,6 +21,7 @@
 #include "view_camera.h"
 #include "output_path.h"
 #include "segment_dump.h"
+#include "chain_dump.h"
 #include "frame_sequence.h"
 #include "anim/pose.h"
 #include "clip_choice.h"
@@ -177,6 +178,12 @@ int run_headless(const Options& options, Clock::time_point start) {
             throw Failure(kExitUsage, "-", "-o - and --dump-segments - cannot both be standard output");
         check_segment_dump_output(options.dump_segments, {options.input, options.output});
     }
+    if (!options.dump_strokes.empty()) {
+        if (emesh::is_standard_output(options.dump_strokes) && emesh::is_standard_output(options.output))
+            throw Failure(kExitUsage, "-", "-o - and --dump-strokes - cannot both be standard output");
+        check_stroke_dump_output(options.dump_strokes, {options.input, options.output, options.dump_segments},
+                                 std::max(options.turntable_frames, options.clip_frames));
+    }
     if (options.print_settings) {  // the command that draws this again, before the drawing
         std::printf("%s\n", print_settings_command(options.input, options.output, options.render, options.ignore_hashes).c_str());
         std::fflush(stdout);
@@ -232,6 +239,8 @@ int run_headless(const Options& options, Clock::time_point start) {
                            settings.passes.shadow ? RenderInternals::drawer(renderer).shadow_segments() : std::vector<ContourSegment>{},
                            settings.passes.smooth_silhouette ? RenderInternals::drawer(renderer).silhouette_segments()
                                                              : std::vector<ContourSegment>{});
+    if (!options.dump_strokes.empty())
+        write_stroke_dump(options.dump_strokes, stroke_dump_text(drawn_strokes(renderer, settings)));
 
     step = Clock::now();
     framebuffer.resolve();

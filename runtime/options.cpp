@@ -156,6 +156,12 @@ ParseResult parse_options(int argc, char** argv) {
                    "Headless: write the shadow / smooth-silhouette segments the GPU extracted to this "
                    "text file (one per line: pass, crossed edges, endpoints as float bits)")
         ->group(measure_group);
+    app.add_option("--dump-strokes", options.dump_strokes,
+                   "Headless: write the chained strokes as drawn to this .jsonl file, one JSON object a line "
+                   "({\"pass\", \"closed\", \"points\": [[x, y, s, v], ...]}: pixels from the top left, the brush "
+                   "parameter s in pixels, v 1 where seen); with --turntable or --frames a numbered name "
+                   "(strokes_%03d.jsonl), one file per frame")
+        ->group(measure_group);
 
     try {
         app.parse(argc, argv);
@@ -177,6 +183,10 @@ ParseResult parse_options(int argc, char** argv) {
         options.panel = panel_text == "on";
         if (!options.dump_segments.empty() && !options.headless)
             throw UsageError{"--dump-segments is for --headless"};
+        if (!options.dump_strokes.empty() && !options.headless)
+            throw UsageError{"--dump-strokes is for --headless"};
+        if (!options.dump_strokes.empty() && !render.chained_strokes)
+            throw UsageError{"--dump-strokes writes chained strokes: not with --strokes segments"};
         if (!render.creases && render.crease_angle_deg)
             throw UsageError{"--crease-angle draws creases, --creases off draws none: give one of them"};
         if (options.headless && options.output.empty())

@@ -47,6 +47,7 @@ struct Options {
     bool profile = false;          // print load and draw timings to stderr
     int bench_frames = 0;          // headless: also time this many frames of each pass
     std::string dump_segments;     // headless: write the surface strokes' segments here (tests)
+    std::string dump_strokes;      // headless: write the chained strokes here (chain_dump.h)
     int turntable_frames = 0;      // headless: this many frames around the model (0: one picture)
     int clip_frames = 0;           // headless --frames N: this many frames of the clip from --time, --fps apart
     double fps = 30.0;             // frames a second of a turntable video, of clip frames and their video

@@ -59,6 +59,11 @@ void ContourPass::attach(const GpuMesh& mesh) {
     segments_ = {};
     vertex_values_ = {};
     draw_command_ = {};
+    triangle_segments_ = {};
+    links_ = {};
+    chains_ = StrokeChains();
+    drew_chained_ = false;
+    chains_attached_ = false;
 }
 
 void ContourPass::create_buffers(const GpuMesh& mesh) {
@@ -75,6 +80,12 @@ void ContourPass::create_buffers(const GpuMesh& mesh) {
                          nullptr, 0);
     draw_command_ = create_buffer();
     glNamedBufferStorage(draw_command_.get(), sizeof(kEmptyDrawCommand), kEmptyDrawCommand, GL_DYNAMIC_STORAGE_BIT);
+    triangle_segments_ = create_buffer();
+    buffer_storage_checked(triangle_segments_.get(), std::max<size_t>(mesh.triangle_count, 1) * sizeof(uint32_t),
+                           nullptr, 0, "the triangles' stroke segments");
+    links_ = create_buffer();
+    buffer_storage_checked(links_.get(), std::max<size_t>(capacity_, 1) * 2 * sizeof(uint32_t), nullptr, 0,
+                           "the stroke segments' links");
 }
 
 void ContourPass::prepare(const GpuMesh& mesh) {
@@ -106,6 +117,7 @@ void ContourPass::prepare(const GpuMesh& mesh) {
     }
     if (!values_program_) values_program_ = build_program({{GL_COMPUTE_SHADER, "contour_vertex_values.comp"}});
     if (!extract_program_) extract_program_ = build_program({{GL_COMPUTE_SHADER, "contour_extract.comp"}});
+    if (!link_program_) link_program_ = build_program({{GL_COMPUTE_SHADER, "contour_link.comp"}});
     if (!stroke_program_)
         stroke_program_ = build_program({{GL_VERTEX_SHADER, "contour_stroke.vert"},
                                          {GL_FRAGMENT_SHADER, "contour_stroke.frag"}});
@@ -125,9 +137,21 @@ void ContourPass::extract(const GpuMesh& mesh) {
     // Without boundaries nothing reads binding 5; the values stand in so it is never unbound.
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5,
                      mesh.triangle_boundary_edges ? mesh.triangle_boundary_edges.get() : vertex_values_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, triangle_segments_.get());
     glUseProgram(extract_program_.get());
     glDispatchCompute(compute_groups(mesh.triangle_count, kExtractGroupSize, kMaxExtractGroups), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+}
+
+void ContourPass::link(const GpuMesh& mesh) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh.triangles.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, segments_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, triangle_segments_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, mesh.triangle_neighbours.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, links_.get());
+    glUseProgram(link_program_.get());
+    glDispatchCompute(compute_groups(mesh.triangle_count, kExtractGroupSize, kMaxExtractGroups), 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
 void ContourPass::draw(const GpuMesh& mesh, const FrameBlock& frame, const ContourSettings& settings) {
@@ -161,6 +185,24 @@ void ContourPass::draw(const GpuMesh& mesh, const FrameBlock& frame, const Conto
 
     extract(mesh);
 
+    drew_chained_ = settings.chained && mesh.triangle_neighbours;
+    if (drew_chained_) {
+        link(mesh);
+        if (!chains_attached_) {
+            chains_.attach(capacity_);
+            chains_attached_ = true;
+        }
+        ChainLook look;
+        look.line_width_px = settings.line_width_px;
+        look.min_stroke_px = settings.min_stroke_px;
+        look.taper = settings.taper;
+        look.stroke_period_px = block.stroke_period;
+        chains_.draw({segments_.get(), links_.get(), draw_command_.get(), capacity_}, look, stroke_.texture.get(),
+                     settings.depth, settings.viewport_x, settings.viewport_y, int(frame.viewport.x),
+                     int(frame.viewport.y));
+        return;
+    }
+
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);  // strokes do not hide each other or what later passes draw
@@ -181,6 +223,10 @@ uint32_t ContourPass::segment_count() const {
     GLuint command[4] = {};
     glGetNamedBufferSubData(draw_command_.get(), 0, sizeof(command), command);
     return std::min(command[0] / 6, capacity_);  // six vertices a segment's quad
+}
+
+std::vector<DrawnStroke> ContourPass::read_strokes() const {
+    return drew_chained_ ? chains_.read_strokes() : std::vector<DrawnStroke>{};
 }
 
 std::vector<ContourSegment> ContourPass::read_segments() const {

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "gl_objects.h"
+#include "glsl_types.h"
 #include "gpu_mesh.h"
+#include "stroke_chains.h"
 #include "stroke_texture.h"
 #include "uniform_blocks.h"
 #include "uniform_buffer.h"
@@ -24,17 +26,16 @@ enum class ContourKind { shadow, silhouette };
 struct ContourSettings {
     float line_width_px = 0.0f;
     float taper = 0.0f;  // 0..1: how much the width varies along a stroke
+    // Chained strokes (stroke_chains.h) or, off, each segment on its own (the paper's look).
+    bool chained = true;
+    float min_stroke_px = 0.0f;
+    GLuint depth = 0;  // chained: the frame's depth so far (a single-sample copy), 0: none
+    int viewport_x = 0, viewport_y = 0;
 };
 
 // One extracted segment, declared once for the shaders and for C++ (shaders/contour_segment.glsl),
 // read with GLSL's vector types spelled as plain C++ structs.
 namespace glsl {
-struct vec4 {
-    float x, y, z, w;
-};
-struct uvec4 {
-    uint32_t x, y, z, w;
-};
 #include "contour_segment.glsl"
 }  // namespace glsl
 using ContourSegment = glsl::Segment;
@@ -55,19 +56,28 @@ public:
     std::vector<ContourSegment> read_segments() const;
     // How many segments the last draw of this pass drew.
     uint32_t segment_count() const;
+    // The last chained draw's strokes (--dump-strokes); empty after an unchained one.
+    std::vector<DrawnStroke> read_strokes() const;
+    // The chain stage's GL calls in the last chained draw.
+    int chain_gl_calls() const { return chains_.gl_calls(); }
     ContourKind kind() const { return kind_; }
 
 private:
     void create_buffers(const GpuMesh& mesh);  // the segment, value and draw-command buffers
     uint32_t pieces_per_triangle() const;  // segments one triangle can give
     void extract(const GpuMesh& mesh);
+    void link(const GpuMesh& mesh);  // contour_link.comp: the links the chains follow
 
     ContourKind kind_;
     StrokeTexture stroke_;
-    GlProgram values_program_, extract_program_, stroke_program_;  // made when first used
+    GlProgram values_program_, extract_program_, stroke_program_, link_program_;  // made when first used
     UniformBuffer<ContourBlock> uniforms_;  // one block for the three programs
     GlVertexArray empty_vertex_array_;
     GlBuffer vertex_values_, segments_, draw_command_;
+    GlBuffer triangle_segments_, links_;  // per triangle its first slot; per segment its links
+    StrokeChains chains_;
+    bool drew_chained_ = false;
+    bool chains_attached_ = false;
     uint32_t capacity_ = 0;
     GLint max_storage_block_bytes_ = 0;
 };

@@ -189,6 +189,13 @@ std::string parse_creases(const std::string& text, RenderSettings& s) {
     return {};
 }
 
+std::string parse_strokes(const std::string& text, RenderSettings& s) {
+    if (text != "chained" && text != "segments")
+        return "--strokes: expected chained or segments, got '" + text + "'";
+    s.chained_strokes = text == "chained";
+    return {};
+}
+
 std::string parse_frame(const std::string& text, RenderSettings& s) {
     if (text != "sphere" && text != "box") return "--frame: expected sphere or box, got '" + text + "'";
     s.framing = text == "box" ? Framing::box : Framing::sphere;
@@ -272,6 +279,18 @@ std::vector<Setting> make_table() {
              "How much the shadow and silhouette strokes' width varies along them", SettingKind::number,
              Widget::slider, INKFIN_NUMBER_FIELD(line_taper), {0.0, 1.0}});
     r->slider_low = 0.0f, r->slider_high = 1.0f;
+    r = row({"--strokes", "chained|segments", "Look", "chained strokes",
+             "chained: the shadow and silhouette lines linked on the GPU into brush strokes (texture along their "
+             "length in pixels, steady as the picture moves; points at the ends with --line-taper); segments: each "
+             "piece on its own, as the paper draws them",
+             SettingKind::text, Widget::checkbox});
+    r->format = [](const RenderSettings& s) { return std::string(s.chained_strokes ? "chained" : "segments"); };
+    r->parse = parse_strokes;
+    r->choices = {"chained", "segments"};
+    r = row({"--min-stroke", "PX", "Look", "min stroke",
+             "Chained strokes shorter than PX pixels on the screen are left out (short pieces on scans)",
+             SettingKind::number, Widget::slider, INKFIN_NUMBER_FIELD(min_stroke_px), {0.0, 4096.0}});
+    r->slider_low = 0.0f, r->slider_high = 100.0f;
     r = row({"--fins", "MODE", "Look", "fin mode",
              "How outline fins reach the GPU: paper (each edge 4 times, the paper's layout), pulled (one per edge, "
              "vertex pulling), geometry (geometry shader); the same picture",

@@ -199,4 +199,32 @@ static_assert(offsetof(PoseBlock, edge_count) == 20);
 static_assert(offsetof(PoseBlock, has_field) == 24);
 static_assert(sizeof(PoseBlock) == 32);
 
+// chain_block.glsl: the chained strokes (stroke_chains.h), one upload per line pass.
+struct alignas(16) ChainBlock {
+    static constexpr uint32_t kBinding = INKFIN_CHAIN_BLOCK;
+    glm::vec2 viewport_origin{0.0f};
+    float min_stroke = 0.0f;
+    float half_width = 0.0f;
+    float stroke_period = 0.0f;
+    float taper = 0.0f;
+    float taper_period = 0.0f;
+    float depth_tolerance = 0.0f;
+    uint32_t capacity = 0;
+    int32_t has_previous = 0;
+    int32_t has_depth = 0;
+    float end_taper_px = 0.0f;
+};
+static_assert(offsetof(ChainBlock, viewport_origin) == 0);
+static_assert(offsetof(ChainBlock, min_stroke) == 8);
+static_assert(offsetof(ChainBlock, half_width) == 12);
+static_assert(offsetof(ChainBlock, stroke_period) == 16);
+static_assert(offsetof(ChainBlock, taper) == 20);
+static_assert(offsetof(ChainBlock, taper_period) == 24);
+static_assert(offsetof(ChainBlock, depth_tolerance) == 28);
+static_assert(offsetof(ChainBlock, capacity) == 32);
+static_assert(offsetof(ChainBlock, has_previous) == 36);
+static_assert(offsetof(ChainBlock, has_depth) == 40);
+static_assert(offsetof(ChainBlock, end_taper_px) == 44);
+static_assert(sizeof(ChainBlock) == 48);
+
 }  // namespace inkfin

@@ -37,6 +37,11 @@ layout(std430, binding = 4) readonly buffer ValueBuffer {
 layout(std430, binding = 5) readonly buffer BoundaryBuffer {
     uint triangle_boundary_edges[];  // per triangle: bit k, edge (v[k], v[k+1]) is a boundary
 };
+// Per triangle, this frame: its first segment's slot (its pieces follow it), or 0xffffffff;
+// what contour_link.comp links the chains by. Written for every triangle, so never cleared.
+layout(std430, binding = 6) writeonly buffer TriangleSegments {
+    uint triangle_segment[];
+};
 
 vec3 vertex_position(uint v) {
     return vec3(vertex_floats[6 * v], vertex_floats[6 * v + 1], vertex_floats[6 * v + 2]);
@@ -132,10 +137,12 @@ void main() {
             if ((boundary & (1u << uint(k))) != 0u) free_ends |= 1u << uint(count);
             ++count;
         }
+        triangle_segment[t] = 0xffffffffu;
         if (count != 2) continue;  // 0 (no sign change) or, by parity, never anything else
         if (!curved) {
             uint slot = atomicAdd(draw_vertex_count, 6u) / 6u;
             if (slot >= contour.capacity) continue;  // full: counted, not stored (the stroke shader skips it)
+            triangle_segment[t] = slot;
             segments[slot] = Segment(ends[0], ends[1], uvec4(edge_of[0], edge_of[1]), uvec4(free_ends, 0u, 0u, 0u));
             continue;
         }
@@ -145,6 +152,7 @@ void main() {
         vec3 corner_n[3] = vec3[3](vertex_normal(v[0]), vertex_normal(v[1]), vertex_normal(v[2]));
         uint slot = atomicAdd(draw_vertex_count, 6u * uint(pieces)) / 6u;
         if (slot + uint(pieces) > contour.capacity) continue;
+        triangle_segment[t] = slot;
         vec4 from = ends[0];
         vec3 from_lift = ends[0].xyz - flat_ends[0];
         uvec2 from_key = edge_of[0];

@@ -77,7 +77,14 @@ struct InkSettings {
     // ragged_scale is the noise's feature size in model radii. 0: the clean curve.
     float ragged_amount = 0.0f;
     float ragged_scale = 0.15f;
-    float line_taper = 0.0f;  // 0..1: how much the surface strokes' width varies along them
+    float line_taper = 0.0f;  // 0..1: how much the strokes' width follows a brush (points, pressure)
+    // Strokes, not segments: the shadow and silhouette lines linked into chains on the GPU and
+    // each drawn as one brush stroke (arc-length texture carried from frame to frame, mitred
+    // joins, visibility on the centre line). false: each segment on its own, the paper's look.
+    bool chained_strokes = true;
+    // Chained strokes shorter than this on the screen are left out (the speckle of short
+    // pieces on scans). Pixels.
+    float min_stroke_px = 12.0f;
     // The marks pass: a mark's size on screen, and where marks appear: in the lit band
     // 0 < n.l - alpha < mark_band (near the terminator), or where |k1| times the model's radius
     // is above mark_curvature (curved regions; a sphere is 1).

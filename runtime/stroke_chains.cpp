@@ -1,0 +1,253 @@
+#include "stroke_chains.h"
+
+#include <algorithm>
+#include <map>
+
+#include "gl_check.h"
+#include "shader_program.h"
+
+namespace inkfin {
+
+namespace {
+
+// Storage-buffer binding points of the chain shaders (chain_common.glsl and the shaders' own).
+enum Binding : GLuint {
+    kSegments = 0,
+    kLinks = 1,
+    kCount = 2,
+    kNodes = 3,  // also chain_args.comp's arguments
+    kJumpFrom = 4,
+    kJumpTo = 5,
+    kHeads = 6,
+    kVotes = 7,
+    kPrevious = 8,
+    kStrokes = 9,
+};
+// Texture units.
+constexpr GLuint kDepthUnit = 0, kIdsUnit = 1, kStrokeUnit = 2;
+
+constexpr size_t kNodeBytes = 64, kJumpBytes = 32, kHeadBytes = 32, kVoteBytes = 16;
+// Window depth a stroke point may lie behind the surface drawn at its pixels and still be seen:
+// the fill is pushed back by its polygon offset, so points on the surface are in front anyway.
+constexpr float kDepthTolerance = 2e-4f;
+// An open stroke's point rises to the full width over this many line widths.
+constexpr float kEndTaperWidths = 3.0f;
+// Width variation (pressure) changes over this many line widths of s, as the unchained strokes'.
+constexpr float kTaperPeriodWidths = 6.0f;
+
+GlBuffer storage(size_t bytes, const char* what) {
+    GlBuffer buffer = create_buffer();
+    buffer_storage_checked(buffer.get(), std::max<size_t>(bytes, 16), nullptr, 0, what);
+    return buffer;
+}
+
+}  // namespace
+
+void StrokeChains::attach(uint32_t capacity) {
+    capacity_ = std::min(capacity, kMaxSegments);
+    const size_t nodes = 2 * size_t(std::max<uint32_t>(capacity_, 1));
+    node_buffer_ = storage(nodes * kNodeBytes, "the stroke chains' nodes");
+    jumps_[0] = storage(nodes * kJumpBytes, "the stroke chains' ranking");
+    jumps_[1] = storage(nodes * kJumpBytes, "the stroke chains' ranking");
+    heads_ = storage(nodes * kHeadBytes, "the stroke chains' heads");
+    votes_ = storage(nodes * kVoteBytes, "the stroke chains' votes");
+    strokes_[0] = storage(nodes * sizeof(StrokeRecord), "the strokes");
+    strokes_[1] = storage(nodes * sizeof(StrokeRecord), "the strokes");
+    arguments_ = create_buffer();
+    glNamedBufferStorage(arguments_.get(), 7 * sizeof(GLuint), nullptr, 0);
+    empty_vertex_array_ = create_vertex_array();
+    has_previous_ = false;
+}
+
+void StrokeChains::build_programs() {
+    if (args_) return;
+    auto compute = [](const char* name) { return build_program({{GL_COMPUTE_SHADER, name}}); };
+    args_ = compute("chain_args.comp");
+    nodes_ = compute("chain_nodes.comp");
+    cycles_ = compute("chain_cycles.comp");
+    rank_init_ = compute("chain_rank_init.comp");
+    rank_ = compute("chain_rank.comp");
+    length_ = compute("chain_length.comp");
+    vote_ = compute("chain_vote.comp");
+    pick_ = compute("chain_vote_pick.comp");
+    mean_ = compute("chain_vote_mean.comp");
+    final_ = compute("chain_final.comp");
+    stroke_ = build_program({{GL_VERTEX_SHADER, "chain_stroke.vert"}, {GL_FRAGMENT_SHADER, "chain_stroke.frag"}});
+    ids_ = build_program({{GL_VERTEX_SHADER, "chain_ids.vert"}, {GL_FRAGMENT_SHADER, "chain_ids.frag"}});
+}
+
+// The ids picture the next frame votes from, the picture's size (a new size starts afresh).
+void StrokeChains::make_history(int width, int height) {
+    if (ids_texture_ && width == history_width_ && height == history_height_) return;
+    GLuint name = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &name);
+    ids_texture_ = GlTexture(name);
+    glTextureStorage2D(name, 1, GL_R32UI, width, height);
+    glCreateFramebuffers(1, &name);
+    ids_framebuffer_ = GlFramebuffer(name);
+    glNamedFramebufferTexture(name, GL_COLOR_ATTACHMENT0, ids_texture_.get(), 0);
+    history_width_ = width;
+    history_height_ = height;
+    has_previous_ = false;
+}
+
+void StrokeChains::dispatch(GLuint program) {
+    glUseProgram(program);
+    glDispatchComputeIndirect(0);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    gl_calls_ += 3;
+}
+
+void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint stroke_texture, GLuint depth,
+                        int viewport_x, int viewport_y, int width, int height) {
+    if (input.capacity == 0) return;
+    build_programs();
+    make_history(width, height);
+    gl_calls_ = 0;
+    last_draw_command_ = input.draw_command;
+    last_segments_capacity_ = std::min(input.capacity, capacity_);
+    viewport_x_ = viewport_x;
+    viewport_y_ = viewport_y;
+
+    ChainBlock block;
+    block.viewport_origin = glm::vec2(float(viewport_x), float(viewport_y));
+    block.min_stroke = look.min_stroke_px;
+    block.half_width = 0.5f * look.line_width_px;
+    block.stroke_period = std::max(look.stroke_period_px, 1e-3f);
+    block.taper = look.taper;
+    block.taper_period = kTaperPeriodWidths * look.line_width_px;
+    block.depth_tolerance = kDepthTolerance;
+    block.capacity = last_segments_capacity_;
+    block.has_previous = has_previous_ ? 1 : 0;
+    block.has_depth = depth ? 1 : 0;
+    block.end_taper_px = std::max(kEndTaperWidths * look.line_width_px, 1e-3f);
+    uniforms_.upload(block);
+    gl_calls_ += 2;
+
+    const int previous = 1 - current_;
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSegments, input.segments);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLinks, input.links);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCount, input.draw_command);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kNodes, arguments_.get());
+    glUseProgram(args_.get());
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    gl_calls_ += 7;
+
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, arguments_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kNodes, node_buffer_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kHeads, heads_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVotes, votes_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPrevious, strokes_[previous].get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStrokes, strokes_[current_].get());
+    glBindTextureUnit(kIdsUnit, ids_texture_.get());
+    glBindTextureUnit(kDepthUnit, depth);
+    gl_calls_ += 8;
+
+    // Each round reads jumps_[from] and writes the other; chain_nodes.comp writes jumps_[0].
+    int from = 1;
+    auto bind_jumps = [&] {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJumpFrom, jumps_[from].get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJumpTo, jumps_[1 - from].get());
+        gl_calls_ += 2;
+    };
+    auto round = [&](GLuint program) {
+        bind_jumps();
+        dispatch(program);
+        from = 1 - from;
+    };
+    round(nodes_.get());
+    for (int i = 0; i < kJumpRounds; ++i) round(cycles_.get());
+    round(rank_init_.get());
+    for (int i = 0; i < kJumpRounds; ++i) round(rank_.get());
+    bind_jumps();  // chain_length.comp reads the last round's
+    dispatch(length_.get());
+    dispatch(vote_.get());
+    dispatch(pick_.get());
+    dispatch(mean_.get());
+    dispatch(final_.get());
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    gl_calls_ += 1;
+
+    // The strokes, over what is drawn (no depth test: visibility was decided on the centre line).
+    GLboolean depth_test = glIsEnabled(GL_DEPTH_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    const bool soft = [] {
+        GLint samples = 0;
+        glGetIntegerv(GL_SAMPLES, &samples);
+        return samples > 1;
+    }();
+    if (soft) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glBindTextureUnit(kStrokeUnit, stroke_texture);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStrokes, strokes_[current_].get());
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, input.draw_command);
+    glUseProgram(stroke_.get());
+    glBindVertexArray(empty_vertex_array_.get());
+    glDrawArraysIndirect(GL_TRIANGLES, nullptr);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    gl_calls_ += 12;
+
+    // The ids picture for the next frame's vote: the seen centre lines, one pixel wide.
+    GLint drawn_framebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn_framebuffer);
+    GLint old_viewport[4];
+    glGetIntegerv(GL_VIEWPORT, old_viewport);
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferuiv(ids_framebuffer_.get(), GL_COLOR, 0, zero);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ids_framebuffer_.get());
+    glViewport(0, 0, width, height);
+    // chain_ids.vert maps window pixels through the picture's origin onto this 0, 0 viewport.
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, arguments_.get());
+    glUseProgram(ids_.get());
+    glDrawArraysIndirect(GL_LINES, reinterpret_cast<const void*>(3 * sizeof(GLuint)));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawn_framebuffer));
+    glViewport(old_viewport[0], old_viewport[1], old_viewport[2], old_viewport[3]);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glDepthMask(GL_TRUE);
+    if (depth_test) glEnable(GL_DEPTH_TEST);
+    gl_calls_ += 14;
+    check_gl("drawing the stroke chains");
+
+    current_ = previous;
+    has_previous_ = true;
+}
+
+std::vector<DrawnStroke> StrokeChains::read_strokes() const {
+    std::vector<DrawnStroke> strokes;
+    if (!last_draw_command_) return strokes;
+    GLuint command[4] = {};
+    glGetNamedBufferSubData(last_draw_command_, 0, sizeof(command), command);
+    const uint32_t segments = std::min(command[0] / 6, last_segments_capacity_);
+    std::vector<StrokeRecord> records(2 * size_t(segments));
+    // The last draw's records are in the buffer it wrote: the one now called previous.
+    if (!records.empty())
+        glGetNamedBufferSubData(strokes_[1 - current_].get(), 0, GLsizeiptr(records.size() * sizeof(StrokeRecord)),
+                                records.data());
+    check_gl("reading the strokes back");
+    // Each chain's nodes in order along it: grouped by head, sorted by their distance from it.
+    std::map<uint32_t, std::vector<const StrokeRecord*>> chains;
+    for (const StrokeRecord& r : records)
+        if (r.info.x & kStrokeDrawn) chains[r.info.y].push_back(&r);
+    const float top = float(viewport_y_ + history_height_);
+    auto point = [&](float x, float y, float s, bool seen) {
+        return DrawnStroke::Point{x - float(viewport_x_), top - y, s, seen};
+    };
+    for (auto& [head, nodes] : chains) {
+        std::sort(nodes.begin(), nodes.end(),
+                  [](const StrokeRecord* a, const StrokeRecord* b) { return a->param.w < b->param.w; });
+        DrawnStroke stroke;
+        stroke.closed = nodes.front()->info.x & kStrokeClosed;
+        for (const StrokeRecord* r : nodes)
+            stroke.points.push_back(point(r->ends.x, r->ends.y, r->param.x, r->info.x & kStrokeSeenStart));
+        if (!stroke.closed) {
+            const StrokeRecord* last = nodes.back();
+            stroke.points.push_back(point(last->ends.z, last->ends.w, last->param.y, last->info.x & kStrokeSeenEnd));
+        }
+        strokes.push_back(std::move(stroke));
+    }
+    return strokes;
+}
+
+}  // namespace inkfin

@@ -1,0 +1,102 @@
+// Strokes, not segments: the chain stage every line pass runs on the GPU each frame. A pass
+// hands it its segments (contour_segment.glsl) and their links (which segment end continues
+// which); the stage ranks the linked segments into chains by pointer jumping (a node per
+// direction of each segment, both copies of every chain ranked at once, one kept), so each
+// segment learns its chain, its arc length in pixels from the chain's start and the chain's
+// length; it drops chains shorter than --min-stroke, carries each chain's brush parameter from
+// the last frame's strokes (a vote of its nodes, Kalnins et al. 2003), decides on the stroke's
+// centre line which parts are seen, and draws each chain as one brush stroke with mitred joins.
+// Nothing runs per segment on the CPU: a frame costs a fixed number of GL calls (kJumpRounds
+// fixes the rounds) whatever the mesh size.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <epoxy/gl.h>
+
+#include "gl_objects.h"
+#include "glsl_types.h"
+#include "uniform_blocks.h"
+#include "uniform_buffer.h"
+
+namespace inkfin {
+
+// The chain stage's records, declared once for the shaders and C++ (shaders/chain_structs.glsl).
+namespace glsl {
+#include "chain_structs.glsl"
+}  // namespace glsl
+using StrokeRecord = glsl::StrokeRecord;
+static_assert(sizeof(StrokeRecord) == 64, "std430 lays the shader's StrokeRecord out in 64 bytes");
+
+// StrokeRecord::info.x (chain_common.glsl's flags).
+constexpr uint32_t kStrokeClosed = 1, kStrokeCanonical = 2, kStrokeDrawn = 4, kStrokeSeenStart = 8,
+                   kStrokeSeenEnd = 16;
+
+// One pass's input: its buffers, filled on the GPU this frame.
+struct ChainInput {
+    GLuint segments = 0;      // Segment[capacity]
+    GLuint links = 0;         // uvec2[capacity]
+    GLuint draw_command = 0;  // uint[4]: [0] = 6 * segments found (may pass the capacity)
+    uint32_t capacity = 0;
+};
+
+struct ChainLook {
+    float line_width_px = 4.0f;
+    float min_stroke_px = 0.0f;
+    float taper = 0.0f;          // --line-taper
+    float stroke_period_px = 1.0f;
+};
+
+// One drawn chain read back (--dump-strokes), points in the picture's pixels (origin top left).
+struct DrawnStroke {
+    struct Point {
+        float x, y, s;
+        bool seen;
+    };
+    bool closed = false;
+    std::vector<Point> points;
+};
+
+class StrokeChains {
+public:
+    // Chains up to 2^kJumpRounds nodes long are ranked: more than any buffer holds.
+    static constexpr int kJumpRounds = 24;
+    // The stage's node ids fit 24 bits (the vote packs one with a quality).
+    static constexpr uint32_t kMaxSegments = 1u << 23;
+
+    // Sizes the buffers for `capacity` segments and forgets the last frame (a new mesh).
+    void attach(uint32_t capacity);
+    // Ranks, votes and draws this frame's chains. `depth` is a single-sample copy of the frame's
+    // depth so far (0: every point is seen); the viewport is the picture's, in window pixels.
+    void draw(const ChainInput& input, const ChainLook& look, GLuint stroke_texture, GLuint depth, int viewport_x,
+              int viewport_y, int width, int height);
+    // Forgets the last frame's strokes: the next frame's brush starts afresh.
+    void forget() { has_previous_ = false; }
+    // The last draw's chains, read back (a test's and --dump-strokes' view).
+    std::vector<DrawnStroke> read_strokes() const;
+    // GL calls the last draw issued (the stage's own), for the test that they do not grow with the mesh.
+    int gl_calls() const { return gl_calls_; }
+
+private:
+    void build_programs();
+    void make_history(int width, int height);
+    void dispatch(GLuint program);
+
+    uint32_t capacity_ = 0;
+    GlProgram args_, nodes_, cycles_, rank_init_, rank_, length_, vote_, pick_, mean_, final_, stroke_, ids_;
+    GlBuffer node_buffer_, jumps_[2], heads_, votes_, strokes_[2], arguments_;
+    int current_ = 0;  // strokes_[current_] is this frame's, the other the last frame's
+    GlTexture ids_texture_;
+    GlFramebuffer ids_framebuffer_;
+    int history_width_ = 0, history_height_ = 0;
+    int viewport_x_ = 0, viewport_y_ = 0;
+    bool has_previous_ = false;
+    GlVertexArray empty_vertex_array_;
+    UniformBuffer<ChainBlock> uniforms_;
+    int gl_calls_ = 0;
+    uint32_t last_segments_capacity_ = 0;
+    GLuint last_draw_command_ = 0;
+};
+
+}  // namespace inkfin

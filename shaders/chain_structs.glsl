@@ -1,0 +1,39 @@
+// The chain stage's storage records, declared once for the shaders and for C++
+// (runtime/stroke_chains.h includes this file too): vec4 and uvec4 members only, so std430 and
+// C++ lay them out alike.
+struct ChainNode {
+    vec4 ends;   // xy: the start point, zw: the end point, window pixels
+    uvec4 link;  // x: the node before this one (kNone at a chain's start), y: after, z: flags, w: head
+    uvec4 keys;  // xy: the start joint's key, zw: the end joint's
+    vec4 rank;   // x: length in pixels, y: pixels from the chain's head to the start,
+                 // z, w: the start's and the end's window depth
+};
+
+// Where the last frame's match of a node pointed: its vote for the chain's brush offset.
+struct ChainVote {
+    vec4 vote;   // x: offset voted for, y: direction of s (+1, -1; 0: no vote), z: distance
+                 // to the match in pixels, w: the matched stroke record (uint bits)
+};
+
+// Per node, used where it is a chain's head.
+struct ChainHead {
+    uvec4 sums;  // x: chain length (float bits; atomicMax), y: votes for s along the chain,
+                 // z: against, w: the representative vote (quality << 24 | node)
+    ivec4 trim;  // x: sum of the votes near the representative (1/1024 px), y: their count
+};
+
+// One node of a drawn chain, as drawn, dumped and read back by the next frame.
+struct StrokeRecord {
+    vec4 ends;   // xy: start, zw: end, window pixels
+    vec4 param;  // x: s at the start, y: s at the end, z: the chain's length, w: pixels from its head
+    vec4 brush;  // x: the chain's offset (s = offset + direction * arc), y: direction (+1, -1),
+                 // z: a closed chain's window start (s wraps into [z, z + length)), w: texture period
+    uvec4 info;  // x: ChainNode flags, y: head node, z: node before, w: node after
+};
+
+// One step of list ranking (pointer jumping), read from one buffer and written to the other.
+struct ChainJump {
+    uvec4 step;  // x: the node this one's sums reach back to (kNone: its chain's head), y: the
+                 // head found so far, z: pixels summed so far (float bits)
+    uvec4 key;   // xy: the least start key seen (a closed chain's cut)
+};
