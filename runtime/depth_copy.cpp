@@ -45,6 +45,9 @@ GLuint DepthCopy::copy(int x, int y, int width, int height) {
         glCreateTextures(GL_TEXTURE_2D, 1, &name);
         texture_ = GlTexture(name);
         glTextureStorage2D(name, 1, format, width, height);
+        // One level: without these filters the texture is incomplete and reads as 0.
+        glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glCreateFramebuffers(1, &name);
         framebuffer_ = GlFramebuffer(name);
         const bool with_stencil = format == GL_DEPTH24_STENCIL8 || format == GL_DEPTH32F_STENCIL8;

@@ -83,6 +83,9 @@ void StrokeChains::make_history(int width, int height) {
     glCreateTextures(GL_TEXTURE_2D, 1, &name);
     ids_texture_ = GlTexture(name);
     glTextureStorage2D(name, 1, GL_R32UI, width, height);
+    // One level: without these filters the texture is incomplete and reads as 0.
+    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glCreateFramebuffers(1, &name);
     ids_framebuffer_ = GlFramebuffer(name);
     glNamedFramebufferTexture(name, GL_COLOR_ATTACHMENT0, ids_texture_.get(), 0);
