@@ -59,6 +59,7 @@ inkfin_add_gtest(test_render
     settings_panel_test.cpp
     edge_case_test.cpp
     surface_strokes_test.cpp
+    stroke_chains_test.cpp
     simplify_test.cpp
     turntable_test.cpp
     marks_test.cpp

@@ -79,4 +79,45 @@ Picture draw_in_process(const std::string& mesh, const std::vector<std::string>&
     }
 }
 
+std::vector<FrameStrokes> draw_frames_in_process(const std::string& mesh, const std::vector<std::string>& look,
+                                                 const std::vector<float>& azimuths_deg) {
+    std::vector<std::string> words = {"inkview", mesh, "--headless", "-o", "unused.png"};
+    words.insert(words.end(), look.begin(), look.end());
+    std::vector<char*> argv;
+    for (std::string& word : words) argv.push_back(word.data());
+    const inkfin::ParseResult parsed = inkfin::parse_options(int(argv.size()), argv.data());
+    if (parsed.exit_code) {
+        ADD_FAILURE() << "inkview refuses the words of these frames (exit " << *parsed.exit_code << ")";
+        return {};
+    }
+    inkfin::RenderSettings settings = parsed.options.render;
+    std::vector<FrameStrokes> frames;
+    try {
+        make_test_context_current();
+        if (!parsed.options.fins_given) settings.fins = inkfin::default_fin_mode();
+        inkfin::Model model = inkfin::Model::open(mesh, !parsed.options.ignore_hashes);
+        inkfin::Renderer renderer(model);
+        renderer.resize(settings.width, settings.height);
+        inkfin::OffscreenFramebuffer target(settings.width, settings.height, settings.msaa);
+        for (float azimuth : azimuths_deg) {
+            target.bind();
+            renderer.draw(settings, inkfin::orbit_camera(renderer.info(), azimuth, settings.elevation_deg,
+                                                         settings.width, settings.height, settings.ortho,
+                                                         settings.fit, settings.framing));
+            FrameStrokes frame;
+            const inkfin::FrameDrawer& drawer = inkfin::RenderInternals::drawer(renderer);
+            if (settings.passes.shadow) frame.shadow = drawer.shadow_strokes();
+            if (settings.passes.smooth_silhouette) frame.silhouette = drawer.silhouette_strokes();
+            frame.chain_gl_calls = drawer.chain_gl_calls();
+            target.resolve();
+            frame.picture = read_bound_picture(settings.width, settings.height);
+            frames.push_back(std::move(frame));
+        }
+    } catch (const inkfin::Failure& failure) {
+        ADD_FAILURE() << mesh << ": " << failure.what();
+        return {};
+    }
+    return frames;
+}
+
 }  // namespace inkfin_test

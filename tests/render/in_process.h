@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render_harness.h"
+#include "stroke_chains.h"
 
 namespace inkfin_test {
 
@@ -23,5 +24,16 @@ Picture read_bound_picture(int width, int height);
 // With INKFIN_TEST_PICTURES=DIR in the environment the picture is also saved as DIR/keep_as (when
 // given), to look at what a failing test saw.
 Picture draw_in_process(const std::string& mesh, const std::vector<std::string>& look, const std::string& keep_as = "");
+
+// A picture and the chained strokes each surface pass drew for it (--dump-strokes' view).
+struct FrameStrokes {
+    Picture picture;
+    std::vector<inkfin::DrawnStroke> shadow, silhouette;
+    int chain_gl_calls = 0;  // the chain stage's, both passes together
+};
+// Draws `mesh` with `look` once per azimuth in `azimuths_deg` (replacing --view's azimuth), with
+// one Renderer, as a turntable does: the strokes carry from frame to frame.
+std::vector<FrameStrokes> draw_frames_in_process(const std::string& mesh, const std::vector<std::string>& look,
+                                                 const std::vector<float>& azimuths_deg);
 
 }  // namespace inkfin_test

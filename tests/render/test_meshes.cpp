@@ -273,6 +273,29 @@ TestMesh make_tilted_tube(int segments, int rings, double half_length, double ti
     return mesh;
 }
 
+TestMesh make_torus(int around, int across, double major, double minor) {
+    TestMesh mesh;
+    for (int i = 0; i < around; ++i) {
+        const double phi = 2.0 * kPi * i / around;
+        for (int j = 0; j < across; ++j) {
+            const double theta = 2.0 * kPi * j / across;
+            // The tube's normal: outward from the centre circle, tilted by theta toward +Y.
+            const double nx = std::cos(theta) * std::cos(phi), ny = std::sin(theta), nz = std::cos(theta) * std::sin(phi);
+            mesh.vertices.push_back(make_vertex(major * std::cos(phi) + minor * nx, minor * ny,
+                                                major * std::sin(phi) + minor * nz, nx, ny, nz));
+        }
+    }
+    auto index = [&](int i, int j) { return uint32_t((i % around) * across + (j % across)); };
+    for (int i = 0; i < around; ++i)
+        for (int j = 0; j < across; ++j) {
+            // Counter-clockwise seen from outside.
+            const uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+            mesh.triangles.push_back({{a, d, c}});
+            mesh.triangles.push_back({{a, c, b}});
+        }
+    return mesh;
+}
+
 TestMesh make_flat_cube() {
     TestMesh cube = make_cube();
     for (const emesh::Triangle& t : cube.triangles) {

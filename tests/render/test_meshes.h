@@ -57,6 +57,9 @@ TestMesh make_moebius_strip(int segments, int across, double half_width);
 // An open tube of radius 1 about the Y axis from y = -half_length to half_length (`segments`
 // around, `rings` along, no caps), then turned by tilt_deg about +Z; normals point outward.
 TestMesh make_tilted_tube(int segments, int rings, double half_length, double tilt_deg);
+// A torus about the Y axis: its centre circle of radius `major` in the XZ plane, its tube of
+// radius `minor`, `around` quads round the axis and `across` round the tube; normals analytic.
+TestMesh make_torus(int around, int across, double major, double minor);
 
 // The whole .emesh file, valid as `emesh validate` checks it: the vertices some triangle uses
 // (the others dropped), the triangles, the unique edges sorted by (smaller endpoint, larger

@@ -1,0 +1,206 @@
+// Issue 15's chained strokes on shapes whose answers geometry gives: the smooth silhouette of a
+// sphere is one closed stroke as long as the circle; a torus from above gives two closed
+// strokes (its outer and inner circles), an open tube from the side two open ones; s grows by
+// the pixel length along every stroke; a stroke behind an occluder is hidden exactly there and
+// keeps its s through it; the CPU's share does not grow with the mesh.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "in_process.h"
+#include "render_harness.h"
+#include "test_meshes.h"
+
+namespace inkfin_test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kSize = 256;
+constexpr double kCenter = kSize / 2.0;
+constexpr double kDiskRadius = 0.9 * kSize / 2;  // the framing contract: the bounding sphere's disk
+
+using inkfin::DrawnStroke;
+
+const std::vector<std::string> kLook = {"--size", "256x256", "--ortho", "--passes", "fill,smooth-silhouette"};
+
+std::vector<std::string> with_view(std::vector<std::string> look, const std::string& view) {
+    look.push_back("--view");
+    look.push_back(view);
+    return look;
+}
+
+std::string file_of(const std::string& name, const TestMesh& mesh) {
+    const std::string path = scratch_dir() + name;
+    write_emesh(path, mesh);
+    return path;
+}
+
+double distance(const DrawnStroke::Point& a, const DrawnStroke::Point& b) {
+    return std::hypot(double(a.x) - b.x, double(a.y) - b.y);
+}
+
+// The stroke's pixel length, round the loop when it is closed.
+double length_of(const DrawnStroke& stroke) {
+    double sum = 0.0;
+    const size_t n = stroke.points.size();
+    for (size_t i = 0; i + 1 < n; ++i) sum += distance(stroke.points[i], stroke.points[i + 1]);
+    if (stroke.closed && n > 1) sum += distance(stroke.points[n - 1], stroke.points[0]);
+    return sum;
+}
+
+// Mean distance of the points from (cx, cy).
+double mean_radius(const DrawnStroke& stroke, double cx, double cy) {
+    double sum = 0.0;
+    for (const DrawnStroke::Point& p : stroke.points) sum += std::hypot(p.x - cx, p.y - cy);
+    return sum / double(stroke.points.size());
+}
+
+// Along the stroke, s changes by the pixel length between neighbours (in one direction
+// throughout); a closed stroke's s may wrap once, by its length.
+void expect_s_is_arc_length(const DrawnStroke& stroke, const char* what) {
+    const size_t n = stroke.points.size();
+    ASSERT_GE(n, 2u) << what;
+    const double direction = stroke.points[1].s >= stroke.points[0].s ? 1.0 : -1.0;
+    int wraps = 0;
+    for (size_t i = 0; i + 1 < n; ++i) {
+        const double ds = direction * (double(stroke.points[i + 1].s) - stroke.points[i].s);
+        const double d = distance(stroke.points[i], stroke.points[i + 1]);
+        if (stroke.closed && ds < -0.5 * length_of(stroke)) {
+            ++wraps;
+            continue;
+        }
+        EXPECT_NEAR(ds, d, 0.02 + 1e-4 * std::abs(double(stroke.points[i].s))) << what << " at point " << i;
+    }
+    EXPECT_LE(wraps, 1) << what;
+}
+
+TEST(StrokeChains, ASpheresSilhouetteIsOneClosedStrokeAsLongAsItsCircle) {
+    const std::string sphere = file_of("chain_sphere.emesh", make_uv_sphere(128, 64));
+    const auto frames = draw_frames_in_process(sphere, with_view(kLook, "0,0"), {0.0f});
+    ASSERT_EQ(frames.size(), 1u);
+    const auto& strokes = frames[0].silhouette;
+    ASSERT_EQ(strokes.size(), 1u);
+    const DrawnStroke& circle = strokes[0];
+    EXPECT_TRUE(circle.closed);
+    const double circumference = 2.0 * kPi * kDiskRadius;
+    EXPECT_NEAR(length_of(circle), circumference, 0.01 * circumference);
+    EXPECT_NEAR(mean_radius(circle, kCenter, kCenter), kDiskRadius, 1.0);
+    for (const DrawnStroke::Point& p : circle.points) EXPECT_TRUE(p.seen) << p.x << "," << p.y;
+    expect_s_is_arc_length(circle, "the sphere's silhouette");
+}
+
+TEST(StrokeChains, ATorusFromAboveGivesTwoClosedStrokesItsTwoCircles) {
+    constexpr double kMajor = 1.0, kMinor = 0.35;
+    const std::string torus = file_of("chain_torus.emesh", make_torus(192, 48, kMajor, kMinor));
+    const auto frames = draw_frames_in_process(torus, with_view(kLook, "0,90"), {0.0f});
+    ASSERT_EQ(frames.size(), 1u);
+    auto strokes = frames[0].silhouette;
+    ASSERT_EQ(strokes.size(), 2u);
+    std::sort(strokes.begin(), strokes.end(),
+              [](const DrawnStroke& a, const DrawnStroke& b) { return length_of(a) > length_of(b); });
+    const double outer = mean_radius(strokes[0], kCenter, kCenter), inner = mean_radius(strokes[1], kCenter, kCenter);
+    for (const DrawnStroke& stroke : strokes) {
+        EXPECT_TRUE(stroke.closed);
+        const double r = mean_radius(stroke, kCenter, kCenter);
+        EXPECT_NEAR(length_of(stroke), 2.0 * kPi * r, 0.01 * 2.0 * kPi * r);  // a circle about the centre
+        for (const DrawnStroke::Point& p : stroke.points) EXPECT_NEAR(std::hypot(p.x - kCenter, p.y - kCenter), r, 1.5);
+        expect_s_is_arc_length(stroke, "a torus circle");
+    }
+    EXPECT_NEAR(outer / inner, (kMajor + kMinor) / (kMajor - kMinor), 0.02 * (kMajor + kMinor) / (kMajor - kMinor));
+}
+
+TEST(StrokeChains, AnOpenTubeFromTheSideGivesTwoOpenStrokes) {
+    constexpr double kHalfLength = 1.5;  // radius 1
+    const std::string tube = file_of("chain_tube.emesh", make_tilted_tube(96, 12, kHalfLength, 0.0));
+    const auto frames = draw_frames_in_process(tube, with_view(kLook, "0,0"), {0.0f});
+    ASSERT_EQ(frames.size(), 1u);
+    const auto& strokes = frames[0].silhouette;
+    ASSERT_EQ(strokes.size(), 2u);
+    const double left_x = std::min(strokes[0].points[0].x, strokes[1].points[0].x);
+    const double right_x = std::max(strokes[0].points[0].x, strokes[1].points[0].x);
+    const double separation = right_x - left_x;  // the tube's diameter, 2, on the screen
+    for (const DrawnStroke& stroke : strokes) {
+        EXPECT_FALSE(stroke.closed);
+        const double x = stroke.points[0].x;
+        for (const DrawnStroke::Point& p : stroke.points) EXPECT_NEAR(p.x, x, 0.75);  // a vertical line
+        EXPECT_NEAR(length_of(stroke) / separation, kHalfLength, 0.02 * kHalfLength);  // 3 long over 2 wide
+        expect_s_is_arc_length(stroke, "a tube's side");
+    }
+    EXPECT_NEAR(0.5 * (left_x + right_x), kCenter, 1.0);
+}
+
+// A sphere with a bar in front of it (seen from +Z): the silhouette passes behind the bar twice.
+TestMesh sphere_behind_a_bar(double bar_half_width) {
+    TestMesh mesh = make_uv_sphere(128, 64);
+    TestMesh bar = make_flat_cube();
+    const uint32_t base = uint32_t(mesh.vertices.size());
+    for (emesh::Vertex v : bar.vertices) {
+        v.position[0] *= float(bar_half_width);
+        v.position[1] *= 1.5f;
+        v.position[2] = v.position[2] * 0.1f + 1.5f;
+        mesh.vertices.push_back(v);
+    }
+    for (emesh::Triangle t : bar.triangles) {
+        for (uint32_t& i : t.v) i += base;
+        mesh.triangles.push_back(t);
+    }
+    mesh.corner_normals.assign(make_uv_sphere(128, 64).triangles.size(), {});
+    for (const auto& corners : bar.corner_normals) mesh.corner_normals.push_back(corners);
+    // The sphere's corners shade with its vertex normals (the positions).
+    for (size_t t = 0; t < mesh.triangles.size() - bar.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const float* p = mesh.vertices[mesh.triangles[t].v[k]].position;
+            mesh.corner_normals[t][size_t(k)] = {p[0], p[1], p[2]};
+        }
+    return mesh;
+}
+
+TEST(StrokeChains, AStrokeBehindAnOccluderIsHiddenExactlyThereAndKeepsItsS) {
+    constexpr double kBar = 0.2;  // the bar's half width, model units
+    const std::string scene = file_of("chain_behind_bar.emesh", sphere_behind_a_bar(kBar));
+    const auto frames = draw_frames_in_process(scene, with_view(kLook, "0,0"), {0.0f});
+    ASSERT_EQ(frames.size(), 1u);
+    // The sphere's stroke: the longest (the bar's own silhouette is short and straight).
+    const auto& strokes = frames[0].silhouette;
+    ASSERT_FALSE(strokes.empty());
+    const DrawnStroke& circle = *std::max_element(strokes.begin(), strokes.end(), [](const auto& a, const auto& b) {
+        return length_of(a) < length_of(b);
+    });
+    EXPECT_TRUE(circle.closed);
+    // Scale from the stroke itself: the sphere's radius (1) in pixels.
+    const double radius_px = mean_radius(circle, kCenter, kCenter);
+    const double bar_px = kBar * radius_px;
+    int hidden = 0;
+    for (const DrawnStroke::Point& p : circle.points) {
+        const double off = std::abs(p.x - kCenter);
+        if (off < bar_px - 2.0) {
+            EXPECT_FALSE(p.seen) << "behind the bar at " << p.x << "," << p.y;
+            hidden += !p.seen;
+        } else if (off > bar_px + 2.0) {
+            EXPECT_TRUE(p.seen) << "beside the bar at " << p.x << "," << p.y;
+        }
+    }
+    EXPECT_GT(hidden, 4);
+    // One stroke through both hidden runs, its s never restarting there.
+    expect_s_is_arc_length(circle, "the sphere behind the bar");
+}
+
+TEST(StrokeChains, TheChainStagesGlCallsDoNotGrowWithTheMesh) {
+    const std::string small = file_of("chain_small.emesh", make_icosphere(2));
+    const std::string large = file_of("chain_large.emesh", make_uv_sphere(512, 256));
+    const std::vector<std::string> look = {"--size", "256x256", "--passes", "fill,shadow,smooth-silhouette"};
+    const auto a = draw_frames_in_process(small, look, {0.0f, 10.0f});
+    const auto b = draw_frames_in_process(large, look, {0.0f, 10.0f});
+    ASSERT_EQ(a.size(), 2u);
+    ASSERT_EQ(b.size(), 2u);
+    EXPECT_GT(a[1].chain_gl_calls, 0);
+    EXPECT_EQ(a[1].chain_gl_calls, b[1].chain_gl_calls);
+    EXPECT_EQ(a[0].chain_gl_calls, a[1].chain_gl_calls);
+    EXPECT_FALSE(b[1].silhouette.empty());
+}
+
+}  // namespace
+}  // namespace inkfin_test
