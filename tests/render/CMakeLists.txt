@@ -15,6 +15,17 @@ inkfin_add_gtest(test_picture_shapes SOURCES picture_shapes_test.cpp LIBS inkfin
 add_executable(measure_shapes measure_shapes.cpp)
 target_link_libraries(measure_shapes PRIVATE inkfin_test_picture)
 
+# inkview --dump-strokes files read back (stroke_dump.h) and their coherence figures
+# (stroke_metrics.h: texture slide, stroke lifetime, short pieces): no GL and nothing of the
+# renderer, a second implementation of scripts/stroke_coherence.py's definitions, which
+# test_stroke_metrics holds against the script.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(inkfin_test_strokes STATIC stroke_dump.cpp stroke_metrics.cpp)
+target_include_directories(inkfin_test_strokes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(inkfin_test_strokes PRIVATE nlohmann_json::nlohmann_json)
+inkfin_add_gtest(test_stroke_metrics SOURCES stroke_metrics_test.cpp
+  LIBS inkfin_test_strokes nlohmann_json::nlohmann_json)
+
 # The meshes made in code (test_meshes.h), for the render tests and write_scan_sphere.
 add_library(inkfin_test_meshes STATIC test_meshes.cpp scan_noise.cpp)
 target_include_directories(inkfin_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
