@@ -46,8 +46,8 @@ set(INKFIN_SHADERS
   chain_rank.comp
   chain_length.comp
   chain_vote.comp
-  chain_vote_pick.comp
-  chain_vote_mean.comp
+  chain_support.comp
+  chain_joints.comp
   chain_final.comp
   chain_stroke.vert
   chain_stroke.frag
@@ -57,7 +57,7 @@ set(INKFIN_SHADERS
 set(INKFIN_SHADER_INCLUDES fin_common.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
   uniform_bindings.glsl frame_block.glsl fill_block.glsl hatch_block.glsl fin_block.glsl
   paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl
-  chain_block.glsl chain_common.glsl chain_structs.glsl chain_jump_buffers.glsl chain_history.glsl)
+  chain_block.glsl chain_common.glsl chain_structs.glsl chain_jump_buffers.glsl chain_history.glsl chain_match.glsl chain_offsets.glsl)
 
 set(INKFIN_EMBED_INPUTS)
 foreach(shader IN LISTS INKFIN_SHADERS)

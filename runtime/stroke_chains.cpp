@@ -26,7 +26,7 @@ enum Binding : GLuint {
 // Texture units.
 constexpr GLuint kDepthUnit = 0, kIdsUnit = 1, kStrokeUnit = 2;
 
-constexpr size_t kNodeBytes = 64, kJumpBytes = 32, kHeadBytes = 32, kVoteBytes = 16;
+constexpr size_t kNodeBytes = 80, kJumpBytes = 32, kHeadBytes = 48, kVoteBytes = 16;
 // Window depth a stroke point may lie behind the surface drawn at its pixels and still be seen:
 // the fill is pushed back by its polygon offset, so points on the surface are in front anyway.
 constexpr float kDepthTolerance = 2e-4f;
@@ -69,9 +69,9 @@ void StrokeChains::build_programs() {
     rank_ = compute("chain_rank.comp");
     length_ = compute("chain_length.comp");
     vote_ = compute("chain_vote.comp");
-    pick_ = compute("chain_vote_pick.comp");
-    mean_ = compute("chain_vote_mean.comp");
+    support_ = compute("chain_support.comp");
     final_ = compute("chain_final.comp");
+    joints_ = compute("chain_joints.comp");
     stroke_ = build_program({{GL_VERTEX_SHADER, "chain_stroke.vert"}, {GL_FRAGMENT_SHADER, "chain_stroke.frag"}});
     ids_ = build_program({{GL_VERTEX_SHADER, "chain_ids.vert"}, {GL_FRAGMENT_SHADER, "chain_ids.frag"}});
 }
@@ -166,9 +166,9 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     bind_jumps();  // chain_length.comp reads the last round's
     dispatch(length_.get());
     dispatch(vote_.get());
-    dispatch(pick_.get());
-    dispatch(mean_.get());
+    dispatch(support_.get());
     dispatch(final_.get());
+    dispatch(joints_.get());
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
     gl_calls_ += 1;
 

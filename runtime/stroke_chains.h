@@ -4,7 +4,7 @@
 // direction of each segment, both copies of every chain ranked at once, one kept), so each
 // segment learns its chain, its arc length in pixels from the chain's start and the chain's
 // length; it drops chains shorter than --min-stroke, carries each chain's brush parameter from
-// the last frame's strokes (a vote of its nodes, Kalnins et al. 2003), decides on the stroke's
+// the last frame's strokes (each node's match there, Kalnins et al. 2003), decides on the stroke's
 // centre line which parts are seen, and draws each chain as one brush stroke with mitred joins.
 // Nothing runs per segment on the CPU: a frame costs a fixed number of GL calls (kJumpRounds
 // fixes the rounds) whatever the mesh size.
@@ -84,7 +84,7 @@ private:
     void dispatch(GLuint program);
 
     uint32_t capacity_ = 0;
-    GlProgram args_, nodes_, cycles_, rank_init_, rank_, length_, vote_, pick_, mean_, final_, stroke_, ids_;
+    GlProgram args_, nodes_, cycles_, rank_init_, rank_, length_, vote_, support_, final_, joints_, stroke_, ids_;
     GlBuffer node_buffer_, jumps_[2], heads_, votes_, strokes_[2], arguments_;
     int current_ = 0;  // strokes_[current_] is this frame's, the other the last frame's
     GlTexture ids_texture_;

@@ -1,10 +1,15 @@
 #version 450 core
-// Each drawn node's stroke record: s at its ends (its chain's offset plus or minus its arc
-// length, in pixels), whether each end is seen, and the texture period. The offset is the last
-// frame's offset moved by the agreed votes' change, rounded to 1/256 px, so a still picture
-// keeps its s bit for bit while a moving one follows its strokes. A closed chain's s wraps into
-// the window its last frame had, so the loop's seam stays where it was on the paper, and its
-// texture period divides its length, so the seam shows no jump in the texture.
+// Each drawn node's stroke record: s at its start, whether its ends are seen, its chain's
+// direction of s. A node that found a match keeps the s the last frame had there: s at its
+// middle is the match's, and s runs by arc length (in pixels) from there; one without a match
+// takes the offset (s minus arc length) of the nearest matched nodes before and after it along
+// the chain, in proportion. Where two strokes of the last frame joined, each part keeps its s and
+// the seam between heals: every offset moves toward the chain's own (its best supported
+// candidate's: chain_support.comp) by at most kHealPx a frame, modulo the texture's period, so
+// the texture becomes continuous without any part sliding fast. A chain with no match at all
+// starts at its head with s = 0. So a stroke that stays put on the screen
+// keeps its texture on the paper, and a still picture keeps its s bit for bit (a node that lies
+// exactly where its match lay copies its s).
 layout(local_size_x = 64) in;
 
 #include "chain_common.glsl"
@@ -24,8 +29,6 @@ layout(std430, binding = 9) writeonly buffer Strokes {
 };
 layout(binding = 0) uniform sampler2D u_depth;  // the frame's depth so far (a copy)
 
-const float kSnap = 256.0;  // the offset moves in steps of 1/256 px
-
 // Whether a point at window depth `depth` is in front of what the depth buffer holds round it:
 // the farthest depth of the 3x3 pixels is taken, so a point on the silhouette (half the pixels
 // background) is seen, and a point behind an occluder (all nine nearer) is not.
@@ -33,12 +36,13 @@ bool seen(vec2 window_px, float depth) {
     if (chain.has_depth == 0) return true;
     ivec2 size = textureSize(u_depth, 0);
     ivec2 centre = ivec2(floor(window_px - chain.viewport_origin));
-    float farthest = 0.0;
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-            farthest = max(farthest, texelFetch(u_depth, clamp(centre + ivec2(dx, dy), ivec2(0), size - 1), 0).r);
-    return depth <= farthest + chain.depth_tolerance;
+    float surface = texelFetch(u_depth, clamp(centre, ivec2(0), size - 1), 0).r;
+    return depth <= surface + chain.depth_tolerance;
 }
+
+#include "chain_offsets.glsl"
+
+const float kHealPx = 0.25;
 
 void main() {
     uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
@@ -52,30 +56,69 @@ void main() {
         }
         uint head = node.link.w;
         float length_px = uintBitsToFloat(heads[head].sums.x);
-        bool closed = (flags & kClosed) != 0u;
-        float direction = 1.0, offset = 0.0, window = 0.0;
-        bool carried_window = false;
-        uint representative = heads[head].sums.w;
-        if (representative != kNone && heads[head].trim.y > 0) {
-            ChainVote r = votes[representative & 0xffffffu];
-            StrokeRecord before = previous[floatBitsToUint(r.vote.w)];
-            direction = r.vote.y;
-            float agreed = r.vote.x + float(heads[head].trim.x) / (1024.0 * float(heads[head].trim.y));
-            float change = agreed - before.brush.x;
-            if (closed && length_px > 0.0) change -= length_px * round(change / length_px);
-            offset = before.brush.x + round(change * kSnap) / kSnap;
-            window = before.brush.z;
-            carried_window = (before.info.x & kClosed) != 0u;
+        uvec4 sums = heads[head].sums;
+        float chain_direction = sums.y + sums.z == 0u ? 1.0 : (sums.y >= sums.z ? 1.0 : -1.0);
+        // The direction s runs along this node: its match's, else its nearest matched
+        // neighbour's along the chain, else the chain's. Where two strokes of the last frame
+        // whose s ran opposite ways joined, each part keeps its own.
+        uint before = node.near.x, twin_near = nodes[n ^ 1u].near.x;
+        uint after = twin_near == kNone ? kNone : twin_near ^ 1u;  // the twin copy's nearest before its twin
+        float direction = chain_direction;
+        if (votes[n].vote.y != 0.0) {
+            direction = votes[n].vote.y;
+        } else if (before != kNone && (after == kNone || middle_arc(n) - middle_arc(before) <= middle_arc(after) - middle_arc(n))) {
+            direction = votes[before].vote.y;
+        } else if (after != kNone) {
+            direction = votes[after].vote.y;
         }
-        if (closed && !carried_window) window = direction > 0.0 ? offset : offset - length_px;
-        float s_start = offset + direction * node.rank.y;
-        if (closed && length_px > 0.0) s_start = window + mod(s_start - window, length_px);
-        float s_end = s_start + direction * node.rank.x;
-        float period = chain.stroke_period;
-        if (closed) period = length_px / max(1.0, round(length_px / chain.stroke_period));
+
+        // The chain's offset: its best supported candidate's (none: a new chain, 0).
+        float chain_offset = 0.0;
+        uint best_support = 0u;
+        for (int k = 0; k < 4; ++k) {
+            float candidate;
+            if (offset_of(heads[head].candidates[k], chain_direction, candidate) && heads[head].support[k] > best_support) {
+                best_support = heads[head].support[k];
+                chain_offset = candidate;
+            }
+        }
+        float s_start;
+        ChainVote own = votes[n];
+        StrokeRecord matched = previous[floatBitsToUint(own.vote.w)];
+        float own_offset;
+        bool has_own = offset_of(n, direction, own_offset);
+        if (has_own && matched.ends == node.ends && (direction > 0.0) == (matched.param.y >= matched.param.x)) {
+            s_start = matched.param.x;  // where it was, exactly
+        } else {
+            float offset = direction == chain_direction ? chain_offset : 0.0, before_offset, after_offset;
+            bool has_before = offset_of(before, direction, before_offset);
+            bool has_after = offset_of(after, direction, after_offset);
+            if (has_own) {
+                offset = own_offset;
+            } else if (has_before && has_after) {
+                float a = middle_arc(before), b = middle_arc(after), here = middle_arc(n);
+                if (b > a && abs(after_offset - before_offset) <= 0.25 * (b - a) + 1.0)
+                    offset = mix(before_offset, after_offset, clamp((here - a) / (b - a), 0.0, 1.0));
+                else
+                    offset = here - a <= b - here ? before_offset : after_offset;
+            } else if (has_before) {
+                offset = before_offset;
+            } else if (has_after) {
+                offset = after_offset;
+            }
+            // Seams heal: the offset moves toward the chain's by at most kHealPx a frame, to the
+            // nearest value that differs from it by whole texture periods (the same texture).
+            if (direction == chain_direction) {
+                float gap = chain_offset - offset;
+                gap -= chain.stroke_period * round(gap / chain.stroke_period);
+                offset += clamp(gap, -kHealPx, kHealPx);
+            }
+            s_start = offset + direction * node.rank.y;
+        }
         if (seen(node.ends.xy, node.rank.z)) flags |= kSeenStart;
         if (seen(node.ends.zw, node.rank.w)) flags |= kSeenEnd;
-        strokes[n] = StrokeRecord(node.ends, vec4(s_start, s_end, length_px, node.rank.y),
-                                  vec4(offset, direction, window, period), uvec4(flags, head, node.link.x, node.link.y));
+        strokes[n] = StrokeRecord(node.ends, vec4(s_start, s_start + direction * node.rank.x, length_px, node.rank.y),
+                                  vec4(0.0, direction, 0.0, chain.stroke_period),
+                                  uvec4(flags, head, node.link.x, node.link.y));
     }
 }

@@ -1,5 +1,6 @@
 #version 450 core
-// After ranking: each node keeps its head and its distance from it, and offers the distance to
+// After ranking: each node keeps its head, its distance from it and its nearest matched node
+// before it, and offers the distance to
 // its own end as its chain's length (the largest offer is the length: atomicMax on the bits of a
 // positive float orders as the float does).
 layout(local_size_x = 64) in;
@@ -22,6 +23,7 @@ void main() {
         float arc = uintBitsToFloat(ranked.step.z);
         nodes[n].link.w = ranked.step.y;
         nodes[n].rank.y = arc;
+        nodes[n].near.x = ranked.step.w;
         precise float reach = arc + nodes[n].rank.x;
         atomicMax(heads[ranked.step.y].sums.x, floatBitsToUint(reach));
     }

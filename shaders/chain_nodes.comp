@@ -1,11 +1,14 @@
 #version 450 core
 // List ranking, step 0: a node per direction of each segment, its neighbours from the links, its
-// screen ends and length, and the first step of the cycle search (a closed chain has no head;
-// the node that starts at its least key becomes one).
+// screen ends and length, its match in the last frame's strokes (chain_match.glsl), and the
+// first step of the cycle search (a closed chain has no head; the node that starts at its least
+// key becomes one).
 layout(local_size_x = 64) in;
 
 #include "frame_block.glsl"
 #include "chain_common.glsl"
+#include "chain_history.glsl"
+#include "chain_match.glsl"
 
 layout(std430, binding = 3) writeonly buffer Nodes {
     ChainNode nodes[];
@@ -15,6 +18,9 @@ layout(std430, binding = 5) writeonly buffer JumpTo {
 };
 layout(std430, binding = 6) writeonly buffer Heads {
     ChainHead heads[];
+};
+layout(std430, binding = 7) writeonly buffer Votes {
+    ChainVote votes[];
 };
 
 // The node that ends where `link` (a segment end) is: it runs that segment toward that end.
@@ -54,8 +60,11 @@ void main() {
         node.link = uvec4(node_into(start_link), end_link, flags, n);
         node.keys = backward ? uvec4(g.edges.zw, g.edges.xy) : g.edges;
         node.rank = vec4(len, 0.0, depths);
+        node.near = uvec4(kNone);
         nodes[n] = node;
-        jump_to[n] = ChainJump(uvec4(node.link.x, n, 0u, 0u), uvec4(node.keys.xy, 0u, 0u));
-        heads[n] = ChainHead(uvec4(0u, 0u, 0u, kNone), ivec4(0));  // w: no representative yet
+        jump_to[n] = ChainJump(uvec4(node.link.x, n, 0u, kNone), uvec4(node.keys.xy, 0u, 0u));
+        heads[n] = ChainHead(uvec4(0u), uvec4(kNone), uvec4(0u));
+        votes[n] = chain.has_previous != 0 && (flags & kBehindEye) == 0u ? match_in_history(ends.xy, ends.zw)
+                                                                         : ChainVote(vec4(0.0));
     }
 }

@@ -45,11 +45,8 @@ bool seen(vec2 window_px, float depth) {
     if (chain.has_depth == 0) return true;
     ivec2 size = textureSize(u_depth, 0);
     ivec2 centre = ivec2(floor(window_px - chain.viewport_origin));
-    float farthest = 0.0;
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-            farthest = max(farthest, texelFetch(u_depth, clamp(centre + ivec2(dx, dy), ivec2(0), size - 1), 0).r);
-    return depth <= farthest + chain.depth_tolerance;
+    float surface = texelFetch(u_depth, clamp(centre, ivec2(0), size - 1), 0).r;
+    return depth <= surface + chain.depth_tolerance;
 }
 
 void main() {

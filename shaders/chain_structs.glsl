@@ -7,19 +7,23 @@ struct ChainNode {
     uvec4 keys;  // xy: the start joint's key, zw: the end joint's
     vec4 rank;   // x: length in pixels, y: pixels from the chain's head to the start,
                  // z, w: the start's and the end's window depth
+    uvec4 near;  // x: the nearest node before this one (in its chain, this direction) that
+                 // found a match in the last frame, or kNone
 };
 
-// Where the last frame's match of a node pointed: its vote for the chain's brush offset.
+// What the last frame's strokes say about a node: the s its middle had then, and which way s ran.
 struct ChainVote {
-    vec4 vote;   // x: offset voted for, y: direction of s (+1, -1; 0: no vote), z: distance
-                 // to the match in pixels, w: the matched stroke record (uint bits)
+    vec4 vote;   // x: s at the node's middle in the last frame, y: +1 where s grew along this
+                 // node's direction, -1 against it, 0: no match; z: distance to the match in
+                 // pixels, w: the matched stroke record (uint bits)
 };
 
 // Per node, used where it is a chain's head.
 struct ChainHead {
-    uvec4 sums;  // x: chain length (float bits; atomicMax), y: votes for s along the chain,
-                 // z: against, w: the representative vote (quality << 24 | node)
-    ivec4 trim;  // x: sum of the votes near the representative (1/1024 px), y: their count
+    uvec4 sums;        // x: chain length (float bits; atomicMax), y: matches that saw s run along
+                       // the chain's direction, z: against
+    uvec4 candidates;  // four matched nodes whose offsets stand for the chain's (kNone: none)
+    uvec4 support;     // how many matched nodes agree with each candidate
 };
 
 // One node of a drawn chain, as drawn, dumped and read back by the next frame.
@@ -34,6 +38,7 @@ struct StrokeRecord {
 // One step of list ranking (pointer jumping), read from one buffer and written to the other.
 struct ChainJump {
     uvec4 step;  // x: the node this one's sums reach back to (kNone: its chain's head), y: the
-                 // head found so far, z: pixels summed so far (float bits)
+                 // head found so far, z: pixels summed so far (float bits), w: the nearest node
+                 // with a match in the reach, or kNone
     uvec4 key;   // xy: the least start key seen (a closed chain's cut)
 };
