@@ -11,10 +11,28 @@ namespace inkfin {
 
 FrameDrawer::FrameDrawer() = default;
 
+namespace {
+
+// Whether two looks draw the same surface strokes but for the camera and the animation's time:
+// the chained strokes carry their brush from frame to frame only then. A changed look (the
+// panel's sliders, keys) starts afresh, so that a look draws the same picture however it was
+// reached, and the command --print-settings prints draws what the window shows.
+bool same_strokes(const InkSettings& a, const InkSettings& b) {
+    return a.light == b.light && a.alpha == b.alpha && a.line_width_px == b.line_width_px &&
+           a.line_taper == b.line_taper && a.min_stroke_px == b.min_stroke_px &&
+           a.chained_strokes == b.chained_strokes && a.ragged_amount == b.ragged_amount &&
+           a.ragged_scale == b.ragged_scale && a.simplify == b.simplify && a.clip == b.clip &&
+           a.passes.fill == b.passes.fill && a.passes.shadow == b.passes.shadow &&
+           a.passes.smooth_silhouette == b.passes.smooth_silhouette && a.background == b.background;
+}
+
+}  // namespace
+
 GpuMesh FrameDrawer::set_mesh(GpuMesh mesh) {
     GpuMesh previous = std::move(mesh_);
     mesh_ = std::move(mesh);
     told_simplify_note_ = false;
+    last_look_.reset();
     fill_.attach(mesh_);
     outline_.attach(mesh_);
     shadow_.attach(mesh_);
@@ -161,6 +179,11 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
         }
         outline_.draw(mesh_, frame, outline);
     }
+    if (!last_look_ || !same_strokes(*last_look_, settings)) {
+        shadow_.forget_strokes();
+        silhouette_.forget_strokes();
+    }
+    last_look_ = settings;
     ContourSettings contour;
     contour.line_width_px = settings.line_width_px;
     contour.taper = settings.line_taper;

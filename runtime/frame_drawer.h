@@ -2,6 +2,8 @@
 // framebuffer from a camera. The library's Renderer (inkfin/render.h) is this and its size.
 #pragma once
 
+#include <optional>
+
 #include "camera.h"
 #include "gpu_mesh.h"
 #include "coverage_mask.h"
@@ -64,6 +66,7 @@ private:
     GpuMesh mesh_;
     PassTimer timer_;
     PassSelection last_passes_;  // what the last draw drew (for stroke_segment_count)
+    std::optional<InkSettings> last_look_;  // the last draw's, for the chained strokes' memory
     UniformBuffer<FrameBlock> frame_uniforms_;  // frame_block.glsl, uploaded at the start of draw()
     NormalBlend blend_;
     PoseStage pose_stage_;

@@ -58,6 +58,8 @@ public:
     uint32_t segment_count() const;
     // The last chained draw's strokes (--dump-strokes); empty after an unchained one.
     std::vector<DrawnStroke> read_strokes() const;
+    // The next chained draw starts afresh (the brush is not carried from the last frame).
+    void forget_strokes() { chains_.forget(); }
     // The chain stage's GL calls in the last chained draw.
     int chain_gl_calls() const { return chains_.gl_calls(); }
     ContourKind kind() const { return kind_; }

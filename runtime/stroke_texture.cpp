@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include <stb_image.h>
 
@@ -12,6 +14,10 @@
 namespace inkfin {
 
 StrokeTexture load_stroke_texture() {
+    // Test seam: INKFIN_TEST_SOLID_BRUSH=1 inks the whole brush (the same aspect), so a render
+    // test can check where strokes are without the brush's dry edges and gaps in the way.
+    const char* solid = std::getenv("INKFIN_TEST_SOLID_BRUSH");
+    const bool solid_brush = solid && std::string(solid) == "1";
     const EmbeddedFile& png = embedded_file("ink_stroke.png");
     int width = 0, height = 0, channels = 0;
     stbi_uc* pixels = stbi_load_from_memory(png.data, int(png.size), &width, &height, &channels, 1);
@@ -25,6 +31,7 @@ StrokeTexture load_stroke_texture() {
     const int levels = 1 + int(std::floor(std::log2(float(std::max(width, height)))));
     glTextureStorage2D(name, levels, GL_R8, width, height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (solid_brush) std::fill(pixels, pixels + size_t(width) * size_t(height), stbi_uc(255));
     glTextureSubImage2D(name, 0, 0, 0, width, height, GL_RED, GL_UNSIGNED_BYTE, pixels);
     stbi_image_free(pixels);
     glGenerateTextureMipmap(name);

@@ -8,8 +8,7 @@
 // candidate's: chain_support.comp) by at most kHealPx a frame, modulo the texture's period, so
 // the texture becomes continuous without any part sliding fast. A chain with no match at all
 // starts at its head with s = 0. So a stroke that stays put on the screen
-// keeps its texture on the paper, and a still picture keeps its s bit for bit (a node that lies
-// exactly where its match lay copies its s).
+// keeps its texture on the paper, and a still picture keeps its s bit for bit.
 layout(local_size_x = 64) in;
 
 #include "chain_common.glsl"
@@ -43,6 +42,7 @@ bool seen(vec2 window_px, float depth) {
 #include "chain_offsets.glsl"
 
 const float kHealPx = 0.25;
+const float kOffsetSteps = 1024.0;
 
 void main() {
     uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
@@ -82,39 +82,34 @@ void main() {
                 chain_offset = candidate;
             }
         }
-        float s_start;
-        ChainVote own = votes[n];
-        StrokeRecord matched = previous[floatBitsToUint(own.vote.w)];
-        float own_offset;
-        bool has_own = offset_of(n, direction, own_offset);
-        if (has_own && matched.ends == node.ends && (direction > 0.0) == (matched.param.y >= matched.param.x)) {
-            s_start = matched.param.x;  // where it was, exactly
-        } else {
-            float offset = direction == chain_direction ? chain_offset : 0.0, before_offset, after_offset;
-            bool has_before = offset_of(before, direction, before_offset);
-            bool has_after = offset_of(after, direction, after_offset);
-            if (has_own) {
-                offset = own_offset;
-            } else if (has_before && has_after) {
-                float a = middle_arc(before), b = middle_arc(after), here = middle_arc(n);
-                if (b > a && abs(after_offset - before_offset) <= 0.25 * (b - a) + 1.0)
-                    offset = mix(before_offset, after_offset, clamp((here - a) / (b - a), 0.0, 1.0));
-                else
-                    offset = here - a <= b - here ? before_offset : after_offset;
-            } else if (has_before) {
-                offset = before_offset;
-            } else if (has_after) {
-                offset = after_offset;
-            }
-            // Seams heal: the offset moves toward the chain's by at most kHealPx a frame, to the
-            // nearest value that differs from it by whole texture periods (the same texture).
-            if (direction == chain_direction) {
-                float gap = chain_offset - offset;
-                gap -= chain.stroke_period * round(gap / chain.stroke_period);
-                offset += clamp(gap, -kHealPx, kHealPx);
-            }
-            s_start = offset + direction * node.rank.y;
+        float own_offset, before_offset, after_offset;
+        float offset = direction == chain_direction ? chain_offset : 0.0;
+        bool has_before = offset_of(before, direction, before_offset);
+        bool has_after = offset_of(after, direction, after_offset);
+        if (offset_of(n, direction, own_offset)) {
+            offset = own_offset;
+        } else if (has_before && has_after) {
+            float a = middle_arc(before), b = middle_arc(after), here = middle_arc(n);
+            if (b > a && abs(after_offset - before_offset) <= 0.25 * (b - a) + 1.0)
+                offset = mix(before_offset, after_offset, clamp((here - a) / (b - a), 0.0, 1.0));
+            else
+                offset = here - a <= b - here ? before_offset : after_offset;
+        } else if (has_before) {
+            offset = before_offset;
+        } else if (has_after) {
+            offset = after_offset;
         }
+        // Seams heal: the offset moves toward the chain's by at most kHealPx a frame, to the
+        // nearest value that differs from it by whole texture periods (the same texture).
+        if (direction == chain_direction) {
+            float gap = chain_offset - offset;
+            gap -= chain.stroke_period * round(gap / chain.stroke_period);
+            offset += clamp(gap, -kHealPx, kHealPx);
+        }
+        // On a grid of 1/1024 px: a still picture's offsets, read back through a match with
+        // rounding errors far below the step, land on the same value, so its s stays bit for bit.
+        offset = round(offset * kOffsetSteps) / kOffsetSteps;
+        float s_start = offset + direction * node.rank.y;
         if (seen(node.ends.xy, node.rank.z)) flags |= kSeenStart;
         if (seen(node.ends.zw, node.rank.w)) flags |= kSeenEnd;
         strokes[n] = StrokeRecord(node.ends, vec4(s_start, s_start + direction * node.rank.x, length_px, node.rank.y),

@@ -18,6 +18,7 @@ flat in vec4 v_joins;
 flat in vec2 v_depths;
 flat in uint v_flags;
 flat in float v_period;
+flat in vec2 v_direction;
 
 layout(location = 0) out vec4 out_color;
 
@@ -53,13 +54,21 @@ void main() {
     vec2 q = gl_FragCoord.xy;
     vec2 a = v_ends.xy, b = v_ends.zw;
     vec2 d = b - a;
-    float len = length(d);
-    vec2 along_dir = len > 0.0 ? d / len : vec2(1.0, 0.0);
+    vec2 along_dir = v_direction;
+    float len = max(dot(d, along_dir), 0.0);  // the node's extent along its direction
     vec2 across_dir = vec2(-along_dir.y, along_dir.x);
     float along = dot(q - a, along_dir);
     float across = dot(q - a, across_dir);
     bool open_start = v_joins.xy == vec2(0.0), open_end = v_joins.zw == vec2(0.0);
     bool open_chain = (v_flags & kClosed) == 0u;
+
+    float t = len > 0.0 ? clamp(along / len, 0.0, 1.0) : 0.0;
+    float arc = v_param.w + t * length(d);
+    float s = mix(v_param.x, v_param.y, t);
+    float half_width = max(half_width_at(arc, s, open_chain), 1e-3);
+    // Sampled before any discard: implicit derivatives need the whole 2x2 quad.
+    vec2 uv = vec2(s / v_period, 0.5 + 0.5 * clamp(across / half_width, -1.0, 1.0));
+    float ink = texture(u_stroke, uv).r;
 
     // Past a joint the neighbour draws; past an open end only the cap.
     float beyond = 0.0;
@@ -74,10 +83,6 @@ void main() {
     if (along >= 0.0 && !open_start && dot(q - a, v_joins.xy) < 0.0) discard;
     if (along <= len && !open_end && dot(q - b, v_joins.zw) >= 0.0) discard;
 
-    float t = len > 0.0 ? clamp(along / len, 0.0, 1.0) : 0.0;
-    float arc = v_param.w + t * len;
-    float s = mix(v_param.x, v_param.y, t);
-    float half_width = max(half_width_at(arc, s, open_chain), 1e-3);
 
     // Visibility on the centre line: where only one end is seen, at the centre point's pixel.
     bool seen_start = (v_flags & kSeenStart) != 0u, seen_end = (v_flags & kSeenEnd) != 0u;
@@ -87,8 +92,6 @@ void main() {
     }
 
     float inside = beyond > 0.0 ? half_width - length(vec2(beyond, across)) : half_width - abs(across);
-    vec2 uv = vec2(s / v_period, 0.5 + 0.5 * clamp(across / half_width, -1.0, 1.0));
-    float ink = texture(u_stroke, uv).r;
     if (frame.soft_edges == 0) {
         if (inside < 0.0 || ink < 0.5) discard;
         out_color = vec4(frame.ink, 1.0);

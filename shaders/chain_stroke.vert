@@ -26,13 +26,26 @@ flat out vec4 v_joins;       // xy: the start join's tangent (0: an open end), z
 flat out vec2 v_depths;      // the ends' window depths (for a partly hidden segment)
 flat out uint v_flags;
 flat out float v_period;
+flat out vec2 v_direction;   // the node's direction (direction_of)
 
 const int kCornerOfVertex[6] = int[6](3, 0, 2, 2, 0, 1);
 
-vec2 direction_of(StrokeRecord r) {
+const float kShortNode = 0.5;  // pixels: shorter nodes take their direction from their neighbours
+
+// A node's direction on the screen, as it and both its neighbours use it (for its band and for
+// the joins): its own, or for a node too short to have a meaningful one (a crossing near a
+// vertex) the chord from its predecessor's start to its successor's end.
+vec2 direction_of(uint n) {
+    StrokeRecord r = strokes[n];
     vec2 d = r.ends.zw - r.ends.xy;
     float len = length(d);
-    return len > 0.0 ? d / len : vec2(0.0);
+    if (len < kShortNode) {
+        vec2 from = r.info.z != kNone && (strokes[r.info.z].info.x & kDrawn) != 0u ? strokes[r.info.z].ends.xy : r.ends.xy;
+        vec2 to = r.info.w != kNone && (strokes[r.info.w].info.x & kDrawn) != 0u ? strokes[r.info.w].ends.zw : r.ends.zw;
+        d = to - from;
+        len = length(d);
+    }
+    return len > 0.0 ? d / len : vec2(1.0, 0.0);
 }
 
 // The line halving the turn between two directions, as a unit tangent; 0 where there is no
@@ -56,12 +69,14 @@ void main() {
         v_joins = vec4(0.0);
         v_depths = vec2(0.0);
         v_period = 1.0;
+        v_direction = vec2(1.0, 0.0);
         return;
     }
-    vec2 d = direction_of(r);
+    vec2 d = direction_of(n);
     vec2 t0 = vec2(0.0), t1 = vec2(0.0);
-    if (r.info.z != kNone && (strokes[r.info.z].info.x & kDrawn) != 0u) t0 = join_tangent(direction_of(strokes[r.info.z]), d);
-    if (r.info.w != kNone && (strokes[r.info.w].info.x & kDrawn) != 0u) t1 = join_tangent(d, direction_of(strokes[r.info.w]));
+    if (r.info.z != kNone && (strokes[r.info.z].info.x & kDrawn) != 0u) t0 = join_tangent(direction_of(r.info.z), d);
+    if (r.info.w != kNone && (strokes[r.info.w].info.x & kDrawn) != 0u) t1 = join_tangent(d, direction_of(r.info.w));
+    v_direction = d;
     v_ends = r.ends;
     v_param = r.param;
     v_joins = vec4(t0, t1);
@@ -71,7 +86,7 @@ void main() {
     int corner = kCornerOfVertex[gl_VertexID % 6];
     bool at_end = corner == 1 || corner == 2;
     float side = corner < 2 ? 1.0 : -1.0;
-    vec2 along = d == vec2(0.0) ? vec2(1.0, 0.0) : d;
+    vec2 along = d;
     vec2 across = vec2(-along.y, along.x);
     float reach = 2.0 * chain.half_width + 1.0;  // the join's bevel limit, the cap, a pixel
     vec2 px = (at_end ? r.ends.zw + reach * along : r.ends.xy - reach * along) + side * reach * across;

@@ -14,6 +14,6 @@
 #define INKFIN_MARKS_BLOCK 6           // marks_block.glsl
 #define INKFIN_BLEND_BLOCK 7           // blend_block.glsl: --simplify's normal blend
 #define INKFIN_POSE_BLOCK 8            // pose_block.glsl: the animation's pose stage
-#define INKFIN_CHAIN_BLOCK 9           // chain_block.glsl: the chained strokes of every line pass
+#define INKFIN_CHAIN_BLOCK 10          // chain_block.glsl: the chained strokes of every line pass
 
 #endif

@@ -35,6 +35,7 @@ const NumberContract kNumbers[] = {
     {"--fit", 0, kNone, true, false, "0.9"},
     {"--line-width", 0, 256, true, false, "4"},
     {"--line-taper", 0, 1, false, false, "0"},
+    {"--min-stroke", 0, 4096, false, false, "12"},
     {"--crease-angle", 0, 180, false, false, ""},
     {"--simplify", 0, 1, false, false, ""},
     {"--mark-size", 1, 256, false, false, "10"},

@@ -77,6 +77,12 @@ const std::map<std::string, BlockLayout>& cpp_blocks() {
                          INKFIN_MEMBER(PoseBlock, influences), INKFIN_MEMBER(PoseBlock, target_count),
                          INKFIN_MEMBER(PoseBlock, render), INKFIN_MEMBER(PoseBlock, edge_count),
                          INKFIN_MEMBER(PoseBlock, has_field)),
+            INKFIN_BLOCK(ChainBlock, INKFIN_MEMBER(ChainBlock, viewport_origin), INKFIN_MEMBER(ChainBlock, min_stroke),
+                         INKFIN_MEMBER(ChainBlock, half_width), INKFIN_MEMBER(ChainBlock, stroke_period),
+                         INKFIN_MEMBER(ChainBlock, taper), INKFIN_MEMBER(ChainBlock, taper_period),
+                         INKFIN_MEMBER(ChainBlock, depth_tolerance), INKFIN_MEMBER(ChainBlock, capacity),
+                         INKFIN_MEMBER(ChainBlock, has_previous), INKFIN_MEMBER(ChainBlock, has_depth),
+                         INKFIN_MEMBER(ChainBlock, end_taper_px)),
         };
         std::map<std::string, BlockLayout> by_name;
         for (const BlockLayout& block : all) by_name.emplace(block.name, block);
@@ -112,6 +118,21 @@ const std::vector<ProgramCase>& programs() {
         {"pose vertices", {{GL_COMPUTE_SHADER, "pose_vertices.comp"}}, {"PoseBlock"}},
         {"pose evos", {{GL_COMPUTE_SHADER, "pose_evos.comp"}}, {"PoseBlock"}},
         {"coverage", {{GL_VERTEX_SHADER, "coverage.vert"}, {GL_FRAGMENT_SHADER, "coverage.frag"}}, {"FrameBlock"}},
+        {"contour link", {{GL_COMPUTE_SHADER, "contour_link.comp"}}, {"ContourBlock"}},
+        {"chain args", {{GL_COMPUTE_SHADER, "chain_args.comp"}}, {"ChainBlock"}},
+        {"chain nodes", {{GL_COMPUTE_SHADER, "chain_nodes.comp"}}, {"FrameBlock", "ChainBlock"}},
+        {"chain cycles", {{GL_COMPUTE_SHADER, "chain_cycles.comp"}}, {"ChainBlock"}},
+        {"chain rank init", {{GL_COMPUTE_SHADER, "chain_rank_init.comp"}}, {"ChainBlock"}},
+        {"chain rank", {{GL_COMPUTE_SHADER, "chain_rank.comp"}}, {"ChainBlock"}},
+        {"chain length", {{GL_COMPUTE_SHADER, "chain_length.comp"}}, {"ChainBlock"}},
+        {"chain vote", {{GL_COMPUTE_SHADER, "chain_vote.comp"}}, {"ChainBlock"}},
+        {"chain support", {{GL_COMPUTE_SHADER, "chain_support.comp"}}, {"ChainBlock"}},
+        {"chain final", {{GL_COMPUTE_SHADER, "chain_final.comp"}}, {"ChainBlock"}},
+        {"chain joints", {{GL_COMPUTE_SHADER, "chain_joints.comp"}}, {"ChainBlock"}},
+        {"chain stroke", {{GL_VERTEX_SHADER, "chain_stroke.vert"}, {GL_FRAGMENT_SHADER, "chain_stroke.frag"}},
+         {"FrameBlock", "ChainBlock"}},
+        {"chain ids", {{GL_VERTEX_SHADER, "chain_ids.vert"}, {GL_FRAGMENT_SHADER, "chain_ids.frag"}},
+         {"FrameBlock", "ChainBlock"}},
     };
     return list;
 }
