@@ -39,7 +39,7 @@ set(INKFIN_SHADERS
   coverage.vert
   coverage.frag
 )
-set(INKFIN_SHADER_INCLUDES fin_common.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
+set(INKFIN_SHADER_INCLUDES fin_common.glsl fin_rule.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
   uniform_bindings.glsl frame_block.glsl fill_block.glsl hatch_block.glsl fin_block.glsl
   paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl)
 
@@ -91,6 +91,7 @@ add_library(inkfin_render STATIC
   stroke_texture.cpp
   pass_fill.cpp
   pass_outline.cpp
+  fin_rule.cpp
   pass_contour.cpp
   pass_marks.cpp
   pass_hatch.cpp

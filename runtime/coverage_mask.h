@@ -1,5 +1,5 @@
 // Where the model covers the picture, as a one-channel texture of half the viewport's size: what
-// the outline's simplification rule (fin_common.glsl, silhouette_dropped) reads to tell the
+// the outline's simplification rule (fin_rule.glsl, silhouette_dropped) reads to tell the
 // model's outer outline (paper on one side) from a silhouette inside its picture (model on both
 // sides), which normals alone cannot tell apart near the rim of a bumpy scan.
 #pragma once

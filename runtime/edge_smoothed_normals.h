@@ -1,5 +1,5 @@
 // The outline's view of SNRM: per edge, per level, the smoothed normals of its two ends averaged,
-// so a fin can ask where the smoothed surface faces (fin_common.glsl's silhouette_dropped)
+// so a fin can ask where the smoothed surface faces (fin_rule.glsl's silhouette_dropped)
 // without reaching for vertices it does not have.
 #pragma once
 

@@ -1,9 +1,6 @@
 #include "pass_outline.h"
 
-#include "pose_stage.h"
-
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,12 +17,6 @@ FinMode default_fin_mode() {
 }
 
 namespace {
-
-constexpr GLuint kEdgeSmoothedBinding = 6;
-constexpr GLuint kCoverageUnit = 3;  // fin_common.glsl's u_coverage
-// fin_common.glsl's crease rules and the binding of its CreaseBits buffer.
-constexpr GLint kShaderNoCreases = 0, kShaderBakedCreases = 1, kShaderCreaseByAngle = 2;
-constexpr GLuint kCreaseBitsBinding = 5;
 
 constexpr size_t kPaperCornerBytes = 19 * sizeof(float);  // the EVO and its corner index
 constexpr size_t kPaperBytesPerEdge = 4 * kPaperCornerBytes + 6 * sizeof(uint32_t);
@@ -177,11 +168,6 @@ void OutlinePass::prepare(const GpuMesh& mesh, FinMode mode) {
     }
 }
 
-float simplify_drop_facing(float simplify) {
-    const float full = std::clamp(simplify / kSimplifyDropFull, 0.0f, 1.0f);
-    return 1.0f - (1.0f - kSimplifyDropFacing) * full;
-}
-
 bool OutlinePass::reads_posed_edges(const GpuMesh& mesh, FinMode mode) const {
     // Pulled and geometry fins read each corner's vertices through EDGE; paper fins need their
     // EVOs (they are expanded into corners). Both buffers are read whole by one binding.
@@ -191,8 +177,7 @@ bool OutlinePass::reads_posed_edges(const GpuMesh& mesh, FinMode mode) const {
 }
 
 bool OutlinePass::simplification_applies(const GpuMesh& mesh, float simplify) const {
-    return simplify > 0.0f && mesh.edge_smoothed_normals &&
-           size_t(mesh.smoothed_levels) * mesh.edge_count * 4 <= size_t(std::max(max_storage_block_bytes_, 0));
+    return fin_rule_simplifies(mesh, simplify, size_t(std::max(max_storage_block_bytes_, 0)));
 }
 
 void OutlinePass::draw(const GpuMesh& mesh, const FrameBlock& frame, const OutlineSettings& settings) {
@@ -201,37 +186,11 @@ void OutlinePass::draw(const GpuMesh& mesh, const FrameBlock& frame, const Outli
 
     const GLuint program = program_for(settings.mode).get();
     FinBlock block;
-    block.half_width = 0.5f * settings.line_width_px;
-    // Baked creases on a file that flags none: nothing to read, nothing drawn.
-    block.crease_rule = settings.creases == CreaseRule::angle ? kShaderCreaseByAngle
-                        : settings.creases == CreaseRule::baked && mesh.crease_bits ? kShaderBakedCreases
-                                                                                    : kShaderNoCreases;
-    block.crease_cos = std::cos(settings.crease_angle_deg * 3.14159265358979f / 180.0f);
+    set_up_fin_rule(mesh, settings, size_t(std::max(max_storage_block_bytes_, 0)), reads_posed_edges(mesh, settings.mode),
+                    block);
     block.first_edge = 0;
-    if (block.crease_rule == kShaderBakedCreases)
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCreaseBitsBinding, mesh.crease_bits.get());
-    // The drop rule reads every edge's smoothed normals through one binding: a GL whose storage
-    // blocks are smaller than that buffer draws every silhouette instead.
-    const bool drop = settings.coverage && simplification_applies(mesh, settings.simplify);
-    block.simplify = drop ? settings.simplify : 0.0f;
-    block.simplify_levels = drop ? mesh.smoothed_levels : 0u;
-    block.edge_count = mesh.edge_count;
-    block.drop_facing = simplify_drop_facing(settings.simplify);
-    if (drop) {
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeSmoothedBinding, mesh.edge_smoothed_normals.get());
-        glBindTextureUnit(kCoverageUnit, settings.coverage);
-    }
-    if (reads_posed_edges(mesh, settings.mode)) {
-        block.evo_from_edges = 1;
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEvoEdgesBinding, mesh.animation.edges.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEvoVerticesBinding,
-                         (mesh.welded_vertices ? mesh.welded_vertices : mesh.vertices).get());
-    }
     block.depth_bias = kFinDepthBias;
     block.stroke_period = stroke_.aspect * settings.line_width_px;
-    // Creases from both sides where the windings cannot tell the side the camera sees: an open
-    // mesh, or one whose windings disagree somewhere (fin_common.glsl, fin_is_drawn).
-    block.two_sided = mesh.has_boundary || mesh.inconsistent_windings ? 1 : 0;
     uniforms_.upload(block);
 
     glEnable(GL_DEPTH_TEST);

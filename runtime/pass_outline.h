@@ -6,12 +6,14 @@
 //            in batches over one shared 192 KiB index pattern (so each corner is shaded once)
 //   geometry the EVO section as vertex attributes, one point per edge, a geometry shader emits
 //            the quad; no extra memory
-// Lines are depth-tested (not written) against what the fill or its depth pre-pass left.
+// Which edges are drawn is fin_rule.h's (shared with the outline's segments). Lines are
+// depth-tested (not written) against what the fill or its depth pre-pass left.
 #pragma once
 
 #include <cstddef>
 #include <optional>
 
+#include "fin_rule.h"
 #include "gl_objects.h"
 #include "gpu_mesh.h"
 #include "inkfin/render.h"
@@ -20,35 +22,6 @@
 #include "uniform_buffer.h"
 
 namespace inkfin {
-
-// Which edges besides silhouettes and boundaries the outline draws (fin_common.glsl).
-enum class CreaseRule {
-    none,
-    baked,  // the edges the bake flagged CREASE
-    angle,  // edges whose face normals differ by more than crease_angle_deg
-};
-
-// What the outline needs beyond the frame block (camera, light and cutoff for the creases, ink,
-// viewport, soft edges). No look of its own: frame_drawer.cpp sets every field from InkSettings.
-struct OutlineSettings {
-    FinMode mode{};
-    float line_width_px = 0.0f;
-    CreaseRule creases = CreaseRule::none;
-    float crease_angle_deg = 0.0f;  // CreaseRule::angle
-    // Shape simplification (InkSettings::simplify, 0..1): silhouettes inside the model's picture
-    // (CoverageMask `coverage`, this frame's) where the smoothed surface faces the viewer by more
-    // than kSimplifyDropFacing are left out (fin_common.glsl). No coverage texture: none are.
-    float simplify = 0.0f;
-    GLuint coverage = 0;
-};
-
-// |n.v| of the smoothed normal above which a silhouette inside the model's picture is a bump's,
-// not the form's (about 80 degrees from the view line; real folds are near 0 there), from
-// simplification kSimplifyDropFull on; below it the threshold rises toward 1 (nothing dropped) as
-// S falls to 0, so the outline changes as gradually as the shading.
-constexpr float kSimplifyDropFacing = 0.15f;
-constexpr float kSimplifyDropFull = 0.5f;
-float simplify_drop_facing(float simplify);
 
 class OutlinePass {
 public:

@@ -1,8 +1,9 @@
 // An Edge Vertex Object read through EDGE's indices from posed welded vertices, as the bake
 // builds it (tools/bake/evo.cpp): v0, v1, v2, v3 (v2 again on an edge that is always drawn), the
 // normals at v0 and v1. The one definition of that rule on the GPU: the fins of a posed mesh read
-// their EVOs so (fin_common.glsl, fins.evo_from_edges), and pose_evos.comp writes them so for
-// paper fins. Needs `struct Evo` (fin_common.glsl, or the includer's own).
+// their EVOs so (fin_common.glsl, fins.evo_from_edges), the outline's segments read them so
+// (outline_extract.comp), and pose_evos.comp writes them so for paper fins. Needs `struct Evo`
+// (fin_rule.glsl, or the includer's own).
 layout(std430, binding = 7) readonly buffer FinEdges {
     uint fin_edge_words[];  // EDGE: 8 per edge
 };

@@ -2,7 +2,7 @@
 // toward the baked smoothed normals (the SNRM section), shared by blend_normals.comp, which
 // rewrites the drawn vertices' normals with it (so the fill, the shadow stroke, the smooth
 // silhouette, hatch and marks all shade with the same normal, and still agree exactly), and by
-// fin_common.glsl, whose silhouette drop rule asks where the smoothed surface faces.
+// fin_rule.glsl, whose silhouette drop rule asks where the smoothed surface faces.
 //
 // Levels: 0 is the surface's own normal, level k >= 1 the k-th SNRM scale (finest first). S in
 // [0, 1] runs through them evenly: S * levels between levels floor and floor + 1, blended
