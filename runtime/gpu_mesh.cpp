@@ -150,6 +150,16 @@ std::vector<uint32_t> crease_bits(const emesh::View& view) {
     return bits;
 }
 
+// Per edge its two welded vertices, from the EDGE section (see GpuMesh::edge_vertices).
+std::vector<uint32_t> edge_vertex_pairs(const emesh::View& view) {
+    std::vector<uint32_t> pairs(view.edges.size * 2);
+    for (size_t e = 0; e < view.edges.size; ++e) {
+        pairs[2 * e] = view.edges.data[e].v0;
+        pairs[2 * e + 1] = view.edges.data[e].v1;
+    }
+    return pairs;
+}
+
 // The mesh's surface area, read from the mapped sections (no copy), for the seeds' density.
 double surface_area(const emesh::View& view) {
     double area = 0.0;
@@ -185,6 +195,7 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
     gpu.vertex_count = uint32_t(split ? view.render_vertices.size : view.vertices.size);
     gpu.triangle_count = uint32_t(view.triangles.size);
     gpu.edge_count = uint32_t(view.evos.size);
+    gpu.welded_vertex_count = uint32_t(view.vertices.size);
     gpu.center = mesh.bbox_center;
     gpu.radius = mesh.radius;
     try {
@@ -214,6 +225,11 @@ GpuMesh upload_mesh(LoadedMesh& mesh) {
             gpu.edge_smoothed_normals = buffer_from_section(emesh::Span<uint32_t>{edges.data(), edges.size()},
                                                             "the edges' smoothed normals");
             gpu.smoothed_levels = uint32_t(view.smoothed_levels());
+        }
+        if (!view.animated()) {
+            const std::vector<uint32_t> pairs = edge_vertex_pairs(view);
+            gpu.edge_vertices = buffer_from_section(emesh::Span<uint32_t>{pairs.data(), pairs.size()},
+                                                    "the edges' vertex pairs");
         }
     } catch (Failure& failure) {
         failure.set_subject_if_empty(mesh.path);

@@ -38,6 +38,10 @@ struct GpuMesh {
     // section at load, in files of minor 2 or later (where CREASE is the bake's decision); 0 when
     // no edge is a crease or the file is older.
     GlBuffer crease_bits;
+    // Per edge its two welded vertices (a uvec2: EDGE's v0, v1), what the outline's segments are
+    // keyed and linked by (outline_segments.h). Made at load for a still file; an animated file
+    // has EDGE itself on the GPU (animation.edges, 8 words an edge) and gets none.
+    GlBuffer edge_vertices;
     // Some edge is INCONSISTENT (its two triangles run it the same way: inkbake
     // --keep-orientation, a non-orientable surface): the windings do not say which side of the
     // surface faces out. From the EDGE section at load.
@@ -87,6 +91,7 @@ struct GpuMesh {
     GlBuffer file_evos;        // animated: the file's EVOS (the rest pose's)
     GlBuffer file_field;       // animated, with a field: the file's, per drawn vertex
     uint32_t vertex_count = 0;  // of `vertices`: the render vertices when the file has them
+    uint32_t welded_vertex_count = 0;  // VERT's: the vertices EDGE and EVOS are made of
     uint32_t triangle_count = 0;
     uint32_t edge_count = 0;
     glm::vec3 center{0.0f};
@@ -96,6 +101,7 @@ struct GpuMesh {
         return size_t(vertex_count) * kVertexStride + size_t(triangle_count) * 12 +
                size_t(edge_count) * kEvoStride + (field ? size_t(vertex_count) * kFieldStride : 0) +
                size_t(seed_count) * kSeedStride + (crease_bits ? (size_t(edge_count) + 31) / 32 * 4 : 0) +
+               (edge_vertices ? size_t(edge_count) * 8 : 0) +
                (file_vertices ? size_t(vertex_count) * kVertexStride : 0) +
                size_t(smoothed_levels) * (size_t(vertex_count) + size_t(edge_count)) * 4 + animation_bytes();
     }
