@@ -29,6 +29,8 @@ set(INKFIN_SHADERS
   contour_extract.comp
   contour_stroke.vert
   contour_stroke.frag
+  outline_extract.comp
+  outline_link.comp
   marks.vert
   marks.frag
   hatch.vert
@@ -41,7 +43,8 @@ set(INKFIN_SHADERS
 )
 set(INKFIN_SHADER_INCLUDES fin_common.glsl fin_rule.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
   uniform_bindings.glsl frame_block.glsl fill_block.glsl hatch_block.glsl fin_block.glsl
-  paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl)
+  paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl
+  outline_segments_block.glsl)
 
 set(INKFIN_EMBED_INPUTS)
 foreach(shader IN LISTS INKFIN_SHADERS)
@@ -92,6 +95,7 @@ add_library(inkfin_render STATIC
   pass_fill.cpp
   pass_outline.cpp
   fin_rule.cpp
+  outline_segments.cpp
   pass_contour.cpp
   pass_marks.cpp
   pass_hatch.cpp

@@ -199,4 +199,16 @@ static_assert(offsetof(PoseBlock, edge_count) == 20);
 static_assert(offsetof(PoseBlock, has_field) == 24);
 static_assert(sizeof(PoseBlock) == 32);
 
+// outline_segments_block.glsl: the outline's segment extraction and linking.
+struct alignas(16) OutlineSegmentsBlock {
+    static constexpr uint32_t kBinding = INKFIN_OUTLINE_SEGMENTS_BLOCK;
+    uint32_t capacity = 0;    // segments the buffer holds
+    uint32_t key_stride = 0;  // words per edge in the key buffer (2: edge_vertices, 8: EDGE)
+    uint32_t phase = 0;       // outline_link.comp: 0 gather, 1 pair
+};
+static_assert(offsetof(OutlineSegmentsBlock, capacity) == 0);
+static_assert(offsetof(OutlineSegmentsBlock, key_stride) == 4);
+static_assert(offsetof(OutlineSegmentsBlock, phase) == 8);
+static_assert(sizeof(OutlineSegmentsBlock) == 16);
+
 }  // namespace inkfin

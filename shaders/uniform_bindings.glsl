@@ -14,5 +14,6 @@
 #define INKFIN_MARKS_BLOCK 6           // marks_block.glsl
 #define INKFIN_BLEND_BLOCK 7           // blend_block.glsl: --simplify's normal blend
 #define INKFIN_POSE_BLOCK 8            // pose_block.glsl: the animation's pose stage
+#define INKFIN_OUTLINE_SEGMENTS_BLOCK 9  // outline_segments_block.glsl: the outline's segments and links
 
 #endif

@@ -77,6 +77,8 @@ const std::map<std::string, BlockLayout>& cpp_blocks() {
                          INKFIN_MEMBER(PoseBlock, influences), INKFIN_MEMBER(PoseBlock, target_count),
                          INKFIN_MEMBER(PoseBlock, render), INKFIN_MEMBER(PoseBlock, edge_count),
                          INKFIN_MEMBER(PoseBlock, has_field)),
+            INKFIN_BLOCK(OutlineSegmentsBlock, INKFIN_MEMBER(OutlineSegmentsBlock, capacity),
+                         INKFIN_MEMBER(OutlineSegmentsBlock, key_stride), INKFIN_MEMBER(OutlineSegmentsBlock, phase)),
         };
         std::map<std::string, BlockLayout> by_name;
         for (const BlockLayout& block : all) by_name.emplace(block.name, block);
@@ -85,8 +87,8 @@ const std::map<std::string, BlockLayout>& cpp_blocks() {
     return blocks;
 }
 
-// Every program the passes build (pass_*.cpp, normal_blend.cpp, coverage_mask.cpp), with the
-// blocks its shaders declare. EveryShaderIsInAProgram below keeps the list complete.
+// Every program the passes build (pass_*.cpp, normal_blend.cpp, coverage_mask.cpp,
+// outline_segments.cpp), with the blocks its shaders declare. EveryShaderIsInAProgram below keeps the list complete.
 struct ProgramCase {
     std::string name;
     std::vector<inkfin::ShaderStage> stages;
@@ -112,6 +114,9 @@ const std::vector<ProgramCase>& programs() {
         {"pose vertices", {{GL_COMPUTE_SHADER, "pose_vertices.comp"}}, {"PoseBlock"}},
         {"pose evos", {{GL_COMPUTE_SHADER, "pose_evos.comp"}}, {"PoseBlock"}},
         {"coverage", {{GL_VERTEX_SHADER, "coverage.vert"}, {GL_FRAGMENT_SHADER, "coverage.frag"}}, {"FrameBlock"}},
+        {"outline extract", {{GL_COMPUTE_SHADER, "outline_extract.comp"}},
+         {"FrameBlock", "FinBlock", "OutlineSegmentsBlock"}},
+        {"outline link", {{GL_COMPUTE_SHADER, "outline_link.comp"}}, {"FrameBlock", "OutlineSegmentsBlock"}},
     };
     return list;
 }
