@@ -41,6 +41,7 @@ inkfin_add_gtest(test_render
     framing_test.cpp
     sphere_test.cpp
     outline_test.cpp
+    outline_segments_test.cpp
     fin_modes_test.cpp
     reference_test.cpp
     window_test.cpp
