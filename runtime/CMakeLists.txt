@@ -29,6 +29,8 @@ set(INKFIN_SHADERS
   contour_extract.comp
   contour_stroke.vert
   contour_stroke.frag
+  outline_extract.comp
+  outline_link.comp
   marks.vert
   marks.frag
   hatch.vert
@@ -54,9 +56,10 @@ set(INKFIN_SHADERS
   chain_ids.vert
   chain_ids.frag
 )
-set(INKFIN_SHADER_INCLUDES fin_common.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
+set(INKFIN_SHADER_INCLUDES fin_common.glsl fin_rule.glsl evo_from_edges.glsl surface_functions.glsl contour_segment.glsl simplify.glsl
   uniform_bindings.glsl frame_block.glsl fill_block.glsl hatch_block.glsl fin_block.glsl
   paper_expand_block.glsl contour_block.glsl marks_block.glsl blend_block.glsl pose_block.glsl
+  outline_segments_block.glsl
   chain_block.glsl chain_common.glsl chain_structs.glsl chain_jump_buffers.glsl chain_history.glsl chain_match.glsl chain_offsets.glsl)
 
 set(INKFIN_EMBED_INPUTS)
@@ -107,6 +110,8 @@ add_library(inkfin_render STATIC
   stroke_texture.cpp
   pass_fill.cpp
   pass_outline.cpp
+  fin_rule.cpp
+  outline_segments.cpp
   pass_contour.cpp
   stroke_chains.cpp
   depth_copy.cpp
