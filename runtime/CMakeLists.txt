@@ -112,6 +112,7 @@ add_library(inkfin_render STATIC
   pass_outline.cpp
   fin_rule.cpp
   outline_segments.cpp
+  chained_outline.cpp
   pass_contour.cpp
   stroke_chains.cpp
   depth_copy.cpp

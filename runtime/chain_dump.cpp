@@ -25,6 +25,7 @@ void check_stroke_dump_output(const std::string& path, const std::vector<std::st
 std::vector<PassStrokes> drawn_strokes(Renderer& renderer, const InkSettings& settings) {
     const FrameDrawer& drawer = RenderInternals::drawer(renderer);
     std::vector<PassStrokes> passes;
+    if (settings.passes.outline) passes.emplace_back("outline", drawer.outline_strokes());
     if (settings.passes.shadow) passes.emplace_back("shadow", drawer.shadow_strokes());
     if (settings.passes.smooth_silhouette) passes.emplace_back("silhouette", drawer.silhouette_strokes());
     return passes;

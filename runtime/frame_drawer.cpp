@@ -23,7 +23,8 @@ bool same_strokes(const InkSettings& a, const InkSettings& b) {
            a.chained_strokes == b.chained_strokes && a.ragged_amount == b.ragged_amount &&
            a.ragged_scale == b.ragged_scale && a.simplify == b.simplify && a.clip == b.clip &&
            a.passes.fill == b.passes.fill && a.passes.shadow == b.passes.shadow &&
-           a.passes.smooth_silhouette == b.passes.smooth_silhouette && a.background == b.background;
+           a.passes.smooth_silhouette == b.passes.smooth_silhouette && a.passes.outline == b.passes.outline &&
+           a.creases == b.creases && a.crease_angle_deg == b.crease_angle_deg && a.background == b.background;
 }
 
 }  // namespace
@@ -35,6 +36,7 @@ GpuMesh FrameDrawer::set_mesh(GpuMesh mesh) {
     last_look_.reset();
     fill_.attach(mesh_);
     outline_.attach(mesh_);
+    chained_outline_.attach(mesh_);
     shadow_.attach(mesh_);
     silhouette_.attach(mesh_);
     hatch_.attach(mesh_);
@@ -160,6 +162,18 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
             hatch_.draw(mesh_, hatch);
         }
     }
+    // The chained strokes forget the last frame when the look changed; they read the depth the
+    // fill (or the depth pre-pass) left, copied once for the three passes.
+    const bool chained = settings.chained_strokes;
+    if (!last_look_ || !same_strokes(*last_look_, settings)) {
+        shadow_.forget_strokes();
+        silhouette_.forget_strokes();
+        chained_outline_.forget();
+    }
+    last_look_ = settings;
+    const GLuint depth = chained && (passes.outline || passes.shadow || passes.smooth_silhouette)
+                             ? depth_copy_.copy(viewport.x, viewport.y, width, height)
+                             : 0;
     if (passes.outline) {
         TimedPass timed(timer_, "outline");
         // A posed mesh's fins read EDGE through the posed vertices, but paper fins (or a mesh past
@@ -177,13 +191,17 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
             coverage_.draw(mesh_, width, height);
             outline.coverage = coverage_.texture();
         }
-        outline_.draw(mesh_, frame, outline);
+        if (chained) {
+            ChainLook look;
+            look.line_width_px = settings.line_width_px;
+            look.min_stroke_px = settings.min_stroke_px;
+            look.taper = settings.line_taper;
+            look.stroke_period_px = chained_outline_.stroke_period(settings.line_width_px);
+            chained_outline_.draw(mesh_, frame, outline, look, depth, viewport.x, viewport.y);
+        } else {
+            outline_.draw(mesh_, frame, outline);
+        }
     }
-    if (!last_look_ || !same_strokes(*last_look_, settings)) {
-        shadow_.forget_strokes();
-        silhouette_.forget_strokes();
-    }
-    last_look_ = settings;
     ContourSettings contour;
     contour.line_width_px = settings.line_width_px;
     contour.taper = settings.line_taper;
@@ -191,8 +209,7 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     contour.min_stroke_px = settings.min_stroke_px;
     contour.viewport_x = viewport.x;
     contour.viewport_y = viewport.y;
-    if (contour.chained && (passes.shadow || passes.smooth_silhouette))
-        contour.depth = depth_copy_.copy(viewport.x, viewport.y, width, height);
+    contour.depth = depth;
     if (passes.shadow) {
         TimedPass timed(timer_, "shadow");
         shadow_.draw(mesh_, frame, contour);

@@ -6,6 +6,7 @@
 
 #include "camera.h"
 #include "gpu_mesh.h"
+#include "chained_outline.h"
 #include "coverage_mask.h"
 #include "depth_copy.h"
 #include "inkfin/render.h"
@@ -50,9 +51,12 @@ public:
     // The chained strokes as the last draw drew them (--dump-strokes; empty when not chained).
     std::vector<DrawnStroke> shadow_strokes() const { return shadow_.read_strokes(); }
     std::vector<DrawnStroke> silhouette_strokes() const { return silhouette_.read_strokes(); }
+    std::vector<DrawnStroke> outline_strokes() const { return chained_outline_.read_strokes(); }
     // The GL calls the chain stage issued for each surface pass in the last draw (a test's
     // evidence that they do not grow with the mesh).
-    int chain_gl_calls() const { return shadow_.chain_gl_calls() + silhouette_.chain_gl_calls(); }
+    int chain_gl_calls() const {
+        return shadow_.chain_gl_calls() + silhouette_.chain_gl_calls() + chained_outline_.gl_calls();
+    }
 
     // The simplification `settings` draws this mesh with (InkSettings::simplify).
     float simplify_amount(const InkSettings& settings) const;
@@ -75,6 +79,7 @@ private:
     bool told_simplify_note_ = false;  // why --simplify cannot apply is said once per mesh
     FillPass fill_;
     OutlinePass outline_;
+    ChainedOutline chained_outline_;  // the outline when the strokes are chained
     ContourPass shadow_{ContourKind::shadow};
     ContourPass silhouette_{ContourKind::silhouette};
     MarksPass marks_;

@@ -57,12 +57,14 @@ vec2 join_tangent(vec2 d_in, vec2 d_out) {
 }
 
 void main() {
-    uint segment = uint(gl_VertexID / 6);
+    // The indirect count is the extraction's, which counts segments a full buffer did not store.
+    uint segment = min(uint(gl_VertexID / 6), max(chain.capacity, 1u) - 1u);
     uint n = 2u * segment;
     if ((strokes[n].info.x & kCanonical) == 0u) n += 1u;
     StrokeRecord r = strokes[n];
     v_flags = r.info.x;
-    if ((r.info.x & kDrawn) == 0u || (r.info.x & (kSeenStart | kSeenEnd)) == 0u) {
+    if (uint(gl_VertexID / 6) >= chain.capacity || (r.info.x & kDrawn) == 0u ||
+        (r.info.x & (kSeenStart | kSeenEnd)) == 0u) {
         gl_Position = vec4(0.0, 0.0, 2.0, 1.0);  // outside the clip volume: nothing drawn
         v_ends = vec4(0.0);
         v_param = vec4(0.0);

@@ -106,6 +106,7 @@ std::vector<FrameStrokes> draw_frames_in_process(const std::string& mesh, const 
                                                          settings.fit, settings.framing));
             FrameStrokes frame;
             const inkfin::FrameDrawer& drawer = inkfin::RenderInternals::drawer(renderer);
+            if (settings.passes.outline) frame.outline = drawer.outline_strokes();
             if (settings.passes.shadow) frame.shadow = drawer.shadow_strokes();
             if (settings.passes.smooth_silhouette) frame.silhouette = drawer.silhouette_strokes();
             frame.chain_gl_calls = drawer.chain_gl_calls();

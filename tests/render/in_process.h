@@ -28,7 +28,7 @@ Picture draw_in_process(const std::string& mesh, const std::vector<std::string>&
 // A picture and the chained strokes each surface pass drew for it (--dump-strokes' view).
 struct FrameStrokes {
     Picture picture;
-    std::vector<inkfin::DrawnStroke> shadow, silhouette;
+    std::vector<inkfin::DrawnStroke> outline, shadow, silhouette;
     int chain_gl_calls = 0;  // the chain stage's, both passes together
 };
 // Draws `mesh` with `look` once per azimuth in `azimuths_deg` (replacing --view's azimuth), with
