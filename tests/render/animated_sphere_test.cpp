@@ -42,10 +42,7 @@ TEST(AnimatedSphere, EveryLineFollowsTheMovingSurface) {
     if (!file_exists(inkbake_path())) GTEST_SKIP() << "inkbake is not built";
     // Where the lines are, not the brush: the chained strokes' texture starts where each chain's
     // does, which turning the sphere onto itself moves (stroke_chains_test.cpp tests the brush).
-    setenv("INKFIN_TEST_SOLID_BRUSH", "1", 1);
-    struct Unset {
-        ~Unset() { unsetenv("INKFIN_TEST_SOLID_BRUSH"); }
-    } unset;
+    const SolidBrush solid_brush;
     const TestMesh sphere = make_uv_sphere(32, 16);
     // The framing is the rest pose's: radius 1 at 0.8 of half of 256 px: 102.4 px a unit.
     const float pixels_per_unit = kFit * kSize / 2.0f;

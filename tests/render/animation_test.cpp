@@ -48,6 +48,7 @@ void draw_at(double time, const std::string& path) {
 }
 
 TEST(Animation, HeadlessFramesAreTheClipAtEachFramesTimeAndWrapAroundTheLoop) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     const double duration = clip_duration();
     const std::string pattern = scratch_dir() + "walk_%02d.png";
     const double fps = 4.0 / duration;  // four frames a loop: the fifth wraps to the start
@@ -88,6 +89,7 @@ TEST(Animation, HeadlessFramesAreTheClipAtEachFramesTimeAndWrapAroundTheLoop) {
 // drawn frame; Space pauses; ; steps back a frame. The window's last frame is the headless
 // picture of the same time.
 TEST(Animation, TheWindowPlaysPausesAndStepsTheClip) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const char* const xvfb = "xvfb-run -a -s '-screen 0 640x480x24'";
     auto window_at = [&](const std::string& keys, const std::string& name) {

@@ -21,7 +21,7 @@ void expect_modes_agree(const std::string& mesh, const std::vector<std::string>&
     Picture pictures[3];
     const char* modes[3] = {"paper", "pulled", "geometry"};
     for (int i = 0; i < 3; ++i) {
-        std::vector<std::string> look = {"--size", "256x256", "--fins", modes[i]};
+        std::vector<std::string> look = {"--size", "256x256", "--strokes", "segments", "--fins", modes[i]};
         look.insert(look.end(), view.begin(), view.end());
         pictures[i] = draw_in_process(mesh, look, name + "_" + modes[i] + ".png");
         ASSERT_EQ(pictures[i].width, 256);
@@ -61,7 +61,7 @@ TEST(FinModes, EachModeDrawsTheAnalyticOutline) {
     const std::string view = "45," + std::to_string(corner_on);
     for (const char* mode : {"paper", "pulled", "geometry"}) {
         SCOPED_TRACE(std::string(mode) + " fins");
-        const std::vector<std::string> common = {"--passes", "outline", "--ortho", "--line-width", "3", "--fins", mode};
+        const std::vector<std::string> common = {"--passes", "outline", "--ortho", "--line-width", "3", "--strokes", "segments", "--fins", mode};
         std::vector<std::string> sphere = common;
         expect_circle_outline(draw_256(sphere_file(), sphere), 0.9 * 128);
         std::vector<std::string> cube = common;

@@ -174,7 +174,7 @@ void expect_outline(const TestMesh& mesh, const View& view, double crease_deg, c
 
 Picture render_outline(const std::string& mesh, const char* mode, const std::string& view, bool ortho,
                        double crease_deg, const std::string& name) {
-    std::vector<std::string> args = {"--size", "256x256", "--passes", "outline", "--fins", mode,
+    std::vector<std::string> args = {"--size", "256x256", "--passes", "outline", "--strokes", "segments", "--fins", mode,
                                      "--view", view, "--line-width", "3"};
     if (ortho) args.push_back("--ortho");
     // A negative crease angle: silhouettes and boundaries alone.

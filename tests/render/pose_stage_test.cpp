@@ -120,17 +120,21 @@ Picture draw_at(const std::vector<std::string>& extra, const std::string& name) 
 TEST(PoseStage, EveryPassMovesWithTheClipAndRepeats) {
     for (const char* fins : {"paper", "pulled", "geometry"}) {
         SCOPED_TRACE(fins);
-        const Picture a = draw_at({"--fins", fins, "--time", "0.1"}, "pose_a.png");
-        const Picture b = draw_at({"--fins", fins, "--time", "0.6"}, "pose_b.png");
-        const Picture a_again = draw_at({"--fins", fins, "--time", "0.1"}, "pose_a_again.png");
+        const Picture a = draw_at({"--strokes", "segments", "--fins", fins, "--time", "0.1"}, "pose_a.png");
+        const Picture b = draw_at({"--strokes", "segments", "--fins", fins, "--time", "0.6"}, "pose_b.png");
+        const Picture a_again = draw_at({"--strokes", "segments", "--fins", fins, "--time", "0.1"}, "pose_a_again.png");
         EXPECT_GT(count_differing(a, b, 0), 200) << "two times of the clip, two pictures";
         EXPECT_EQ(count_differing(a, a_again, 0), 0) << "the same time, the same picture";
     }
     // Paper fins (EVOs built again for the pose) and pulled and geometry fins (the posed vertices
     // read through EDGE) draw the same posed outline.
-    const Picture paper = draw_at({"--fins", "paper", "--time", "0.6"}, "pose_paper.png");
-    EXPECT_EQ(count_differing(paper, draw_at({"--fins", "geometry", "--time", "0.6"}, "pose_geometry.png"), 0), 0);
-    EXPECT_EQ(count_differing(paper, draw_at({"--fins", "pulled", "--time", "0.6"}, "pose_pulled.png"), 0), 0);
+    const Picture paper = draw_at({"--strokes", "segments", "--fins", "paper", "--time", "0.6"}, "pose_paper.png");
+    EXPECT_EQ(count_differing(paper, draw_at({"--strokes", "segments", "--fins", "geometry", "--time", "0.6"}, "pose_geometry.png"), 0), 0);
+    EXPECT_EQ(count_differing(paper, draw_at({"--strokes", "segments", "--fins", "pulled", "--time", "0.6"}, "pose_pulled.png"), 0), 0);
+    // The chained outline of the same pose: drawn again alike.
+    const Picture chained = draw_at({"--time", "0.6"}, "pose_chained.png");
+    EXPECT_EQ(count_differing(chained, draw_at({"--time", "0.6"}, "pose_chained_again.png"), 0), 0);
+    EXPECT_GT(count_ink(chained), 200);
 }
 
 TEST(PoseStage, AClipOnAStillFileOrOutOfRangeIsRefusedByName) {

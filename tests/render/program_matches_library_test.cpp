@@ -47,7 +47,7 @@ TEST(ProgramMatchesLibrary, MultisampledSoftEdges) {
 
 TEST(ProgramMatchesLibrary, EachFinMode) {
     for (const char* mode : {"paper", "pulled", "geometry"})
-        expect_same_pixels(two_cubes_file(), {"--size", "96x96", "--view", "20,10", "--fins", mode},
+        expect_same_pixels(two_cubes_file(), {"--size", "96x96", "--view", "20,10", "--strokes", "segments", "--fins", mode},
                            std::string("same_fins_") + mode + ".png");
 }
 

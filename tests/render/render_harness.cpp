@@ -16,6 +16,9 @@
 
 namespace inkfin_test {
 
+SolidBrush::SolidBrush() { setenv("INKFIN_TEST_SOLID_BRUSH", "1", 1); }
+SolidBrush::~SolidBrush() { unsetenv("INKFIN_TEST_SOLID_BRUSH"); }
+
 namespace {
 
 std::string quote(const std::string& text) {

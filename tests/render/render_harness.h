@@ -17,6 +17,17 @@ struct RunResult {
     std::string stdout_text;
 };
 
+// While alive, inkview (in-process and the programs the test runs) inks the whole brush
+// (INKFIN_TEST_SOLID_BRUSH): for tests of where lines are that compare pictures whose chained
+// strokes carry different histories (a window's frames, a turntable's, a clip's) or come from
+// different GL contexts, where the brush texture's phase along a stroke may differ.
+struct SolidBrush {
+    SolidBrush();
+    ~SolidBrush();
+    SolidBrush(const SolidBrush&) = delete;
+    SolidBrush& operator=(const SolidBrush&) = delete;
+};
+
 // Runs `program args...` (each argument quoted), optionally behind `wrapper` (e.g. xvfb-run).
 RunResult run_program(const std::string& program, const std::vector<std::string>& args,
                       const std::string& wrapper = "");

@@ -95,6 +95,7 @@ constexpr int kGlxToEglLevels = 1;
 // from the window without it only inside the panel's column, and there it is the panel's dark
 // ground (not the paper, not ink shapes).
 TEST(InkviewPanel, TheWindowShowsThePanelAndOnlyWhereItIs) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const Shot without = window_shot({"--panel", "off"}, "", "panel_off");
     ASSERT_EQ(without.run.exit_code, 0) << without.run.stderr_text;
@@ -131,6 +132,7 @@ TEST(InkviewPanel, TheWindowShowsThePanelAndOnlyWhereItIs) {
 // comparison. The command line printed when the window closes (--print-settings) draws the same
 // picture headless.
 TEST(InkviewPanel, ClicksChangeThePictureAsTheFlagsDoAndThePrintedCommandDrawsIt) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const Shot clicked =
         window_shot({"--print-settings"}, "click:--passes:shadow click:--creases click:--alpha Tab", "panel_clicks");
@@ -159,6 +161,7 @@ TEST(InkviewPanel, ClicksChangeThePictureAsTheFlagsDoAndThePrintedCommandDrawsIt
 
 // A click on a widget the panel does not show is the script's error, not a silent pass.
 TEST(InkviewPanel, AClickOnAMissingWidgetIsRefused) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const Shot run = window_shot({}, "click:--no-such", "panel_missing");
     EXPECT_NE(run.run.exit_code, 0);
@@ -173,6 +176,7 @@ TEST(InkviewPanel, AClickOnAMissingWidgetIsRefused) {
 // Headless --print-settings: the command printed draws the same PNG, byte for byte, from
 // settings given in every form (a view, a light, numbers no short decimal says, a pan).
 TEST(InkviewPrintSettings, TheHeadlessCommandDrawsTheSamePngAgain) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     const std::string first = scratch_dir() + "print_first.png";
     std::vector<std::string> args = {sphere_file(), "--headless", "-o", first, "--size", "200x160", "--view",
                                      "-33.3,12.5", "--light", "0.3,-0.2,1", "--alpha", "0.123456789",

@@ -74,7 +74,10 @@ TEST(Simplify, TheBumpySphereLosesItsSpecksAndKeepsItsShadowShape) {
     const double iou = intersection_over_union(large_black_shapes(simple, kPaper), large_black_shapes(clean, kPaper));
     const double iou_exact = intersection_over_union(large_black_shapes(exact, kPaper), large_black_shapes(clean, kPaper));
 
-    const Picture lines_exact = draw_512(f.simplified, {"--passes", "outline", "--simplify", "0"}, "simplify_lines_0.png");
+    // The paper's exact outline: no simplification, each fin on its own (no chained strokes, so
+    // no --min-stroke); against it the default drawing, simplified and chained.
+    const Picture lines_exact =
+        draw_512(f.simplified, {"--passes", "outline", "--simplify", "0", "--strokes", "segments"}, "simplify_lines_0.png");
     const Picture lines_simple = draw_512(f.simplified, {"--passes", "outline"}, "simplify_lines_default.png");
     const PieceCount pieces_exact = count_ink_pieces(lines_exact);
     const PieceCount pieces_simple = count_ink_pieces(lines_simple);
@@ -87,10 +90,10 @@ TEST(Simplify, TheBumpySphereLosesItsSpecksAndKeepsItsShadowShape) {
     EXPECT_LE(islands_simple.small * 5, islands_exact.small) << "at least 80% fewer small islands";
     EXPECT_GE(iou, 0.9) << "the big shadow shape should stay the smooth sphere's";
     EXPECT_GT(iou, iou_exact) << "and come closer to it than the exact shading's";
-    // The bumps' rims inside the picture go; what stays hugs the outer outline, whose own bumps
-    // only stroke-level filtering (issue 15's --min-stroke) can judge.
+    // The bumps' rims inside the picture go (the simplification), and the short pieces that hug
+    // the outer outline go with the chained strokes' --min-stroke.
     EXPECT_GE(pieces_exact.short_pieces, 10);
-    EXPECT_LE(pieces_simple.short_pieces * 2, pieces_exact.short_pieces) << "at least half the short outline pieces gone";
+    EXPECT_LE(pieces_simple.short_pieces * 5, pieces_exact.short_pieces) << "at least 80% fewer short outline pieces";
 }
 
 TEST(Simplify, ZeroDrawsThePapersShadingToThePixel) {

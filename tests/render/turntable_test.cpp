@@ -50,6 +50,7 @@ size_t files_in(const std::string& dir) {
 }
 
 TEST(Turntable, TwelveNumberedFramesEachTheViewTurnedByThirtyDegrees) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (baked_spot().empty()) GTEST_SKIP() << "inkbake is not built";
     const std::string dir = fresh_folder("turntable_png");
     const RunResult run = run_inkview(args_for(dir + "/spin_%03d.png", {"--turntable", "12", "--view", "20,15"}));
@@ -77,6 +78,7 @@ TEST(Turntable, TwelveNumberedFramesEachTheViewTurnedByThirtyDegrees) {
 }
 
 TEST(Turntable, Mp4AndGifAreTwelveFramesOfThePicturesSize) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (baked_spot().empty()) GTEST_SKIP() << "inkbake is not built";
     const std::string dir = fresh_folder("turntable_video");
     for (const char* name : {"/spin.mp4", "/spin.gif"}) {
@@ -88,6 +90,7 @@ TEST(Turntable, Mp4AndGifAreTwelveFramesOfThePicturesSize) {
 }
 
 TEST(Turntable, RefusedOutputsNameTheProblemAndWriteNothing) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (baked_spot().empty()) GTEST_SKIP() << "inkbake is not built";
     const std::string dir = fresh_folder("turntable_refused");
     const struct {
@@ -112,6 +115,7 @@ TEST(Turntable, RefusedOutputsNameTheProblemAndWriteNothing) {
 }
 
 TEST(Turntable, WithoutFfmpegAVideoIsRefusedNamingThePackage) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (baked_spot().empty()) GTEST_SKIP() << "inkbake is not built";
     const std::string dir = fresh_folder("turntable_no_ffmpeg");
     const std::string empty_path = fresh_folder("turntable_empty_path");
@@ -123,6 +127,7 @@ TEST(Turntable, WithoutFfmpegAVideoIsRefusedNamingThePackage) {
 }
 
 TEST(Turntable, AFailedRunLeavesExistingFramesAsTheyWere) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     const std::string dir = fresh_folder("turntable_kept");
     write_file(dir + "/spin_000.png", "an older frame");
     write_file(dir + "/broken.emesh", "not an emesh file");

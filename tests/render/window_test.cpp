@@ -25,6 +25,7 @@ namespace {
 const char* const kXvfb = "xvfb-run -a -s '-screen 0 640x480x24'";
 
 TEST(InkviewWindow, ScreenshotUnderXvfbMatchesHeadless) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const std::vector<std::string> view = {"--size", "256x256", "--view", "30,20", "--line-width", "4"};
 
@@ -135,11 +136,12 @@ std::vector<std::string> error_lines(const std::string& text) {
 // the sphere's EVO section (72 bytes an edge, which must fit) and its paper corners. Before,
 // the F key that asked for them ended the viewer with exit 4.
 TEST(InkviewWindow, AFinSwitchBeyondTheBufferCapKeepsTheFinModeAndGoesOn) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const uint64_t edges = edge_count_of(sphere_file());
     const std::string cap = "INKFIN_TEST_BUFFER_LIMIT=" + std::to_string(edges * 150);
     // F after geometry is paper; the frame after it must be the geometry one again.
-    const WindowRun run = drive_window(sphere_file(), {"--fins", "geometry"}, "F", cap, "fin_switch");
+    const WindowRun run = drive_window(sphere_file(), {"--strokes", "segments", "--fins", "geometry"}, "F", cap, "fin_switch");
     ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
     const std::vector<std::string> errors = error_lines(run.result.stderr_text);
     ASSERT_EQ(errors.size(), 1u) << run.result.stderr_text;
@@ -147,20 +149,21 @@ TEST(InkviewWindow, AFinSwitchBeyondTheBufferCapKeepsTheFinModeAndGoesOn) {
     EXPECT_NE(errors[0].find(std::to_string(edges * 4 * 76) + " bytes"), std::string::npos) << errors[0];
     EXPECT_NE(errors[0].find("; kept geometry fins"), std::string::npos) << errors[0];
     ASSERT_EQ(run.last_frame.width, 256);
-    EXPECT_EQ(count_differing(run.last_frame, headless_picture(sphere_file(), {"--fins", "geometry"}, "fin_geometry.png"), 0), 0);
+    EXPECT_EQ(count_differing(run.last_frame, headless_picture(sphere_file(), {"--strokes", "segments", "--fins", "geometry"}, "fin_geometry.png"), 0), 0);
 
     // Under the cap the same key does switch: the frame is the paper one (the same pixels, the
     // three modes agree), and nothing is said.
-    const WindowRun fits = drive_window(sphere_file(), {"--fins", "geometry"}, "F", "", "fin_switch_fits");
+    const WindowRun fits = drive_window(sphere_file(), {"--strokes", "segments", "--fins", "geometry"}, "F", "", "fin_switch_fits");
     ASSERT_EQ(fits.result.exit_code, 0) << fits.result.stderr_text;
     EXPECT_TRUE(error_lines(fits.result.stderr_text).empty()) << fits.result.stderr_text;
-    EXPECT_EQ(count_differing(fits.last_frame, headless_picture(sphere_file(), {"--fins", "paper"}, "fin_paper.png"), 0), 0);
+    EXPECT_EQ(count_differing(fits.last_frame, headless_picture(sphere_file(), {"--strokes", "segments", "--fins", "paper"}, "fin_paper.png"), 0), 0);
 }
 
 // R on a file that was replaced by a damaged one (one payload byte flipped: its hash fails), or
 // that vanished: one line, and the window keeps drawing the mesh it had. A replacement that is
 // a valid other mesh is drawn: the last frame does follow reloads.
 TEST(InkviewWindow, AReloadOfADamagedOrVanishedFileKeepsTheMeshShown) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const std::vector<uint8_t> sphere = read_bytes(sphere_file());
     const Picture sphere_picture = headless_picture(sphere_file(), {}, "reload_sphere.png");
@@ -200,6 +203,7 @@ TEST(InkviewWindow, AReloadOfADamagedOrVanishedFileKeepsTheMeshShown) {
 // A file replaced by a broken one keeps the picture, with one line. Without --watch nothing
 // reloads.
 TEST(InkviewWindow, WatchReloadsAReplacedFileAndKeepsThePictureForABrokenOne) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const std::vector<uint8_t> sphere = read_bytes(sphere_file());
     const std::vector<uint8_t> cube = read_bytes(cube_file());
@@ -231,6 +235,7 @@ TEST(InkviewWindow, WatchReloadsAReplacedFileAndKeepsThePictureForABrokenOne) {
 // The default window fits a 1024x768 display (90% of its height: 691 px square) instead of
 // opening 1024 px tall; a --size is what it says, whatever the screen.
 TEST(InkviewWindow, TheDefaultWindowFitsTheScreenAndSizeIsKept) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const char* const small_screen = "xvfb-run -a -s '-screen 0 1024x768x24'";
     const std::string fitted = scratch_dir() + "window_fitted.png", sized = scratch_dir() + "window_sized.png";
@@ -250,6 +255,7 @@ TEST(InkviewWindow, TheDefaultWindowFitsTheScreenAndSizeIsKept) {
 // the picture of that model baked by hand; a second drop of it takes the cached file without a
 // new bake; a broken model gives one line and the window keeps what it showed.
 TEST(InkviewWindow, ADroppedModelIsBakedCachedAndShownAndABrokenOneIsSaid) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     if (!file_exists(inkbake_path())) GTEST_SKIP() << "inkbake is not built";
     const std::string cache = scratch_dir() + "drop_cache";
@@ -291,6 +297,7 @@ TEST(InkviewWindow, ADroppedModelIsBakedCachedAndShownAndABrokenOneIsSaid) {
 // a real file meets the 2 GiB cap or GL_OUT_OF_MEMORY), and one that uploads but cannot be drawn
 // in the fin mode shown (its paper fins beyond the cap): both keep the mesh that drew.
 TEST(InkviewWindow, AReloadTheGlCannotHoldOrDrawKeepsTheMeshShown) {
+    const SolidBrush solid_brush;  // where the lines are, not the brush\'s phase
     if (!program_on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
     const std::vector<uint8_t> sphere = read_bytes(sphere_file()), cube = read_bytes(cube_file());
     const uint64_t edges = edge_count_of(sphere_file());
@@ -307,14 +314,14 @@ TEST(InkviewWindow, AReloadTheGlCannotHoldOrDrawKeepsTheMeshShown) {
     EXPECT_EQ(count_differing(run.last_frame, headless_picture(cube_file(), {}, "grows_cube.png"), 0), 0);
 
     replace_file(input, cube);
-    run = drive_window(input, {"--fins", "paper"}, "R", "INKFIN_TEST_BUFFER_LIMIT=" + std::to_string(edges * 150),
+    run = drive_window(input, {"--strokes", "segments", "--fins", "paper"}, "R", "INKFIN_TEST_BUFFER_LIMIT=" + std::to_string(edges * 150),
                        "reload_undrawable", [&] { replace_file(input, sphere); });
     ASSERT_EQ(run.result.exit_code, 0) << run.result.stderr_text;
     errors = error_lines(run.result.stderr_text);
     ASSERT_EQ(errors.size(), 1u) << run.result.stderr_text;
     EXPECT_NE(errors[0].find("too_large: --fins paper"), std::string::npos) << errors[0];
     EXPECT_NE(errors[0].find("; kept the previous mesh"), std::string::npos) << errors[0];
-    EXPECT_EQ(count_differing(run.last_frame, headless_picture(cube_file(), {"--fins", "paper"}, "grows_paper.png"), 0), 0);
+    EXPECT_EQ(count_differing(run.last_frame, headless_picture(cube_file(), {"--strokes", "segments", "--fins", "paper"}, "grows_paper.png"), 0), 0);
 }
 
 }  // namespace
