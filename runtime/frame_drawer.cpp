@@ -165,12 +165,16 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     // The chained strokes forget the last frame when the look changed; they read the depth the
     // fill (or the depth pre-pass) left, copied once for the three passes.
     const bool chained = settings.chained_strokes;
-    if (!last_look_ || !same_strokes(*last_look_, settings)) {
+    const bool same_look = last_look_ && same_strokes(*last_look_, settings);
+    if (!same_look) {
         shadow_.forget_strokes();
         silhouette_.forget_strokes();
         chained_outline_.forget();
     }
+    // A still frame: the strokes keep their brush exactly (seams heal only while things move).
+    const bool still = same_look && last_look_->time == settings.time && last_view_projection_ == camera.view_projection;
     last_look_ = settings;
+    last_view_projection_ = camera.view_projection;
     const GLuint depth = chained && (passes.outline || passes.shadow || passes.smooth_silhouette)
                              ? depth_copy_.copy(viewport.x, viewport.y, width, height)
                              : 0;
@@ -197,6 +201,7 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
             look.min_stroke_px = settings.min_stroke_px;
             look.taper = settings.line_taper;
             look.stroke_period_px = chained_outline_.stroke_period(settings.line_width_px);
+            look.still = still;
             chained_outline_.draw(mesh_, frame, outline, look, depth, viewport.x, viewport.y);
         } else {
             outline_.draw(mesh_, frame, outline);
@@ -210,6 +215,7 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     contour.viewport_x = viewport.x;
     contour.viewport_y = viewport.y;
     contour.depth = depth;
+    contour.still = still;
     if (passes.shadow) {
         TimedPass timed(timer_, "shadow");
         shadow_.draw(mesh_, frame, contour);

@@ -71,6 +71,7 @@ private:
     PassTimer timer_;
     PassSelection last_passes_;  // what the last draw drew (for stroke_segment_count)
     std::optional<InkSettings> last_look_;  // the last draw's, for the chained strokes' memory
+    glm::mat4 last_view_projection_{0.0f};   // and its camera
     UniformBuffer<FrameBlock> frame_uniforms_;  // frame_block.glsl, uploaded at the start of draw()
     NormalBlend blend_;
     PoseStage pose_stage_;

@@ -51,12 +51,11 @@ void StrokeChains::attach(uint32_t capacity) {
     jumps_[1] = storage(nodes * kJumpBytes, "the stroke chains' ranking");
     heads_ = storage(nodes * kHeadBytes, "the stroke chains' heads");
     votes_ = storage(nodes * kVoteBytes, "the stroke chains' votes");
-    strokes_[0] = storage(nodes * sizeof(StrokeRecord), "the strokes");
-    strokes_[1] = storage(nodes * sizeof(StrokeRecord), "the strokes");
+    for (History& h : history_) h.records = storage(nodes * sizeof(StrokeRecord), "the strokes");
     arguments_ = create_buffer();
     glNamedBufferStorage(arguments_.get(), 7 * sizeof(GLuint), nullptr, 0);
     empty_vertex_array_ = create_vertex_array();
-    has_previous_ = false;
+    forget();
 }
 
 void StrokeChains::build_programs() {
@@ -78,20 +77,22 @@ void StrokeChains::build_programs() {
 
 // The ids picture the next frame votes from, the picture's size (a new size starts afresh).
 void StrokeChains::make_history(int width, int height) {
-    if (ids_texture_ && width == history_width_ && height == history_height_) return;
-    GLuint name = 0;
-    glCreateTextures(GL_TEXTURE_2D, 1, &name);
-    ids_texture_ = GlTexture(name);
-    glTextureStorage2D(name, 1, GL_R32UI, width, height);
-    // One level: without these filters the texture is incomplete and reads as 0.
-    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glCreateFramebuffers(1, &name);
-    ids_framebuffer_ = GlFramebuffer(name);
-    glNamedFramebufferTexture(name, GL_COLOR_ATTACHMENT0, ids_texture_.get(), 0);
+    if (history_[0].ids && width == history_width_ && height == history_height_) return;
+    for (History& h : history_) {
+        GLuint name = 0;
+        glCreateTextures(GL_TEXTURE_2D, 1, &name);
+        h.ids = GlTexture(name);
+        glTextureStorage2D(name, 1, GL_R32UI, width, height);
+        // One level: without these filters the texture is incomplete and reads as 0.
+        glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glCreateFramebuffers(1, &name);
+        h.framebuffer = GlFramebuffer(name);
+        glNamedFramebufferTexture(name, GL_COLOR_ATTACHMENT0, h.ids.get(), 0);
+    }
     history_width_ = width;
     history_height_ = height;
-    has_previous_ = false;
+    forget();
 }
 
 void StrokeChains::dispatch(GLuint program) {
@@ -121,13 +122,20 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     block.taper_period = kTaperPeriodWidths * look.line_width_px;
     block.depth_tolerance = kDepthTolerance;
     block.capacity = last_segments_capacity_;
-    block.has_previous = has_previous_ ? 1 : 0;
+    // What this frame reads and writes (History): a still frame repeats the last one.
+    const bool repeat = look.still && written_ >= 0;
+    const int source = repeat ? read_ : written_;
+    int output = written_;
+    if (!repeat)
+        for (output = 0; output == written_ || output == read_; ++output) {
+        }
+    block.has_previous = source >= 0 ? 1 : 0;
     block.has_depth = depth ? 1 : 0;
     block.end_taper_px = std::max(kEndTaperWidths * look.line_width_px, 1e-3f);
+    block.still = look.still ? 1 : 0;
     uniforms_.upload(block);
     gl_calls_ += 2;
 
-    const int previous = 1 - current_;
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSegments, input.segments);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLinks, input.links);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCount, input.draw_command);
@@ -141,9 +149,11 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kNodes, node_buffer_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kHeads, heads_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVotes, votes_.get());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPrevious, strokes_[previous].get());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStrokes, strokes_[current_].get());
-    glBindTextureUnit(kIdsUnit, ids_texture_.get());
+    // Without an input the shaders read nothing from these; bound so nothing is left unbound.
+    const History& in = history_[source >= 0 ? source : output];
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPrevious, in.records.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStrokes, history_[output].records.get());
+    glBindTextureUnit(kIdsUnit, in.ids.get());
     glBindTextureUnit(kDepthUnit, depth);
     gl_calls_ += 8;
 
@@ -183,7 +193,7 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     }();
     if (soft) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glBindTextureUnit(kStrokeUnit, stroke_texture);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStrokes, strokes_[current_].get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStrokes, history_[output].records.get());
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, input.draw_command);
     glUseProgram(stroke_.get());
     glBindVertexArray(empty_vertex_array_.get());
@@ -197,8 +207,8 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     GLint old_viewport[4];
     glGetIntegerv(GL_VIEWPORT, old_viewport);
     const GLuint zero[4] = {0, 0, 0, 0};
-    glClearNamedFramebufferuiv(ids_framebuffer_.get(), GL_COLOR, 0, zero);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ids_framebuffer_.get());
+    glClearNamedFramebufferuiv(history_[output].framebuffer.get(), GL_COLOR, 0, zero);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, history_[output].framebuffer.get());
     glViewport(0, 0, width, height);
     // chain_ids.vert maps window pixels through the picture's origin onto this 0, 0 viewport.
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, arguments_.get());
@@ -213,8 +223,10 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     gl_calls_ += 14;
     check_gl("drawing the stroke chains");
 
-    current_ = previous;
-    has_previous_ = true;
+    if (!repeat) {
+        read_ = written_;
+        written_ = output;
+    }
 }
 
 std::vector<DrawnStroke> StrokeChains::read_strokes() const {
@@ -224,9 +236,8 @@ std::vector<DrawnStroke> StrokeChains::read_strokes() const {
     glGetNamedBufferSubData(last_draw_command_, 0, sizeof(command), command);
     const uint32_t segments = std::min(command[0] / 6, last_segments_capacity_);
     std::vector<StrokeRecord> records(2 * size_t(segments));
-    // The last draw's records are in the buffer it wrote: the one now called previous.
-    if (!records.empty())
-        glGetNamedBufferSubData(strokes_[1 - current_].get(), 0, GLsizeiptr(records.size() * sizeof(StrokeRecord)),
+    if (!records.empty() && written_ >= 0)
+        glGetNamedBufferSubData(history_[written_].records.get(), 0, GLsizeiptr(records.size() * sizeof(StrokeRecord)),
                                 records.data());
     check_gl("reading the strokes back");
     // Each chain's nodes in order along it: grouped by head, sorted by their distance from it.

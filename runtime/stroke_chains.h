@@ -46,6 +46,7 @@ struct ChainLook {
     float min_stroke_px = 0.0f;
     float taper = 0.0f;          // --line-taper
     float stroke_period_px = 1.0f;
+    bool still = false;  // the camera and the pose are the last frame's (seams do not heal)
 };
 
 // One drawn chain read back (--dump-strokes), points in the picture's pixels (origin top left).
@@ -72,7 +73,7 @@ public:
     void draw(const ChainInput& input, const ChainLook& look, GLuint stroke_texture, GLuint depth, int viewport_x,
               int viewport_y, int width, int height);
     // Forgets the last frame's strokes: the next frame's brush starts afresh.
-    void forget() { has_previous_ = false; }
+    void forget() { written_ = read_ = -1; }
     // The last draw's chains, read back (a test's and --dump-strokes' view).
     std::vector<DrawnStroke> read_strokes() const;
     // GL calls the last draw issued (the stage's own), for the test that they do not grow with the mesh.
@@ -85,13 +86,20 @@ private:
 
     uint32_t capacity_ = 0;
     GlProgram args_, nodes_, cycles_, rank_init_, rank_, length_, vote_, support_, final_, joints_, stroke_, ids_;
-    GlBuffer node_buffer_, jumps_[2], heads_, votes_, strokes_[2], arguments_;
-    int current_ = 0;  // strokes_[current_] is this frame's, the other the last frame's
-    GlTexture ids_texture_;
-    GlFramebuffer ids_framebuffer_;
+    GlBuffer node_buffer_, jumps_[2], heads_, votes_, arguments_;
+    // A frame's strokes as the next frame reads them: its records and its ids picture. Three,
+    // so that a still frame (ChainLook::still) reads what the last frame read and writes what
+    // it wrote: it draws the last frame again, bit for bit, while a moving frame reads the last
+    // frame's and writes the third.
+    struct History {
+        GlBuffer records;
+        GlTexture ids;
+        GlFramebuffer framebuffer;
+    };
+    History history_[3];
+    int written_ = -1, read_ = -1;  // the last frame's output and input (-1: none)
     int history_width_ = 0, history_height_ = 0;
     int viewport_x_ = 0, viewport_y_ = 0;
-    bool has_previous_ = false;
     GlVertexArray empty_vertex_array_;
     UniformBuffer<ChainBlock> uniforms_;
     int gl_calls_ = 0;

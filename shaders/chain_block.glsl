@@ -16,6 +16,7 @@ layout(std140, binding = INKFIN_CHAIN_BLOCK) uniform ChainBlock {
     int has_previous;       // the previous frame's strokes (records and ids) can be read
     int has_depth;          // the depth copy is bound (else every point is visible)
     float end_taper_px;     // pixels over which an open stroke's width rises from its point
+    int still;              // the camera and the pose are the last frame's: nothing moves
 } chain;
 
 #endif

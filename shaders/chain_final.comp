@@ -26,19 +26,6 @@ layout(std430, binding = 7) readonly buffer Votes {
 layout(std430, binding = 9) writeonly buffer Strokes {
     StrokeRecord strokes[];
 };
-layout(binding = 0) uniform sampler2D u_depth;  // the frame's depth so far (a copy)
-
-// Whether a point at window depth `depth` is in front of what the depth buffer holds round it:
-// the farthest depth of the 3x3 pixels is taken, so a point on the silhouette (half the pixels
-// background) is seen, and a point behind an occluder (all nine nearer) is not.
-bool seen(vec2 window_px, float depth) {
-    if (chain.has_depth == 0) return true;
-    ivec2 size = textureSize(u_depth, 0);
-    ivec2 centre = ivec2(floor(window_px - chain.viewport_origin));
-    float surface = texelFetch(u_depth, clamp(centre, ivec2(0), size - 1), 0).r;
-    return depth <= surface + chain.depth_tolerance;
-}
-
 #include "chain_offsets.glsl"
 
 const float kHealPx = 0.25;
@@ -66,7 +53,7 @@ void main() {
         float direction = chain_direction;
         if (votes[n].vote.y != 0.0) {
             direction = votes[n].vote.y;
-        } else if (before != kNone && (after == kNone || middle_arc(n) - middle_arc(before) <= middle_arc(after) - middle_arc(n))) {
+        } else if (before != kNone && (after == kNone || match_arc(n) - match_arc(before) <= match_arc(after) - match_arc(n))) {
             direction = votes[before].vote.y;
         } else if (after != kNone) {
             direction = votes[after].vote.y;
@@ -89,7 +76,7 @@ void main() {
         if (offset_of(n, direction, own_offset)) {
             offset = own_offset;
         } else if (has_before && has_after) {
-            float a = middle_arc(before), b = middle_arc(after), here = middle_arc(n);
+            float a = match_arc(before), b = match_arc(after), here = match_arc(n);
             if (b > a && abs(after_offset - before_offset) <= 0.25 * (b - a) + 1.0)
                 offset = mix(before_offset, after_offset, clamp((here - a) / (b - a), 0.0, 1.0));
             else
@@ -99,9 +86,10 @@ void main() {
         } else if (has_after) {
             offset = after_offset;
         }
-        // Seams heal: the offset moves toward the chain's by at most kHealPx a frame, to the
-        // nearest value that differs from it by whole texture periods (the same texture).
-        if (direction == chain_direction) {
+        // Seams heal while the picture moves (a still one stays as it is): the offset moves
+        // toward the chain's by at most kHealPx a frame, to the nearest value that differs from
+        // it by whole texture periods (the same texture).
+        if (direction == chain_direction && chain.still == 0) {
             float gap = chain_offset - offset;
             gap -= chain.stroke_period * round(gap / chain.stroke_period);
             offset += clamp(gap, -kHealPx, kHealPx);
@@ -110,8 +98,6 @@ void main() {
         // rounding errors far below the step, land on the same value, so its s stays bit for bit.
         offset = round(offset * kOffsetSteps) / kOffsetSteps;
         float s_start = offset + direction * node.rank.y;
-        if (seen(node.ends.xy, node.rank.z)) flags |= kSeenStart;
-        if (seen(node.ends.zw, node.rank.w)) flags |= kSeenEnd;
         strokes[n] = StrokeRecord(node.ends, vec4(s_start, s_start + direction * node.rank.x, length_px, node.rank.y),
                                   vec4(0.0, direction, 0.0, chain.stroke_period),
                                   uvec4(flags, head, node.link.x, node.link.y));

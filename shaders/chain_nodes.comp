@@ -9,6 +9,7 @@ layout(local_size_x = 64) in;
 #include "chain_common.glsl"
 #include "chain_history.glsl"
 #include "chain_match.glsl"
+#include "chain_visibility.glsl"
 
 layout(std430, binding = 3) writeonly buffer Nodes {
     ChainNode nodes[];
@@ -51,6 +52,8 @@ void main() {
                         (n1.xy * 0.5 + 0.5) * frame.viewport + chain.viewport_origin);
             depths = vec2(n0.z, n1.z) * 0.5 + 0.5;
             len = distance(ends.xy, ends.zw);
+            if (seen(ends.xy, depths.x)) flags |= kSeenStart;
+            if (seen(ends.zw, depths.y)) flags |= kSeenEnd;
         } else {
             flags |= kBehindEye;
         }
@@ -64,7 +67,8 @@ void main() {
         nodes[n] = node;
         jump_to[n] = ChainJump(uvec4(node.link.x, n, 0u, kNone), uvec4(node.keys.xy, 0u, 0u));
         heads[n] = ChainHead(uvec4(0u), uvec4(kNone), uvec4(0u));
-        votes[n] = chain.has_previous != 0 && (flags & kBehindEye) == 0u ? match_in_history(ends.xy, ends.zw)
-                                                                         : ChainVote(vec4(0.0));
+        // Only a seen node looks for its match: a hidden one would find the line in front of it.
+        bool matchable = chain.has_previous != 0 && (flags & (kSeenStart | kSeenEnd)) == (kSeenStart | kSeenEnd);
+        votes[n] = matchable ? match_in_history(ends.xy, ends.zw) : ChainVote(vec4(0.0));
     }
 }

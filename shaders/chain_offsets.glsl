@@ -1,14 +1,15 @@
 // A node's offset: s minus its direction times its arc length, as its match asks for it. Needs
 // the Nodes and Votes buffers.
-float middle_arc(uint n) {
-    return nodes[n].rank.y + 0.5 * nodes[n].rank.x;
+// Where along its chain a node's match was taken: its start (chain_match.glsl).
+float match_arc(uint n) {
+    return nodes[n].rank.y;
 }
 
 // The offset node m's match asks for, when it saw s run in `direction`.
 bool offset_of(uint m, float direction, out float offset) {
     offset = 0.0;
     if (m == kNone || votes[m].vote.y != direction) return false;
-    offset = votes[m].vote.x - direction * middle_arc(m);
+    offset = votes[m].vote.x - direction * match_arc(m);
     return true;
 }
 

@@ -9,7 +9,7 @@
 #include "frame_block.glsl"
 #include "chain_block.glsl"
 
-layout(binding = 0) uniform sampler2D u_depth;
+#include "chain_visibility.glsl"
 layout(binding = 2) uniform sampler2D u_stroke;  // red: ink density
 
 flat in vec4 v_ends;
@@ -40,14 +40,6 @@ float half_width_at(float arc, float s, bool open) {
     float from_end = open ? min(arc, v_param.z - arc) : 1e30;
     float profile = sqrt(clamp(from_end / chain.end_taper_px, 0.0, 1.0));
     return chain.half_width * (1.0 - chain.taper * (1.0 - profile)) * (1.0 - 0.5 * chain.taper * pressure(s));
-}
-
-bool seen(vec2 window_px, float depth) {
-    if (chain.has_depth == 0) return true;
-    ivec2 size = textureSize(u_depth, 0);
-    ivec2 centre = ivec2(floor(window_px - chain.viewport_origin));
-    float surface = texelFetch(u_depth, clamp(centre, ivec2(0), size - 1), 0).r;
-    return depth <= surface + chain.depth_tolerance;
 }
 
 void main() {

@@ -13,7 +13,7 @@ struct ChainNode {
 
 // What the last frame's strokes say about a node: the s its middle had then, and which way s ran.
 struct ChainVote {
-    vec4 vote;   // x: s at the node's middle in the last frame, y: +1 where s grew along this
+    vec4 vote;   // x: s at the node's start in the last frame, y: +1 where s grew along this
                  // node's direction, -1 against it, 0: no match; z: distance to the match in
                  // pixels, w: the matched stroke record (uint bits)
 };

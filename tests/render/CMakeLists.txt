@@ -80,7 +80,7 @@ inkfin_add_gtest(test_render
     test_meshes_test.cpp
     scan_sphere_test.cpp
     uniform_blocks_test.cpp
-  LIBS inkfin_format inkview_app inkfin_test_meshes inkfin_test_picture)
+  LIBS inkfin_format inkview_app inkfin_test_meshes inkfin_test_picture inkfin_test_strokes)
 target_compile_definitions(test_render PRIVATE
   INKFIN_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 # The tests run the programs, so building the tests builds them.

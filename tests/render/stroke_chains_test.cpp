@@ -5,13 +5,18 @@
 // keeps its s through it; the CPU's share does not grow with the mesh.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "baked_meshes.h"
 #include "in_process.h"
 #include "render_harness.h"
+#include "stroke_dump.h"
+#include "stroke_metrics.h"
 #include "test_meshes.h"
 
 namespace inkfin_test {
@@ -200,6 +205,156 @@ TEST(StrokeChains, TheChainStagesGlCallsDoNotGrowWithTheMesh) {
     EXPECT_EQ(a[1].chain_gl_calls, b[1].chain_gl_calls);
     EXPECT_EQ(a[0].chain_gl_calls, a[1].chain_gl_calls);
     EXPECT_FALSE(b[1].silhouette.empty());
+}
+
+// The frames' strokes as the dump holds them, for the metrics (stroke_metrics.h).
+std::vector<StrokeDump> dumps_of(const std::vector<FrameStrokes>& frames) {
+    std::vector<StrokeDump> dumps;
+    for (const FrameStrokes& frame : frames) {
+        StrokeDump dump;
+        auto add = [&](const char* pass, const std::vector<DrawnStroke>& strokes) {
+            for (const DrawnStroke& drawn : strokes) {
+                Stroke stroke;
+                stroke.pass = pass;
+                stroke.closed = drawn.closed;
+                for (const DrawnStroke::Point& p : drawn.points) stroke.points.push_back({p.x, p.y, p.s, p.seen});
+                dump.strokes.push_back(std::move(stroke));
+            }
+        };
+        add("outline", frame.outline);
+        add("shadow", frame.shadow);
+        add("silhouette", frame.silhouette);
+        dumps.push_back(std::move(dump));
+    }
+    return dumps;
+}
+
+std::vector<float> degrees(float from, int count) {
+    std::vector<float> azimuths;
+    for (int i = 0; i < count; ++i) azimuths.push_back(from + float(i));
+    return azimuths;
+}
+
+const std::vector<std::string> kEveryLine = {"--size", "256x256", "--view", "0,25", "--passes",
+                                             "fill,outline,shadow,smooth-silhouette"};
+
+// The figures on a turntable of 1-degree steps, asserted: the texture slides by at most
+// half a pixel (median) and 2 px (90th percentile) a frame, and the strokes live through it.
+void expect_steady(const std::string& mesh, const char* what, double p90_limit, bool lifetimes) {
+    constexpr int kFrames = 36;
+    const auto frames = draw_frames_in_process(mesh, kEveryLine, degrees(0.0f, kFrames));
+    ASSERT_EQ(frames.size(), size_t(kFrames));
+    const std::vector<StrokeDump> dumps = dumps_of(frames);
+    const SlideStats slide = texture_slide(dumps);
+    const LifetimeStats life = stroke_lifetimes(dumps);
+    std::printf("[ strokes  ] %s turntable, %d frames of 1 degree: slide median %.3f px, p90 %.3f px (%ld matched, "
+                "%ld unmatched); lifetime median (outline, shadow, silhouette) %.1f, %.1f, %.1f frames\n",
+                what, kFrames, slide.median(), slide.p90(), slide.matched(), slide.unmatched,
+                stroke_lifetimes(dumps, "outline").median(), stroke_lifetimes(dumps, "shadow").median(),
+                stroke_lifetimes(dumps, "silhouette").median());
+    ASSERT_GT(slide.matched(), 1000) << what;
+    EXPECT_LE(slide.median(), 0.5) << what;
+    EXPECT_LE(slide.p90(), p90_limit) << what;
+    if (lifetimes) EXPECT_GE(life.median(), 30.0) << what;
+    for (const StrokeDump& dump : dumps) EXPECT_EQ(count_short_pieces(dump), 0) << what << ": a chain under 10 px";
+}
+
+TEST(StrokeCoherence, ASphereAndATorusTurntableKeepTheirBrush) {
+    expect_steady(file_of("steady_sphere.emesh", make_uv_sphere(128, 64)), "sphere", 2.0, true);
+    expect_steady(file_of("steady_torus.emesh", make_torus(192, 48, 1.0, 0.35)), "torus", 2.0, true);
+}
+
+// Spot's texture slide is asserted; its lifetimes are reported, not asserted: its outline and
+// silhouette strokes lie close to one another in places (creases beside the silhouette, loops
+// of the smooth silhouette near cusps), and the lifetime's match by overlap then follows the
+// larger stroke and ends the other (README, "Measuring stroke coherence").
+TEST(StrokeCoherence, SpotsTurntableKeepsItsBrush) {
+    expect_steady(baked_spot(), "spot", 2.0, false);
+}
+
+TEST(StrokeCoherence, TwoFramesAtTheSameCameraAreIdentical) {
+    const auto frames = draw_frames_in_process(baked_spot(), kEveryLine, {30.0f, 30.0f, 30.0f});
+    ASSERT_EQ(frames.size(), 3u);
+    for (size_t i = 1; i < frames.size(); ++i) {
+        EXPECT_EQ(count_differing(frames[0].picture, frames[i].picture, 0), 0) << "frame " << i;
+        const StrokeDump a = dumps_of({frames[0]})[0], b = dumps_of({frames[i]})[0];
+        if (const char* dir = std::getenv("INKFIN_DEBUG_DUMPS")) {
+            std::ofstream(std::string(dir) + "/still0.jsonl") << format_stroke_dump(a);
+            std::ofstream(std::string(dir) + "/still" + std::to_string(i) + ".jsonl") << format_stroke_dump(b);
+        }
+        ASSERT_EQ(a.strokes.size(), b.strokes.size());
+        const SlideStats slide = texture_slide(a, b);
+        EXPECT_GT(slide.matched(), 100);
+        EXPECT_EQ(*std::max_element(slide.slides.begin(), slide.slides.end()), 0.0) << "frame " << i;
+    }
+}
+
+// A flat hexagon facing the camera: its outline is its boundary, one closed stroke with six
+// corners turning 60 degrees, at places geometry gives (the unit circle's, on the framing's disk).
+TestMesh flat_hexagon() {
+    TestMesh mesh;
+    mesh.vertices.push_back({{0, 0, 0}, {0, 0, 1}});
+    for (int k = 0; k < 6; ++k) {
+        const double a = kPi / 3 * k;
+        mesh.vertices.push_back({{float(std::cos(a)), float(std::sin(a)), 0.0f}, {0, 0, 1}});
+    }
+    for (uint32_t k = 0; k < 6; ++k) mesh.triangles.push_back({{0, 1 + k, 1 + (k + 1) % 6}});
+    return mesh;
+}
+
+double distance_to_segment(double x, double y, double ax, double ay, double bx, double by) {
+    const double dx = bx - ax, dy = by - ay;
+    const double t = std::clamp(((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    return std::hypot(x - ax - t * dx, y - ay - t * dy);
+}
+
+TEST(StrokeJoins, AHexagonsCornersAreMitredWithNoNotchAndNoSpill) {
+    const SolidBrush solid_brush;  // where the ink is, not the brush's texture
+    constexpr double kHalfWidth = 6.0;  // a 12 px brush
+    const std::string hexagon = file_of("chain_hexagon.emesh", flat_hexagon());
+    const auto frames = draw_frames_in_process(
+        hexagon, {"--size", "256x256", "--ortho", "--view", "0,0", "--passes", "outline", "--line-width", "12"}, {0.0f});
+    ASSERT_EQ(frames.size(), 1u);
+    ASSERT_EQ(frames[0].outline.size(), 1u);
+    EXPECT_TRUE(frames[0].outline[0].closed);
+    const Picture& p = frames[0].picture;
+    double corner_x[6], corner_y[6];
+    for (int k = 0; k < 6; ++k) {
+        corner_x[k] = kCenter + kDiskRadius * std::cos(kPi / 3 * k);
+        corner_y[k] = kCenter - kDiskRadius * std::sin(kPi / 3 * k);
+    }
+    long notches = 0, spills = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            double nearest = 1e30;
+            for (int k = 0; k < 6; ++k)
+                nearest = std::min(nearest, distance_to_segment(x + 0.5, y + 0.5, corner_x[k], corner_y[k],
+                                                                corner_x[(k + 1) % 6], corner_y[(k + 1) % 6]));
+            const bool ink = p.is_ink(x, y);
+            if (nearest <= kHalfWidth - 1.0 && !ink) ++notches;
+            // Beyond the band only a mitre's tip may ink: within half a width / cos(30) of a corner.
+            if (nearest > kHalfWidth + 1.0 && ink) {
+                bool in_mitre = false;
+                for (int k = 0; k < 6; ++k)
+                    in_mitre = in_mitre || std::hypot(x + 0.5 - corner_x[k], y + 0.5 - corner_y[k]) <=
+                                               kHalfWidth / std::cos(kPi / 6) + 1.0;
+                spills += !in_mitre;
+            }
+        }
+    EXPECT_EQ(notches, 0) << "uncovered pixels inside the stroke's band";
+    EXPECT_EQ(spills, 0) << "ink outside the band and the corners' mitres";
+    // Each corner is mitred: ink on the outward bisector past where a round join would end.
+    for (int k = 0; k < 6; ++k) {
+        const double out_x = std::cos(kPi / 3 * k), out_y = -std::sin(kPi / 3 * k);
+        const double x = corner_x[k] + (kHalfWidth + 0.3) * out_x, y = corner_y[k] + (kHalfWidth + 0.3) * out_y;
+        bool beyond_round = false;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int px = int(x) + dx, py = int(y) + dy;
+                beyond_round = beyond_round || (p.is_ink(px, py) && std::hypot(px + 0.5 - corner_x[k], py + 0.5 - corner_y[k]) > kHalfWidth + 0.05);
+            }
+        EXPECT_TRUE(beyond_round) << "corner " << k;
+    }
 }
 
 }  // namespace
