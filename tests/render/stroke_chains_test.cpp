@@ -255,7 +255,9 @@ void expect_steady(const std::string& mesh, const char* what, double p90_limit, 
     ASSERT_GT(slide.matched(), 1000) << what;
     EXPECT_LE(slide.median(), 0.5) << what;
     EXPECT_LE(slide.p90(), p90_limit) << what;
-    if (lifetimes) EXPECT_GE(life.median(), 30.0) << what;
+    if (lifetimes) {
+        EXPECT_GE(life.median(), 30.0) << what;
+    }
     for (const StrokeDump& dump : dumps) EXPECT_EQ(count_short_pieces(dump), 0) << what << ": a chain under 10 px";
 }
 
