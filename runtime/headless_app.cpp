@@ -81,6 +81,31 @@ void run_pose_bench(Renderer& renderer, RenderSettings still, const Camera& came
 // turns frame by frame, so a burst of other work on the machine slows all of them alike, and
 // each frame is timed alone: the median and the fastest are robust where a mean is not.
 // glFinish after every frame: llvmpipe does its work there, and frames must not overlap.
+// Every line pass with the camera turning a degree a frame, as a turntable draws: the chained
+// strokes (matching each frame against the last) against the paper's segments, each run as
+// consecutive frames (the chained strokes' memory is of the frame before).
+void run_turning_bench(Renderer& renderer, const RenderSettings& base, int frames, double fill_ms) {
+    for (bool chained : {false, true}) {
+        RenderSettings settings = base;
+        settings.passes.fill = settings.passes.outline = settings.passes.shadow = settings.passes.smooth_silhouette = true;
+        settings.passes.marks = settings.passes.hatch = false;
+        settings.chained_strokes = chained;
+        std::vector<double> times;
+        for (int i = -1; i < frames; ++i) {  // frame -1: the warm-up
+            settings.azimuth_deg = base.azimuth_deg + float(i + 1);
+            const Camera camera = view_camera(settings, renderer.info(), settings.width, settings.height);
+            const auto start = Clock::now();
+            renderer.draw(settings, matrices_of(camera));
+            glFinish();
+            if (i >= 0) times.push_back(milliseconds_since(start));
+        }
+        std::sort(times.begin(), times.end());
+        std::fprintf(stderr, "bench: %-40s median %8.2f ms  fastest %8.2f ms  (fastest %.2fx fill)\n",
+                     chained ? "turning, every line pass (chained)" : "turning, every line pass (segments)",
+                     times[times.size() / 2], times.front(), fill_ms > 0 ? times.front() / fill_ms : 0.0);
+    }
+}
+
 void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
     const Camera camera = view_camera(base, renderer.info(), base.width, base.height);
     const GpuMesh& mesh = RenderInternals::drawer(renderer).mesh();
@@ -90,6 +115,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         FinMode fins;
         std::vector<double> times;
         bool marks = false, hatch = false;  // drawing nothing (and saying so once) without FELD / SEED
+        bool chained = false;  // the strokes chained (the default look); the paper's segments otherwise
     };
     Case cases[] = {
         {"fill", true, false, false, false, base.fins, {}},
@@ -106,6 +132,9 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         {"fill+smooth-silhouette+shadow", true, false, true, true, base.fins, {}},
         {"fill+marks", true, false, false, false, base.fins, {}, true, false},
         {"fill+hatch", true, false, false, false, base.fins, {}, false, true},
+        {"fill+outline (chained)", true, true, false, false, base.fins, {}, false, false, true},
+        {"fill+shadow (chained)", true, false, true, false, base.fins, {}, false, false, true},
+        {"fill+smooth-silhouette+shadow (chained)", true, false, true, true, base.fins, {}, false, false, true},
     };
     auto settings_of = [&](const Case& c) {
         RenderSettings settings = base;
@@ -116,6 +145,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         settings.passes.marks = c.marks;
         settings.passes.hatch = c.hatch;
         settings.fins = c.fins;
+        settings.chained_strokes = c.chained;
         return settings;
     };
     // Why a case could not be prepared (e.g. out of memory); empty when it was drawn.
@@ -153,6 +183,7 @@ void run_bench(Renderer& renderer, const RenderSettings& base, int frames) {
         std::fprintf(stderr, "bench: %-40s median %8.2f ms  fastest %8.2f ms  (fastest %.2fx fill)\n", c.name,
                      median, c.times.front(), fill_ms > 0 ? c.times.front() / fill_ms : 0.0);
     }
+    run_turning_bench(renderer, base, frames, fill_ms);
     if (!renderer.info().clips.empty()) run_pose_bench(renderer, settings_of(cases[5]), camera, frames, fill_ms);
     const uint32_t edges = mesh.edge_count;
     std::fprintf(stderr, "bench: GPU memory: mesh buffers %zu bytes (EVO section %zu); fin extra: paper %zu, "
