@@ -29,6 +29,7 @@ flat out float v_period;
 flat out vec2 v_direction;   // the node's direction (direction_of)
 
 const int kCornerOfVertex[6] = int[6](3, 0, 2, 2, 0, 1);
+const float kBevelHalfWidths = 2.0;  // chain_stroke.frag's kBevel: where a sharp join is cut
 
 const float kShortNode = 0.5;  // pixels: shorter nodes take their direction from their neighbours
 
@@ -90,8 +91,18 @@ void main() {
     float side = corner < 2 ? 1.0 : -1.0;
     vec2 along = d;
     vec2 across = vec2(-along.y, along.x);
-    float reach = 2.0 * chain.half_width + 1.0;  // the join's bevel limit, the cap, a pixel
-    vec2 px = (at_end ? r.ends.zw + reach * along : r.ends.xy - reach * along) + side * reach * across;
+    // As tight as the ink: past an end by the cap (an open end) or by what the mitre reaches
+    // beyond the end along the node (half width times the tangent of half the turn, at most the
+    // bevel), across by the half width; a pixel more for the edge's coverage.
+    vec2 t = at_end ? t1 : t0;
+    float reach_along = chain.half_width + 1.0;
+    if (t != vec2(0.0)) {
+        float c = abs(dot(t, along));
+        float tangent = c > 1e-3 ? sqrt(max(1.0 - c * c, 0.0)) / c : kBevelHalfWidths;
+        reach_along = min(tangent, kBevelHalfWidths) * chain.half_width + 1.0;
+    }
+    float reach_across = chain.half_width + 1.0;
+    vec2 px = (at_end ? r.ends.zw + reach_along * along : r.ends.xy - reach_along * along) + side * reach_across * across;
     vec2 ndc = (px - chain.viewport_origin) / frame.viewport * 2.0 - 1.0;
     gl_Position = vec4(ndc, 0.0, 1.0);
 }
