@@ -43,8 +43,6 @@ set(INKFIN_SHADERS
   contour_link.comp
   chain_args.comp
   chain_nodes.comp
-  chain_cycles.comp
-  chain_rank_init.comp
   chain_rank.comp
   chain_length.comp
   chain_vote.comp

@@ -26,7 +26,7 @@ enum Binding : GLuint {
 // Texture units.
 constexpr GLuint kDepthUnit = 0, kIdsUnit = 1, kStrokeUnit = 2;
 
-constexpr size_t kNodeBytes = 80, kJumpBytes = 32, kHeadBytes = 48, kVoteBytes = 16;
+constexpr size_t kNodeBytes = 80, kJumpBytes = 48, kHeadBytes = 48, kVoteBytes = 16;
 // Window depth a stroke point may lie behind the surface drawn at its pixels and still be seen:
 // the fill is pushed back by its polygon offset, so points on the surface are in front anyway.
 constexpr float kDepthTolerance = 2e-4f;
@@ -63,8 +63,6 @@ void StrokeChains::build_programs() {
     auto compute = [](const char* name) { return build_program({{GL_COMPUTE_SHADER, name}}); };
     args_ = compute("chain_args.comp");
     nodes_ = compute("chain_nodes.comp");
-    cycles_ = compute("chain_cycles.comp");
-    rank_init_ = compute("chain_rank_init.comp");
     rank_ = compute("chain_rank.comp");
     length_ = compute("chain_length.comp");
     vote_ = compute("chain_vote.comp");
@@ -170,8 +168,6 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
         from = 1 - from;
     };
     round(nodes_.get());
-    for (int i = 0; i < kJumpRounds; ++i) round(cycles_.get());
-    round(rank_init_.get());
     for (int i = 0; i < kJumpRounds; ++i) round(rank_.get());
     bind_jumps();  // chain_length.comp reads the last round's
     dispatch(length_.get());

@@ -85,7 +85,7 @@ private:
     void dispatch(GLuint program);
 
     uint32_t capacity_ = 0;
-    GlProgram args_, nodes_, cycles_, rank_init_, rank_, length_, vote_, support_, final_, joints_, stroke_, ids_;
+    GlProgram args_, nodes_, rank_, length_, vote_, support_, final_, joints_, stroke_, ids_;
     GlBuffer node_buffer_, jumps_[2], heads_, votes_, arguments_;
     // A frame's strokes as the next frame reads them: its records and its ids picture. Three,
     // so that a still frame (ChainLook::still) reads what the last frame read and writes what

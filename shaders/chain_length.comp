@@ -1,6 +1,6 @@
 #version 450 core
-// After ranking: each node keeps its head, its distance from it and its nearest matched node
-// before it, and offers the distance to
+// After ranking: each node keeps whether its chain is closed, its head, its distance from it and
+// its nearest matched node before it, and offers the distance to
 // its own end as its chain's length (the largest offer is the length: atomicMax on the bits of a
 // positive float orders as the float does).
 layout(local_size_x = 64) in;
@@ -20,11 +20,17 @@ void main() {
     uint count = node_count();
     for (uint n = gl_GlobalInvocationID.x; n < count; n += stride) {
         ChainJump ranked = jump_from[n];
-        float arc = uintBitsToFloat(ranked.step.z);
-        nodes[n].link.w = ranked.step.y;
+        bool closed = ranked.step.x != kNone;
+        uint head = closed ? ranked.key.z : ranked.step.y;
+        float length_px = uintBitsToFloat(ranked.self.x);
+        float arc = closed ? uintBitsToFloat(ranked.key.w) : uintBitsToFloat(ranked.step.z) - length_px;
+        if (closed) nodes[n].link.z |= kClosed;
+        nodes[n].link.w = head;
         nodes[n].rank.y = arc;
-        nodes[n].near.x = ranked.step.w;
-        precise float reach = arc + nodes[n].rank.x;
-        atomicMax(heads[ranked.step.y].sums.x, floatBitsToUint(reach));
+        // The nearest matched node strictly before this one: its predecessor's, reach included.
+        uint before = nodes[n].link.x;
+        nodes[n].near.x = before != kNone ? jump_from[before].step.w : kNone;
+        precise float reach = arc + length_px;
+        atomicMax(heads[head].sums.x, floatBitsToUint(reach));
     }
 }

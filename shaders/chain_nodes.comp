@@ -1,8 +1,7 @@
 #version 450 core
 // List ranking, step 0: a node per direction of each segment, its neighbours from the links, its
-// screen ends and length, its match in the last frame's strokes (chain_match.glsl), and the
-// first step of the cycle search (a closed chain has no head; the node that starts at its least
-// key becomes one).
+// screen ends and length, whether its ends are seen, its match in the last frame's strokes
+// (chain_match.glsl), and the ranking's first step (chain_rank.comp).
 layout(local_size_x = 64) in;
 
 #include "frame_block.glsl"
@@ -65,10 +64,13 @@ void main() {
         node.rank = vec4(len, 0.0, depths);
         node.near = uvec4(kNone);
         nodes[n] = node;
-        jump_to[n] = ChainJump(uvec4(node.link.x, n, 0u, kNone), uvec4(node.keys.xy, 0u, 0u));
         heads[n] = ChainHead(uvec4(0u), uvec4(kNone), uvec4(0u));
         // Only a seen node looks for its match: a hidden one would find the line in front of it.
         bool matchable = chain.has_previous != 0 && (flags & (kSeenStart | kSeenEnd)) == (kSeenStart | kSeenEnd);
-        votes[n] = matchable ? match_in_history(ends.xy, ends.zw) : ChainVote(vec4(0.0));
+        ChainVote vote = matchable ? match_in_history(ends.xy, ends.zw) : ChainVote(vec4(0.0));
+        votes[n] = vote;
+        // Ranking starts with the node alone in its reach.
+        jump_to[n] = ChainJump(uvec4(node.link.x, n, floatBitsToUint(len), vote.vote.y != 0.0 ? n : kNone),
+                               uvec4(node.keys.xy, n, floatBitsToUint(0.0)), uvec4(floatBitsToUint(len), 0u, 0u, 0u));
     }
 }

@@ -35,10 +35,14 @@ struct StrokeRecord {
     uvec4 info;  // x: ChainNode flags, y: head node, z: node before, w: node after
 };
 
-// One step of list ranking (pointer jumping), read from one buffer and written to the other.
+// One step of list ranking (pointer jumping), read from one buffer and written to the other. A
+// node's entry covers its reach: the nodes after `step.x` up to and including itself.
 struct ChainJump {
-    uvec4 step;  // x: the node this one's sums reach back to (kNone: its chain's head), y: the
-                 // head found so far, z: pixels summed so far (float bits), w: the nearest node
-                 // with a match in the reach, or kNone
-    uvec4 key;   // xy: the least start key seen (a closed chain's cut)
+    uvec4 step;  // x: the node the reach goes back to, exclusive (kNone: the chain's start), y:
+                 // the farthest node reached (the head, once x is kNone), z: the reach's pixel
+                 // length (float bits), w: the nearest node in the reach with a match, or kNone
+    uvec4 key;   // xy: the least start key in the reach, z: its node, w: pixels from that node's
+                 // start to this node's start (float bits): on a closed chain, that node is the
+                 // head and this its arc length
+    uvec4 self;  // x: this node's own length (float bits)
 };

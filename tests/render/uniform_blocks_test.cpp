@@ -126,8 +126,6 @@ const std::vector<ProgramCase>& programs() {
         {"contour link", {{GL_COMPUTE_SHADER, "contour_link.comp"}}, {"ContourBlock"}},
         {"chain args", {{GL_COMPUTE_SHADER, "chain_args.comp"}}, {"ChainBlock"}},
         {"chain nodes", {{GL_COMPUTE_SHADER, "chain_nodes.comp"}}, {"FrameBlock", "ChainBlock"}},
-        {"chain cycles", {{GL_COMPUTE_SHADER, "chain_cycles.comp"}}, {"ChainBlock"}},
-        {"chain rank init", {{GL_COMPUTE_SHADER, "chain_rank_init.comp"}}, {"ChainBlock"}},
         {"chain rank", {{GL_COMPUTE_SHADER, "chain_rank.comp"}}, {"ChainBlock"}},
         {"chain length", {{GL_COMPUTE_SHADER, "chain_length.comp"}}, {"ChainBlock"}},
         {"chain vote", {{GL_COMPUTE_SHADER, "chain_vote.comp"}}, {"ChainBlock"}},
