@@ -42,6 +42,15 @@ Figures, per pass and for all passes together (matching never crosses passes):
                  line of continuations spans; lines alive in frame 0 count from frame 0 and lines
                  alive in the last frame count their frames so far (both are cut short by the
                  sequence). Median and mean over every line.
+  ink lifetime   the lifetime weighted by ink: every visible segment of every frame counts its
+                 pixel length at the lifetime of the line its stroke belongs to (the whole line's
+                 lifetime, not its age in that frame). That is each visible sample weighted by
+                 half the length of each visible segment it ends, so a pixel of ink counts once
+                 whatever the sample spacing, and a lone visible sample weighs nothing. The
+                 weighted median is the smallest lifetime whose ink, together with the ink of
+                 all shorter lifetimes, is at least half of all the ink; the weighted mean is
+                 the sum of length * lifetime over the sum of length; and the share of the ink
+                 whose line lives at least 30 frames (a fraction, 0 to 1).
   born / dying   per frame pair (f, f+1): the summed visible length of the strokes of f+1 that
                  continue none of f (born) and of the strokes of f that no stroke of f+1
                  continues (dying). Mean and maximum over the n-1 pairs.
@@ -49,11 +58,13 @@ Figures, per pass and for all passes together (matching never crosses passes):
                  --short-under. Total over the frames and maximum in one frame.
 
 Quantiles (median, 90th percentile) interpolate linearly between the sorted values at position
-q * (count - 1). A figure over nothing is null in the JSON and "-" in the table.
+q * (count - 1); the ink median does not (above). A figure over nothing (the ink figures: over no
+visible length) is null in the JSON and "-" in the table.
 
 Output: a table on standard output, a row per pass and one for all passes; with --json also
   {"frames": N, "radius": PX, "short_under": PX, "passes": {"outline"|"shadow"|"silhouette"|"all": {
-     "slide": {"median", "p90", "matched", "unmatched"}, "lifetime": {"strokes", "median", "mean"},
+     "slide": {"median", "p90", "matched", "unmatched"}, "lifetime": {"strokes", "median", "mean",
+     "ink_median", "ink_mean", "ink_share_30"},
      "born_length": {"mean", "max"}, "dying_length": {"mean", "max"},
      "short_pieces": {"total", "max_per_frame"}}}}
 Exit status 0, 1 on a file that cannot be read or is not the format (the message names the file
@@ -285,14 +296,23 @@ def measure_pass(frames, radius, short_under):
     born, dying = [], []
     lifetimes = []
     alive = []  # per stroke of the current frame, its line's frames so far
+    # For the ink lifetime: every line's frames (known once it ends), the line of each stroke of
+    # the current frame, and per frame and stroke (line, visible length).
+    line_frames = []
+    line_of = []
+    ink = []
     if built:
         alive = [1] * len(built[0].strokes)
+        line_of = list(range(len(built[0].strokes)))
+        line_frames = [1] * len(built[0].strokes)
+        ink += [(line, stroke[3]) for line, stroke in zip(line_of, built[0].strokes)]
     for f in range(len(built) - 1):
         now, then = built[f], built[f + 1]
         pair_slides, pair_unmatched, continues = compare(now, then)
         slides += pair_slides
         unmatched += pair_unmatched
         following = [1] * len(then.strokes)
+        following_line = [None] * len(then.strokes)
         continued = set()
         dying_length = 0.0
         for index, target in enumerate(continues):
@@ -301,22 +321,54 @@ def measure_pass(frames, radius, short_under):
                 dying_length += now.strokes[index][3]
             else:
                 following[target] = alive[index] + 1
+                following_line[target] = line_of[index]
+                line_frames[line_of[index]] += 1
                 continued.add(target)
+        for t in range(len(then.strokes)):
+            if following_line[t] is None:  # born: a line of its own
+                following_line[t] = len(line_frames)
+                line_frames.append(1)
+            ink.append((following_line[t], then.strokes[t][3]))
+        line_of = following_line
         born.append(sum((stroke[3] for t, stroke in enumerate(then.strokes) if t not in continued), 0.0))
         dying.append(dying_length)
         alive = following
     lifetimes += alive
     short = [sum(1 for points, closed in chains if chain_length(points, closed) < short_under) for chains in frames]
-    return {"slides": slides, "unmatched": unmatched, "lifetimes": lifetimes, "born": born, "dying": dying,
-            "short": short}
+    ink = [(line_frames[line], length) for line, length in ink]
+    return {"slides": slides, "unmatched": unmatched, "lifetimes": lifetimes, "ink": ink, "born": born,
+            "dying": dying, "short": short}
+
+
+def ink_figures(ink, long_lived=30):
+    """Weighted median, weighted mean and the share living >= long_lived frames of (lifetime,
+    visible length) pairs; all None when there is no length."""
+    by_lifetime = {}
+    for lifetime, length in ink:
+        by_lifetime[lifetime] = by_lifetime.get(lifetime, 0.0) + length
+    total = sum(by_lifetime.values())
+    if not total > 0:
+        return None, None, None
+    median = None
+    so_far = 0.0
+    for lifetime in sorted(by_lifetime):
+        so_far += by_lifetime[lifetime]
+        if so_far >= total / 2:
+            median = float(lifetime)
+            break
+    weighted = sum(lifetime * length for lifetime, length in by_lifetime.items()) / total
+    share = sum(length for lifetime, length in by_lifetime.items() if lifetime >= long_lived) / total
+    return median, weighted, share
 
 
 def figures(raw):
     slides, lifetimes = raw["slides"], raw["lifetimes"]
+    ink_median, ink_mean, ink_share = ink_figures(raw["ink"])
     return {
         "slide": {"median": quantile(slides, 0.5), "p90": quantile(slides, 0.9), "matched": len(slides),
                   "unmatched": raw["unmatched"]},
-        "lifetime": {"strokes": len(lifetimes), "median": quantile(lifetimes, 0.5), "mean": mean(lifetimes)},
+        "lifetime": {"strokes": len(lifetimes), "median": quantile(lifetimes, 0.5), "mean": mean(lifetimes),
+                     "ink_median": ink_median, "ink_mean": ink_mean, "ink_share_30": ink_share},
         "born_length": {"mean": mean(raw["born"]), "max": max(raw["born"], default=None)},
         "dying_length": {"mean": mean(raw["dying"]), "max": max(raw["dying"], default=None)},
         "short_pieces": {"total": sum(raw["short"]), "max_per_frame": max(raw["short"], default=None)},
@@ -333,6 +385,7 @@ def measure(dumps, radius=2.0, short_under=10.0):
         "slides": [x for name in PASSES for x in per_pass[name]["slides"]],
         "unmatched": sum(per_pass[name]["unmatched"] for name in PASSES),
         "lifetimes": [x for name in PASSES for x in per_pass[name]["lifetimes"]],
+        "ink": [x for name in PASSES for x in per_pass[name]["ink"]],
     }
     for key in ("born", "dying", "short"):
         together[key] = [sum(values) for values in zip(*(per_pass[name][key] for name in PASSES))]
@@ -351,14 +404,15 @@ def table(result):
 
     lines = ["%d frames, radius %s px, short under %s px" % (result["frames"], num(result["radius"]),
                                                               num(result["short_under"])),
-             "%-10s %8s %8s %9s %9s %7s %8s %8s %9s %9s %9s %9s %6s %6s" % (
+             "%-10s %8s %8s %9s %9s %7s %8s %8s %7s %7s %7s %9s %9s %9s %9s %6s %6s" % (
                  "pass", "slide.5", "slide.9", "matched", "unmatched", "strokes", "life.5", "life.mu",
-                 "born.mu", "born.max", "dying.mu", "dying.max", "short", "sh.max")]
+                 "ink.5", "ink.mu", "ink>=30", "born.mu", "born.max", "dying.mu", "dying.max", "short", "sh.max")]
     for name, f in result["passes"].items():
         sl, li, bo, dy, sh = f["slide"], f["lifetime"], f["born_length"], f["dying_length"], f["short_pieces"]
-        lines.append("%-10s %8s %8s %9s %9s %7s %8s %8s %9s %9s %9s %9s %6s %6s" % (
+        lines.append("%-10s %8s %8s %9s %9s %7s %8s %8s %7s %7s %7s %9s %9s %9s %9s %6s %6s" % (
             name, num(sl["median"], 3), num(sl["p90"], 3), sl["matched"], sl["unmatched"], li["strokes"],
-            num(li["median"], 1), num(li["mean"], 1), num(bo["mean"], 1), num(bo["max"], 1), num(dy["mean"], 1),
+            num(li["median"], 1), num(li["mean"], 1), num(li["ink_median"], 1), num(li["ink_mean"], 1),
+            num(li["ink_share_30"], 3), num(bo["mean"], 1), num(bo["max"], 1), num(dy["mean"], 1),
             num(dy["max"], 1), sh["total"], num(sh["max_per_frame"])))
     return "\n".join(lines)
 
