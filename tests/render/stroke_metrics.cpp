@@ -156,6 +156,21 @@ double quantile(std::vector<double> values, double q) {
     return values[below] + (values[above] - values[below]) * (position - double(below));
 }
 
+double weighted_median(const std::vector<double>& values, const std::vector<double>& weights) {
+    std::vector<size_t> order(values.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return values[a] < values[b]; });
+    double total = 0;
+    for (double w : weights) total += w;
+    if (!(total > 0)) return std::numeric_limits<double>::quiet_NaN();
+    double below = 0;
+    for (size_t i : order) {
+        below += weights[i];
+        if (below >= total / 2) return values[i];
+    }
+    return values[order.back()];  // only where rounding left the sum short of its own half
+}
+
 SlideStats texture_slide(const StrokeDump& now, const StrokeDump& next, const std::string& pass, double radius) {
     SlideStats stats;
     auto passes = pieces_by_pass(next, radius);
@@ -237,18 +252,50 @@ double LifetimeStats::mean() const {
     return sum / double(lifetimes.size());
 }
 
+double LifetimeStats::ink_mean() const {
+    double ink = 0, weighted = 0;
+    for (size_t i = 0; i < ink_lifetimes.size(); ++i) {
+        ink += ink_lengths[i];
+        weighted += ink_lengths[i] * ink_lifetimes[i];
+    }
+    return ink > 0 ? weighted / ink : std::numeric_limits<double>::quiet_NaN();
+}
+
+double LifetimeStats::ink_share(double frames) const {
+    double ink = 0, long_lived = 0;
+    for (size_t i = 0; i < ink_lifetimes.size(); ++i) {
+        ink += ink_lengths[i];
+        if (ink_lifetimes[i] >= frames) long_lived += ink_lengths[i];
+    }
+    return ink > 0 ? long_lived / ink : std::numeric_limits<double>::quiet_NaN();
+}
+
 LifetimeStats stroke_lifetimes(const std::vector<StrokeDump>& frames, const std::string& pass, double radius) {
     LifetimeStats stats;
     if (frames.empty()) return stats;
     auto counted = [&](const Stroke& stroke) { return takes(pass, stroke) && has_visible_point(stroke); };
-    // Frames lived so far by the line each stroke of the current frame belongs to (0: not a stroke).
+    // Frames lived so far by the line each stroke of the current frame belongs to (0: not a stroke),
+    // and which line that is: an index into `span`, each line's frames so far.
     std::vector<double> age;
-    for (const Stroke& stroke : frames[0].strokes) age.push_back(counted(stroke) ? 1 : 0);
+    std::vector<size_t> line;
+    std::vector<double> span;
+    // Per frame and stroke, its line and visible length, turned into lifetimes once all lines are known.
+    std::vector<std::pair<size_t, double>> drawn;
+    auto start_line = [&](const Stroke& stroke) {
+        span.push_back(1);
+        drawn.push_back({span.size() - 1, visible_length(stroke)});
+        return span.size() - 1;
+    };
+    for (const Stroke& stroke : frames[0].strokes) {
+        age.push_back(counted(stroke) ? 1 : 0);
+        line.push_back(counted(stroke) ? start_line(stroke) : 0);
+    }
     for (size_t f = 0; f + 1 < frames.size(); ++f) {
         const StrokeDump& now = frames[f];
         const StrokeDump& next = frames[f + 1];
         std::vector<int> continues = continuations(now, next, radius);
         std::vector<double> next_age(next.strokes.size(), 0);
+        std::vector<size_t> next_line(next.strokes.size(), 0);
         std::vector<bool> continued(next.strokes.size(), false);
         double dying = 0;
         for (size_t i = 0; i < now.strokes.size(); ++i) {
@@ -257,22 +304,32 @@ LifetimeStats stroke_lifetimes(const std::vector<StrokeDump>& frames, const std:
                 stats.lifetimes.push_back(age[i]);
                 dying += visible_length(now.strokes[i]);
             } else {
-                next_age[size_t(continues[i])] = age[i] + 1;
-                continued[size_t(continues[i])] = true;
+                size_t j = size_t(continues[i]);
+                next_age[j] = age[i] + 1;
+                next_line[j] = line[i];
+                span[line[i]] += 1;
+                drawn.push_back({line[i], visible_length(next.strokes[j])});
+                continued[j] = true;
             }
         }
         double born = 0;
         for (size_t j = 0; j < next.strokes.size(); ++j) {
             if (!counted(next.strokes[j]) || continued[j]) continue;
             next_age[j] = 1;
+            next_line[j] = start_line(next.strokes[j]);
             born += visible_length(next.strokes[j]);
         }
         stats.born_length.push_back(born);
         stats.dying_length.push_back(dying);
         age = std::move(next_age);
+        line = std::move(next_line);
     }
     for (double a : age)
         if (a > 0) stats.lifetimes.push_back(a);
+    for (auto [l, length] : drawn) {
+        stats.ink_lifetimes.push_back(span[l]);
+        stats.ink_lengths.push_back(length);
+    }
     return stats;
 }
 

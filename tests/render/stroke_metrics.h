@@ -1,4 +1,4 @@
-// How steady strokes are from frame to frame (issue 15): texture slide, stroke lifetime, short
+// How steady strokes are from frame to frame (issue 15): texture slide, stroke lifetime (by line and by ink), short
 // pieces, measured on --dump-strokes files (stroke_dump.h). The definitions are those of
 // scripts/stroke_coherence.py (its docstring and README.md, "Measuring stroke coherence");
 // this is a second implementation of them, written apart from the script, so that a test can
@@ -29,6 +29,9 @@ double visible_length(const Stroke& stroke);
 
 // The value at position q * (n - 1) of the sorted values, linear between neighbours; NaN when empty.
 double quantile(std::vector<double> values, double q);
+// The smallest of the values whose weight, with the weights of all smaller values, is at least half
+// of all the weight (no interpolation: always one of the values); NaN when the weights sum to 0.
+double weighted_median(const std::vector<double>& values, const std::vector<double>& weights);
 
 struct SlideStats {
     // |s(q) - s(p)| for every visible point p matched to the nearest point q of a matchable
@@ -56,6 +59,10 @@ SlideStats texture_slide(const std::vector<StrokeDump>& frames, const std::strin
 // Fully hidden chains neither continue nor are continued.
 std::vector<int> continuations(const StrokeDump& now, const StrokeDump& next, double radius = 2.0);
 
+// Lines of continuations living at least this many frames are the long-lived ones whose share
+// of the ink is reported (the script's "ink_share_30").
+inline constexpr double kLongLivedFrames = 30;
+
 struct LifetimeStats {
     // Per line of continuations, the frames it spans; lines alive in the first frame count from
     // it and lines alive in the last count their frames so far.
@@ -63,8 +70,18 @@ struct LifetimeStats {
     // Per frame pair (f, f+1), the summed visible length of the strokes of f+1 that continue
     // none of f, and of the strokes of f that none of f+1 continues.
     std::vector<double> born_length, dying_length;
+    // The ink each lifetime draws: per frame and stroke, the lifetime of the stroke's whole line
+    // (not its age in that frame) and the stroke's visible length in that frame. A visible point
+    // thus weighs half of each visible segment it ends, so a pixel of ink counts once whatever
+    // the sample spacing, and a lone visible point weighs nothing.
+    std::vector<double> ink_lifetimes, ink_lengths;
     double median() const { return quantile(lifetimes, 0.5); }
     double mean() const;
+    // The ink-weighted median (weighted_median) and mean of the lifetimes, and the share (0 to 1)
+    // of the ink whose line lives at least `frames` frames; NaN with no visible length.
+    double ink_median() const { return weighted_median(ink_lifetimes, ink_lengths); }
+    double ink_mean() const;
+    double ink_share(double frames = kLongLivedFrames) const;
 };
 
 LifetimeStats stroke_lifetimes(const std::vector<StrokeDump>& frames, const std::string& pass = kAllPasses,

@@ -278,6 +278,84 @@ TEST(StrokeLifetime, AFullyHiddenChainIsNoStroke) {
     EXPECT_EQ(life.born_length, (std::vector<double>{0, 10}));
 }
 
+TEST(InkLifetime, TheWeightedMedianIsTheSmallestValueHoldingHalfTheWeight) {
+    EXPECT_DOUBLE_EQ(weighted_median({10, 1}, {50, 50}), 1);  // exactly half at 1: the smaller
+    EXPECT_DOUBLE_EQ(weighted_median({10, 1}, {51, 49}), 10);
+    EXPECT_DOUBLE_EQ(weighted_median({3, 1, 2}, {1, 1, 1}), 2);
+    EXPECT_DOUBLE_EQ(weighted_median({0, 5}, {0, 1}), 5);  // a value of no weight is never the median
+    EXPECT_TRUE(std::isnan(weighted_median({4, 2}, {0, 0})));
+    EXPECT_TRUE(std::isnan(weighted_median({}, {})));
+}
+
+double sum_of(const std::vector<double>& values) {
+    double sum = 0;
+    for (double v : values) sum += v;
+    return sum;
+}
+
+TEST(InkLifetime, CountsInkNotStrokes) {
+    // Ten frames of one 100 px line (11 points 10 px apart) in all of them, and in each frame
+    // five 10 px scraps (41 points 0.25 px apart) of one frame each, never where the last ones
+    // were. Lines: one of 10 frames, 50 of 1: median 1, mean 60 / 51. Ink, per frame 100 px at
+    // 10 and 50 px at 1: 1000 px of 1500 at 10, median 10, mean (10000 + 500) / 1500 = 7; nothing
+    // lives 30 frames. Counted by samples (11 against 205 a frame) or each line's length once
+    // (100 px against 500) the median would be 1; by the long line's age in each frame (1..10,
+    // mean 5.5) the mean would be 4.
+    std::vector<StrokeDump> frames;
+    for (int f = 0; f < 10; ++f) {
+        StrokeDump d = dump_of({line("outline", 0, 0, 1, 0, 11, 10)});
+        for (int k = 0; k < 5; ++k) d.strokes.push_back(line("outline", 200 + 20 * f, 20 + 10 * k, 1, 0, 41, 0.25));
+        frames.push_back(d);
+    }
+    LifetimeStats life = stroke_lifetimes(frames);
+    EXPECT_EQ(life.lifetimes.size(), 51u);
+    EXPECT_DOUBLE_EQ(life.median(), 1);
+    EXPECT_DOUBLE_EQ(life.mean(), 60.0 / 51);
+    EXPECT_EQ(life.ink_lifetimes.size(), 60u);  // six strokes a frame
+    EXPECT_NEAR(sum_of(life.ink_lengths), 1500, 1e-9);
+    EXPECT_DOUBLE_EQ(life.ink_median(), 10);
+    EXPECT_NEAR(life.ink_mean(), 7, 1e-12);
+    EXPECT_DOUBLE_EQ(life.ink_share(), 0);
+    EXPECT_DOUBLE_EQ(life.ink_share(10), 1000.0 / 1500);
+}
+
+TEST(InkLifetime, HiddenInkAndLonePointsWeighNothingAndThirtyFramesIsLongLived) {
+    // Thirty frames. A: 30 px (31 points), its last 10 points hidden in odd frames (the 20 px
+    // left still cover 23 of its 31 points: it continues), so 15 * 30 + 15 * 20 = 750 px at 30
+    // frames. B: 20 px in frames 0..28, 29 * 20 = 580 px at 29. Per frame a 5 px scrap of one
+    // frame (150 px at 1) and two lone visible points (a stroke of one frame and no ink). 1480 px
+    // in all: up to 29 frames 730, under half, so the ink median is 30; the mean is (150 + 580 *
+    // 29 + 750 * 30) / 1480 = 39470 / 1480; at least 30 frames: A's 750 of 1480 (not B, not A's
+    // hidden 150 px: with them 900 of 1630).
+    std::vector<StrokeDump> frames;
+    for (int f = 0; f < 30; ++f) {
+        StrokeDump d;
+        Stroke a = line("outline", 0, 0, 1, 0, 31);
+        if (f % 2 == 1)
+            for (int i = 21; i <= 30; ++i) a.points[size_t(i)].visible = false;
+        d.strokes.push_back(a);
+        if (f <= 28) d.strokes.push_back(line("outline", 0, 50, 1, 0, 21));
+        d.strokes.push_back(line("outline", 100 + 10 * f, 100, 1, 0, 6));
+        Stroke dots = line("outline", 100 + 10 * f, 150, 1, 0, 3, 3);
+        dots.points[1].visible = false;
+        d.strokes.push_back(dots);
+        frames.push_back(d);
+    }
+    LifetimeStats life = stroke_lifetimes(frames);
+    EXPECT_EQ(life.lifetimes.size(), 62u);
+    EXPECT_DOUBLE_EQ(life.median(), 1);
+    EXPECT_NEAR(sum_of(life.ink_lengths), 1480, 1e-9);
+    EXPECT_DOUBLE_EQ(life.ink_median(), 30);
+    EXPECT_NEAR(life.ink_mean(), 39470.0 / 1480, 1e-12);
+    EXPECT_NEAR(life.ink_share(), 750.0 / 1480, 1e-12);
+    EXPECT_NEAR(life.ink_share(29), 1330.0 / 1480, 1e-12);
+    // No ink of a pass: no figure.
+    LifetimeStats none = stroke_lifetimes(frames, "shadow");
+    EXPECT_TRUE(std::isnan(none.ink_median()));
+    EXPECT_TRUE(std::isnan(none.ink_mean()));
+    EXPECT_TRUE(std::isnan(none.ink_share()));
+}
+
 TEST(ShortPieces, ChainsUnderTheLengthCountHiddenOrNot) {
     Stroke nine = line("outline", 0, 0, 1, 0, 10);  // 9 px
     Stroke ten = line("outline", 0, 5, 1, 0, 11);   // 10 px: not under 10
