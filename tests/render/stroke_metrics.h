@@ -1,6 +1,6 @@
-// How steady strokes are from frame to frame (issue 15): texture slide, stroke lifetime (by line and by ink), short
-// pieces, measured on --dump-strokes files (stroke_dump.h). The definitions are those of
-// scripts/stroke_coherence.py (its docstring and README.md, "Measuring stroke coherence");
+// How steady strokes are from frame to frame (issue 15): texture slide, stroke lifetime (by line
+// and by ink), short pieces, measured on --dump-strokes files (stroke_dump.h). The definitions
+// are those of scripts/stroke_coherence.py (its docstring and README.md, "Measuring stroke coherence");
 // this is a second implementation of them, written apart from the script, so that a test can
 // hold the two against each other.
 //
