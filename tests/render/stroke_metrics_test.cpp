@@ -396,15 +396,16 @@ private:
     uint64_t state_ = 15;
 };
 
-// Twelve frames of three passes: an outline circle turning 1.2 px a frame while its s moves on
+// Forty frames of three passes: an outline circle turning 1.2 px a frame while its s moves on
 // by 3 px (with noise in place and s, and a stretch hidden every third frame), a shadow line
 // sliding along itself by 0.4 px a frame with a growing stretch hidden, silhouette lines that
-// come and go, and short scraps.
+// come and go, and short scraps. Forty frames so that some lines live 30 frames or more (the
+// ink share's threshold) and others not.
 std::vector<StrokeDump> synthetic_sequence() {
     Jitter jitter;
     std::vector<StrokeDump> frames;
     const double pi = std::acos(-1.0);
-    for (int f = 0; f < 12; ++f) {
+    for (int f = 0; f < 40; ++f) {
         StrokeDump d;
         Stroke circle{"outline", true, {}};
         double radius = 40 + 0.2 * f, turn = 0.03 * f;
@@ -425,6 +426,8 @@ std::vector<StrokeDump> synthetic_sequence() {
         if (f >= 4) d.strokes.push_back(line("silhouette", 160, 30, 0.6, 0.8, 12 + f, 1, 0));
         if (f % 2 == 0) d.strokes.push_back(line("shadow", 30, 20 + f, 1, 0, 5));          // 4 px
         if (f % 4 == 0) d.strokes.push_back(line("silhouette", 200, 200, 0, 1, 9, 1.2));  // 9.6 px
+        // Alive in the last 30 frames: exactly the ink share's threshold.
+        if (f >= 10) d.strokes.push_back(line("shadow", 120, 200 + jitter(0.2), 0.8, 0.6, 25, 1.3));
         // A line that shrinks to 9 then 8 points 1.5 px apart, 0.3 px off: of its 20 points the
         // 9-point line covers 10 (x <= 13.98), just half: it continues; the 8-point one 9: it ends.
         const int shrinking[4] = {20, 9, 20, 8};
@@ -468,7 +471,7 @@ TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
                                    std::to_string(frames.size()), "--json", dir + "/figures.json"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     nlohmann::json figures = nlohmann::json::parse(read_file(dir + "/figures.json"));
-    EXPECT_EQ(figures["frames"], 12);
+    EXPECT_EQ(figures["frames"], 40);
     for (std::string pass : {"outline", "shadow", "silhouette", "all"}) {
         const std::string cpp_pass = pass == "all" ? kAllPasses : pass;
         const nlohmann::json& p = figures["passes"][pass];
@@ -482,6 +485,15 @@ TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
         EXPECT_EQ(p["lifetime"]["strokes"], life.lifetimes.size()) << pass;
         expect_same(p["lifetime"]["median"], life.median(), pass + " lifetime median");
         expect_same(p["lifetime"]["mean"], life.mean(), pass + " lifetime mean");
+        expect_same(p["lifetime"]["ink_median"], life.ink_median(), pass + " ink lifetime median");
+        expect_same(p["lifetime"]["ink_mean"], life.ink_mean(), pass + " ink lifetime mean");
+        expect_same(p["lifetime"]["ink_share_30"], life.ink_share(), pass + " ink share living 30 frames");
+        // The sequence tells the ink figures from the stroke ones and has ink on both sides of 30 frames.
+        if (pass == "all") {
+            EXPECT_NE(life.ink_median(), life.median());
+            EXPECT_GT(life.ink_share(), 0);
+            EXPECT_LT(life.ink_share(), 1);
+        }
         expect_same(p["born_length"]["mean"], mean_of(life.born_length), pass + " born mean");
         expect_same(p["dying_length"]["mean"], mean_of(life.dying_length), pass + " dying mean");
         expect_same(p["born_length"]["max"], *std::max_element(life.born_length.begin(), life.born_length.end()),
