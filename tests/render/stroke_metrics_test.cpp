@@ -457,10 +457,8 @@ void expect_same(const nlohmann::json& value, double expected, const std::string
     EXPECT_NEAR(value.get<double>(), expected, 1e-9 * std::max(1.0, std::abs(expected))) << what;
 }
 
-TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
-    std::string python = find_on_path("python3");
-    if (python.empty()) GTEST_SKIP() << "python3 is not on PATH";
-    std::vector<StrokeDump> frames = synthetic_sequence();
+// The script's --json figures of `frames`, written as files for it; null when it fails.
+nlohmann::json script_figures(const std::string& python, const std::vector<StrokeDump>& frames) {
     std::string dir = fresh_dir("stroke_coherence");
     for (size_t f = 0; f < frames.size(); ++f) {
         char name[64];
@@ -469,8 +467,17 @@ TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
     }
     CommandResult r = run_command({python, script_path(), "--pattern", dir + "/frame_%03d.strokes", "--count",
                                    std::to_string(frames.size()), "--json", dir + "/figures.json"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    nlohmann::json figures = nlohmann::json::parse(read_file(dir + "/figures.json"));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    if (r.exit_code != 0) return nullptr;
+    return nlohmann::json::parse(read_file(dir + "/figures.json"));
+}
+
+TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
+    std::string python = find_on_path("python3");
+    if (python.empty()) GTEST_SKIP() << "python3 is not on PATH";
+    std::vector<StrokeDump> frames = synthetic_sequence();
+    nlohmann::json figures = script_figures(python, frames);
+    ASSERT_FALSE(figures.is_null());
     EXPECT_EQ(figures["frames"], 40);
     for (std::string pass : {"outline", "shadow", "silhouette", "all"}) {
         const std::string cpp_pass = pass == "all" ? kAllPasses : pass;
@@ -509,6 +516,22 @@ TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
         EXPECT_EQ(p["short_pieces"]["total"], total) << pass;
         EXPECT_EQ(p["short_pieces"]["max_per_frame"], most) << pass;
     }
+}
+
+TEST(StrokeCoherenceScript, TheInkMedianOnExactlyHalfTheInkIsTheSmallerLifetime) {
+    // Two frames: a 10 px line in both (20 px at 2 frames), and in each frame another 10 px line
+    // of its own (20 px at 1 frame). Exactly half the ink lives 1 frame: the ink median is 1.
+    // Jittered frames never land on an exact half; whole pixels add up exactly in both.
+    std::string python = find_on_path("python3");
+    if (python.empty()) GTEST_SKIP() << "python3 is not on PATH";
+    std::vector<StrokeDump> frames = {dump_of({line("outline", 0, 0, 1, 0, 11), line("outline", 0, 20, 1, 0, 11)}),
+                                      dump_of({line("outline", 0, 0, 1, 0, 11), line("outline", 0, 40, 1, 0, 11)})};
+    nlohmann::json figures = script_figures(python, frames);
+    ASSERT_FALSE(figures.is_null());
+    LifetimeStats life = stroke_lifetimes(frames);
+    EXPECT_DOUBLE_EQ(life.ink_median(), 1);
+    expect_same(figures["passes"]["outline"]["lifetime"]["ink_median"], 1, "script's ink median");
+    expect_same(figures["passes"]["outline"]["lifetime"]["ink_mean"], 1.5, "script's ink mean");
 }
 
 TEST(StrokeCoherenceScript, NamesTheFileAndLineOfABadLine) {
