@@ -278,6 +278,84 @@ TEST(StrokeLifetime, AFullyHiddenChainIsNoStroke) {
     EXPECT_EQ(life.born_length, (std::vector<double>{0, 10}));
 }
 
+TEST(InkLifetime, TheWeightedMedianIsTheSmallestValueHoldingHalfTheWeight) {
+    EXPECT_DOUBLE_EQ(weighted_median({10, 1}, {50, 50}), 1);  // exactly half at 1: the smaller
+    EXPECT_DOUBLE_EQ(weighted_median({10, 1}, {51, 49}), 10);
+    EXPECT_DOUBLE_EQ(weighted_median({3, 1, 2}, {1, 1, 1}), 2);
+    EXPECT_DOUBLE_EQ(weighted_median({0, 5}, {0, 1}), 5);  // a value of no weight is never the median
+    EXPECT_TRUE(std::isnan(weighted_median({4, 2}, {0, 0})));
+    EXPECT_TRUE(std::isnan(weighted_median({}, {})));
+}
+
+double sum_of(const std::vector<double>& values) {
+    double sum = 0;
+    for (double v : values) sum += v;
+    return sum;
+}
+
+TEST(InkLifetime, CountsInkNotStrokes) {
+    // Ten frames of one 100 px line (11 points 10 px apart) in all of them, and in each frame
+    // five 10 px scraps (41 points 0.25 px apart) of one frame each, never where the last ones
+    // were. Lines: one of 10 frames, 50 of 1: median 1, mean 60 / 51. Ink, per frame 100 px at
+    // 10 and 50 px at 1: 1000 px of 1500 at 10, median 10, mean (10000 + 500) / 1500 = 7; nothing
+    // lives 30 frames. Counted by samples (11 against 205 a frame) or each line's length once
+    // (100 px against 500) the median would be 1; by the long line's age in each frame (1..10,
+    // mean 5.5) the mean would be 4.
+    std::vector<StrokeDump> frames;
+    for (int f = 0; f < 10; ++f) {
+        StrokeDump d = dump_of({line("outline", 0, 0, 1, 0, 11, 10)});
+        for (int k = 0; k < 5; ++k) d.strokes.push_back(line("outline", 200 + 20 * f, 20 + 10 * k, 1, 0, 41, 0.25));
+        frames.push_back(d);
+    }
+    LifetimeStats life = stroke_lifetimes(frames);
+    EXPECT_EQ(life.lifetimes.size(), 51u);
+    EXPECT_DOUBLE_EQ(life.median(), 1);
+    EXPECT_DOUBLE_EQ(life.mean(), 60.0 / 51);
+    EXPECT_EQ(life.ink_lifetimes.size(), 60u);  // six strokes a frame
+    EXPECT_NEAR(sum_of(life.ink_lengths), 1500, 1e-9);
+    EXPECT_DOUBLE_EQ(life.ink_median(), 10);
+    EXPECT_NEAR(life.ink_mean(), 7, 1e-12);
+    EXPECT_DOUBLE_EQ(life.ink_share(), 0);
+    EXPECT_DOUBLE_EQ(life.ink_share(10), 1000.0 / 1500);
+}
+
+TEST(InkLifetime, HiddenInkAndLonePointsWeighNothingAndThirtyFramesIsLongLived) {
+    // Thirty frames. A: 30 px (31 points), its last 10 points hidden in odd frames (the 20 px
+    // left still cover 23 of its 31 points: it continues), so 15 * 30 + 15 * 20 = 750 px at 30
+    // frames. B: 20 px in frames 0..28, 29 * 20 = 580 px at 29. Per frame a 5 px scrap of one
+    // frame (150 px at 1) and two lone visible points (a stroke of one frame and no ink). 1480 px
+    // in all: up to 29 frames 730, under half, so the ink median is 30; the mean is (150 + 580 *
+    // 29 + 750 * 30) / 1480 = 39470 / 1480; at least 30 frames: A's 750 of 1480 (not B, not A's
+    // hidden 150 px: with them 900 of 1630).
+    std::vector<StrokeDump> frames;
+    for (int f = 0; f < 30; ++f) {
+        StrokeDump d;
+        Stroke a = line("outline", 0, 0, 1, 0, 31);
+        if (f % 2 == 1)
+            for (int i = 21; i <= 30; ++i) a.points[size_t(i)].visible = false;
+        d.strokes.push_back(a);
+        if (f <= 28) d.strokes.push_back(line("outline", 0, 50, 1, 0, 21));
+        d.strokes.push_back(line("outline", 100 + 10 * f, 100, 1, 0, 6));
+        Stroke dots = line("outline", 100 + 10 * f, 150, 1, 0, 3, 3);
+        dots.points[1].visible = false;
+        d.strokes.push_back(dots);
+        frames.push_back(d);
+    }
+    LifetimeStats life = stroke_lifetimes(frames);
+    EXPECT_EQ(life.lifetimes.size(), 62u);
+    EXPECT_DOUBLE_EQ(life.median(), 1);
+    EXPECT_NEAR(sum_of(life.ink_lengths), 1480, 1e-9);
+    EXPECT_DOUBLE_EQ(life.ink_median(), 30);
+    EXPECT_NEAR(life.ink_mean(), 39470.0 / 1480, 1e-12);
+    EXPECT_NEAR(life.ink_share(), 750.0 / 1480, 1e-12);
+    EXPECT_NEAR(life.ink_share(29), 1330.0 / 1480, 1e-12);
+    // No ink of a pass: no figure.
+    LifetimeStats none = stroke_lifetimes(frames, "shadow");
+    EXPECT_TRUE(std::isnan(none.ink_median()));
+    EXPECT_TRUE(std::isnan(none.ink_mean()));
+    EXPECT_TRUE(std::isnan(none.ink_share()));
+}
+
 TEST(ShortPieces, ChainsUnderTheLengthCountHiddenOrNot) {
     Stroke nine = line("outline", 0, 0, 1, 0, 10);  // 9 px
     Stroke ten = line("outline", 0, 5, 1, 0, 11);   // 10 px: not under 10
@@ -318,15 +396,16 @@ private:
     uint64_t state_ = 15;
 };
 
-// Twelve frames of three passes: an outline circle turning 1.2 px a frame while its s moves on
+// Forty frames of three passes: an outline circle turning 1.2 px a frame while its s moves on
 // by 3 px (with noise in place and s, and a stretch hidden every third frame), a shadow line
 // sliding along itself by 0.4 px a frame with a growing stretch hidden, silhouette lines that
-// come and go, and short scraps.
+// come and go, and short scraps. Forty frames so that some lines live 30 frames or more (the
+// ink share's threshold) and others not.
 std::vector<StrokeDump> synthetic_sequence() {
     Jitter jitter;
     std::vector<StrokeDump> frames;
     const double pi = std::acos(-1.0);
-    for (int f = 0; f < 12; ++f) {
+    for (int f = 0; f < 40; ++f) {
         StrokeDump d;
         Stroke circle{"outline", true, {}};
         double radius = 40 + 0.2 * f, turn = 0.03 * f;
@@ -347,6 +426,8 @@ std::vector<StrokeDump> synthetic_sequence() {
         if (f >= 4) d.strokes.push_back(line("silhouette", 160, 30, 0.6, 0.8, 12 + f, 1, 0));
         if (f % 2 == 0) d.strokes.push_back(line("shadow", 30, 20 + f, 1, 0, 5));          // 4 px
         if (f % 4 == 0) d.strokes.push_back(line("silhouette", 200, 200, 0, 1, 9, 1.2));  // 9.6 px
+        // Alive in the last 30 frames: exactly the ink share's threshold.
+        if (f >= 10) d.strokes.push_back(line("shadow", 120, 200 + jitter(0.2), 0.8, 0.6, 25, 1.3));
         // A line that shrinks to 9 then 8 points 1.5 px apart, 0.3 px off: of its 20 points the
         // 9-point line covers 10 (x <= 13.98), just half: it continues; the 8-point one 9: it ends.
         const int shrinking[4] = {20, 9, 20, 8};
@@ -376,10 +457,8 @@ void expect_same(const nlohmann::json& value, double expected, const std::string
     EXPECT_NEAR(value.get<double>(), expected, 1e-9 * std::max(1.0, std::abs(expected))) << what;
 }
 
-TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
-    std::string python = find_on_path("python3");
-    if (python.empty()) GTEST_SKIP() << "python3 is not on PATH";
-    std::vector<StrokeDump> frames = synthetic_sequence();
+// The script's --json figures of `frames`, written as files for it; null when it fails.
+nlohmann::json script_figures(const std::string& python, const std::vector<StrokeDump>& frames) {
     std::string dir = fresh_dir("stroke_coherence");
     for (size_t f = 0; f < frames.size(); ++f) {
         char name[64];
@@ -388,9 +467,18 @@ TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
     }
     CommandResult r = run_command({python, script_path(), "--pattern", dir + "/frame_%03d.strokes", "--count",
                                    std::to_string(frames.size()), "--json", dir + "/figures.json"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    nlohmann::json figures = nlohmann::json::parse(read_file(dir + "/figures.json"));
-    EXPECT_EQ(figures["frames"], 12);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    if (r.exit_code != 0) return nullptr;
+    return nlohmann::json::parse(read_file(dir + "/figures.json"));
+}
+
+TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
+    std::string python = find_on_path("python3");
+    if (python.empty()) GTEST_SKIP() << "python3 is not on PATH";
+    std::vector<StrokeDump> frames = synthetic_sequence();
+    nlohmann::json figures = script_figures(python, frames);
+    ASSERT_FALSE(figures.is_null());
+    EXPECT_EQ(figures["frames"], 40);
     for (std::string pass : {"outline", "shadow", "silhouette", "all"}) {
         const std::string cpp_pass = pass == "all" ? kAllPasses : pass;
         const nlohmann::json& p = figures["passes"][pass];
@@ -404,6 +492,15 @@ TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
         EXPECT_EQ(p["lifetime"]["strokes"], life.lifetimes.size()) << pass;
         expect_same(p["lifetime"]["median"], life.median(), pass + " lifetime median");
         expect_same(p["lifetime"]["mean"], life.mean(), pass + " lifetime mean");
+        expect_same(p["lifetime"]["ink_median"], life.ink_median(), pass + " ink lifetime median");
+        expect_same(p["lifetime"]["ink_mean"], life.ink_mean(), pass + " ink lifetime mean");
+        expect_same(p["lifetime"]["ink_share_30"], life.ink_share(), pass + " ink share living 30 frames");
+        // The sequence tells the ink figures from the stroke ones and has ink on both sides of 30 frames.
+        if (pass == "all") {
+            EXPECT_NE(life.ink_median(), life.median());
+            EXPECT_GT(life.ink_share(), 0);
+            EXPECT_LT(life.ink_share(), 1);
+        }
         expect_same(p["born_length"]["mean"], mean_of(life.born_length), pass + " born mean");
         expect_same(p["dying_length"]["mean"], mean_of(life.dying_length), pass + " dying mean");
         expect_same(p["born_length"]["max"], *std::max_element(life.born_length.begin(), life.born_length.end()),
@@ -419,6 +516,22 @@ TEST(StrokeCoherenceScript, AgreesWithTheCppFigures) {
         EXPECT_EQ(p["short_pieces"]["total"], total) << pass;
         EXPECT_EQ(p["short_pieces"]["max_per_frame"], most) << pass;
     }
+}
+
+TEST(StrokeCoherenceScript, TheInkMedianOnExactlyHalfTheInkIsTheSmallerLifetime) {
+    // Two frames: a 10 px line in both (20 px at 2 frames), and in each frame another 10 px line
+    // of its own (20 px at 1 frame). Exactly half the ink lives 1 frame: the ink median is 1.
+    // Jittered frames never land on an exact half; whole pixels add up exactly in both.
+    std::string python = find_on_path("python3");
+    if (python.empty()) GTEST_SKIP() << "python3 is not on PATH";
+    std::vector<StrokeDump> frames = {dump_of({line("outline", 0, 0, 1, 0, 11), line("outline", 0, 20, 1, 0, 11)}),
+                                      dump_of({line("outline", 0, 0, 1, 0, 11), line("outline", 0, 40, 1, 0, 11)})};
+    nlohmann::json figures = script_figures(python, frames);
+    ASSERT_FALSE(figures.is_null());
+    LifetimeStats life = stroke_lifetimes(frames);
+    EXPECT_DOUBLE_EQ(life.ink_median(), 1);
+    expect_same(figures["passes"]["outline"]["lifetime"]["ink_median"], 1, "script's ink median");
+    expect_same(figures["passes"]["outline"]["lifetime"]["ink_mean"], 1.5, "script's ink mean");
 }
 
 TEST(StrokeCoherenceScript, NamesTheFileAndLineOfABadLine) {
