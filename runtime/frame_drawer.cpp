@@ -178,6 +178,11 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     const GLuint depth = chained && (passes.outline || passes.shadow || passes.smooth_silhouette)
                              ? depth_copy_.copy(viewport.x, viewport.y, width, height)
                              : 0;
+    ChainLook chain_look;  // the three passes' (each sets its brush's period)
+    chain_look.line_width_px = settings.line_width_px;
+    chain_look.min_stroke_px = settings.min_stroke_px;
+    chain_look.taper = settings.line_taper;
+    chain_look.still = still;
     if (passes.outline) {
         TimedPass timed(timer_, "outline");
         // A posed mesh's fins read EDGE through the posed vertices, but paper fins (or a mesh past
@@ -196,12 +201,8 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
             outline.coverage = coverage_.texture();
         }
         if (chained) {
-            ChainLook look;
-            look.line_width_px = settings.line_width_px;
-            look.min_stroke_px = settings.min_stroke_px;
-            look.taper = settings.line_taper;
+            ChainLook look = chain_look;
             look.stroke_period_px = chained_outline_.stroke_period(settings.line_width_px);
-            look.still = still;
             chained_outline_.draw(mesh_, frame, outline, look, depth, viewport.x, viewport.y);
         } else {
             outline_.draw(mesh_, frame, outline);
@@ -211,11 +212,10 @@ void FrameDrawer::draw(const InkSettings& settings, const Camera& camera, Viewpo
     contour.line_width_px = settings.line_width_px;
     contour.taper = settings.line_taper;
     contour.chained = settings.chained_strokes;
-    contour.min_stroke_px = settings.min_stroke_px;
     contour.viewport_x = viewport.x;
     contour.viewport_y = viewport.y;
     contour.depth = depth;
-    contour.still = still;
+    contour.chain = chain_look;
     if (passes.shadow) {
         TimedPass timed(timer_, "shadow");
         shadow_.draw(mesh_, frame, contour);

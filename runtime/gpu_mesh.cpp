@@ -103,6 +103,35 @@ uint32_t corner_of(const emesh::Triangle& t, uint32_t v) {
     return 3;
 }
 
+// An interior edge as its two triangles hold it: the side slot k (the side (v[k], v[k+1])) it is
+// in each, and whether the two draw it with the same render vertices (a hard edge: not).
+struct SharedEdge {
+    uint32_t slot0 = 0, slot1 = 0;
+    bool same_render_vertices = true;
+};
+
+// Edge `edge` as its faces f0 and f1 hold it; false for a boundary edge (or one whose faces do
+// not hold it: open() checked that EDGE names TRIS, so that is defensive).
+bool shared_edge(const emesh::View& view, const emesh::Edge& edge, SharedEdge& shared) {
+    if (edge.f1 == emesh::kNoIndex) return false;
+    const emesh::Triangle& welded0 = view.triangles.data[edge.f0];
+    const emesh::Triangle& welded1 = view.triangles.data[edge.f1];
+    const uint32_t a0 = corner_of(welded0, edge.v0), b0 = corner_of(welded0, edge.v1);
+    const uint32_t a1 = corner_of(welded1, edge.v0), b1 = corner_of(welded1, edge.v1);
+    if (a0 == 3 || b0 == 3 || a1 == 3 || b1 == 3) return false;
+    // The side (v[k], v[k+1]) is slot k: the slot whose two corners are the edge's.
+    auto slot = [](uint32_t a, uint32_t b) { return (a + 1) % 3 == b ? a : b; };
+    shared.slot0 = slot(a0, b0);
+    shared.slot1 = slot(a1, b1);
+    shared.same_render_vertices = true;
+    if (view.render_triangles.size == view.triangles.size && view.render_triangles.size > 0) {
+        const emesh::Triangle& render0 = view.render_triangles.data[edge.f0];
+        const emesh::Triangle& render1 = view.render_triangles.data[edge.f1];
+        shared.same_render_vertices = render0.v[a0] == render1.v[a1] && render0.v[b0] == render1.v[b1];
+    }
+    return true;
+}
+
 // Adds to the boundary bits (see GpuMesh::triangle_boundary_edges) the hard edges of a file with
 // render vertices: edges whose two triangles use different render vertices at an end (the normals
 // split there). The surface strokes end there instead of running across, as they do at a
@@ -111,20 +140,11 @@ size_t add_hard_edges(const emesh::View& view, std::vector<uint32_t>& bits) {
     size_t hard = 0;
     for (size_t e = 0; e < view.edges.size; ++e) {
         const emesh::Edge& edge = view.edges.data[e];
-        if (edge.f1 == emesh::kNoIndex) continue;
-        const emesh::Triangle& welded0 = view.triangles.data[edge.f0];
-        const emesh::Triangle& welded1 = view.triangles.data[edge.f1];
-        const uint32_t a0 = corner_of(welded0, edge.v0), b0 = corner_of(welded0, edge.v1);
-        const uint32_t a1 = corner_of(welded1, edge.v0), b1 = corner_of(welded1, edge.v1);
-        if (a0 == 3 || b0 == 3 || a1 == 3 || b1 == 3) continue;  // open() checked EDGE names TRIS; defensive
-        const emesh::Triangle& render0 = view.render_triangles.data[edge.f0];
-        const emesh::Triangle& render1 = view.render_triangles.data[edge.f1];
-        if (render0.v[a0] == render1.v[a1] && render0.v[b0] == render1.v[b1]) continue;
+        SharedEdge shared;
+        if (!shared_edge(view, edge, shared) || shared.same_render_vertices) continue;
         if (bits.empty()) bits.assign(view.triangles.size, 0);
-        // The side (v[k], v[k+1]) is edge slot k: the slot whose two corners are the edge's.
-        auto slot = [](uint32_t a, uint32_t b) { return (a + 1) % 3 == b ? a : b; };
-        bits[edge.f0] |= 1u << slot(a0, b0);
-        bits[edge.f1] |= 1u << slot(a1, b1);
+        bits[edge.f0] |= 1u << shared.slot0;
+        bits[edge.f1] |= 1u << shared.slot1;
         ++hard;
     }
     return hard;
@@ -135,23 +155,12 @@ size_t add_hard_edges(const emesh::View& view, std::vector<uint32_t>& bits) {
 // same render vertices (a hard edge stays unlinked, as the strokes end there).
 std::vector<uint32_t> triangle_neighbours(const emesh::View& view) {
     std::vector<uint32_t> across(view.triangles.size * 3, emesh::kNoIndex);
-    const bool split = view.render_triangles.size == view.triangles.size && view.render_triangles.size > 0;
     for (size_t e = 0; e < view.edges.size; ++e) {
         const emesh::Edge& edge = view.edges.data[e];
-        if (edge.f1 == emesh::kNoIndex) continue;
-        const emesh::Triangle& welded0 = view.triangles.data[edge.f0];
-        const emesh::Triangle& welded1 = view.triangles.data[edge.f1];
-        const uint32_t a0 = corner_of(welded0, edge.v0), b0 = corner_of(welded0, edge.v1);
-        const uint32_t a1 = corner_of(welded1, edge.v0), b1 = corner_of(welded1, edge.v1);
-        if (a0 == 3 || b0 == 3 || a1 == 3 || b1 == 3) continue;
-        if (split) {
-            const emesh::Triangle& render0 = view.render_triangles.data[edge.f0];
-            const emesh::Triangle& render1 = view.render_triangles.data[edge.f1];
-            if (render0.v[a0] != render1.v[a1] || render0.v[b0] != render1.v[b1]) continue;
-        }
-        auto slot = [](uint32_t a, uint32_t b) { return (a + 1) % 3 == b ? a : b; };
-        across[3 * size_t(edge.f0) + slot(a0, b0)] = edge.f1;
-        across[3 * size_t(edge.f1) + slot(a1, b1)] = edge.f0;
+        SharedEdge shared;
+        if (!shared_edge(view, edge, shared) || !shared.same_render_vertices) continue;
+        across[3 * size_t(edge.f0) + shared.slot0] = edge.f1;
+        across[3 * size_t(edge.f1) + shared.slot1] = edge.f0;
     }
     return across;
 }

@@ -192,12 +192,8 @@ void ContourPass::draw(const GpuMesh& mesh, const FrameBlock& frame, const Conto
             chains_.attach(capacity_);
             chains_attached_ = true;
         }
-        ChainLook look;
-        look.line_width_px = settings.line_width_px;
-        look.min_stroke_px = settings.min_stroke_px;
-        look.taper = settings.taper;
+        ChainLook look = settings.chain;
         look.stroke_period_px = block.stroke_period;
-        look.still = settings.still;
         chains_.draw({segments_.get(), links_.get(), draw_command_.get(), capacity_}, look, stroke_.texture.get(),
                      settings.depth, settings.viewport_x, settings.viewport_y, int(frame.viewport.x),
                      int(frame.viewport.y));

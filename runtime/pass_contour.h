@@ -28,8 +28,7 @@ struct ContourSettings {
     float taper = 0.0f;  // 0..1: how much the width varies along a stroke
     // Chained strokes (stroke_chains.h) or, off, each segment on its own (the paper's look).
     bool chained = true;
-    float min_stroke_px = 0.0f;
-    bool still = false;  // nothing moved since the last frame (ChainLook::still)
+    ChainLook chain;   // the chained strokes' look (its stroke period is set by the pass)
     GLuint depth = 0;  // chained: the frame's depth so far (a single-sample copy), 0: none
     int viewport_x = 0, viewport_y = 0;
 };

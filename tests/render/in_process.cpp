@@ -37,17 +37,25 @@ void make_test_context_current() {
     static const std::unique_ptr<inkfin::EglContext> context = std::make_unique<inkfin::EglContext>();
 }
 
-Picture draw_in_process(const std::string& mesh, const std::vector<std::string>& look, const std::string& keep_as) {
-    // inkview's parser wants a whole headless command line; -o is never written.
+namespace {
+
+// inkview's parser on a whole headless command line for `mesh` and `look` (-o is never written);
+// a refusal fails the test and leaves exit_code set.
+inkfin::ParseResult parse_look(const std::string& mesh, const std::vector<std::string>& look) {
     std::vector<std::string> words = {"inkview", mesh, "--headless", "-o", "unused.png"};
     words.insert(words.end(), look.begin(), look.end());
     std::vector<char*> argv;
     for (std::string& word : words) argv.push_back(word.data());
-    const inkfin::ParseResult parsed = inkfin::parse_options(int(argv.size()), argv.data());
-    if (parsed.exit_code) {
-        ADD_FAILURE() << "inkview refuses the words of this picture (exit " << *parsed.exit_code << ")";
-        return {};
-    }
+    inkfin::ParseResult parsed = inkfin::parse_options(int(argv.size()), argv.data());
+    if (parsed.exit_code) ADD_FAILURE() << "inkview refuses the words of this picture (exit " << *parsed.exit_code << ")";
+    return parsed;
+}
+
+}  // namespace
+
+Picture draw_in_process(const std::string& mesh, const std::vector<std::string>& look, const std::string& keep_as) {
+    const inkfin::ParseResult parsed = parse_look(mesh, look);
+    if (parsed.exit_code) return {};
     inkfin::RenderSettings settings = parsed.options.render;
     try {
         make_test_context_current();
@@ -81,15 +89,8 @@ Picture draw_in_process(const std::string& mesh, const std::vector<std::string>&
 
 std::vector<FrameStrokes> draw_frames_in_process(const std::string& mesh, const std::vector<std::string>& look,
                                                  const std::vector<float>& azimuths_deg) {
-    std::vector<std::string> words = {"inkview", mesh, "--headless", "-o", "unused.png"};
-    words.insert(words.end(), look.begin(), look.end());
-    std::vector<char*> argv;
-    for (std::string& word : words) argv.push_back(word.data());
-    const inkfin::ParseResult parsed = inkfin::parse_options(int(argv.size()), argv.data());
-    if (parsed.exit_code) {
-        ADD_FAILURE() << "inkview refuses the words of these frames (exit " << *parsed.exit_code << ")";
-        return {};
-    }
+    const inkfin::ParseResult parsed = parse_look(mesh, look);
+    if (parsed.exit_code) return {};
     inkfin::RenderSettings settings = parsed.options.render;
     std::vector<FrameStrokes> frames;
     try {
