@@ -29,6 +29,12 @@ layout(std430, binding = 9) writeonly buffer Strokes {
 #include "chain_offsets.glsl"
 
 const float kHealPx = 0.25;
+
+// A distance along a chain, forward: on a closed chain one that runs backward over the head is
+// the rest of the loop.
+float round_the_loop(float distance, uint flags, float loop) {
+    return (flags & kClosed) != 0u && distance < 0.0 ? distance + loop : distance;
+}
 const float kOffsetSteps = 1024.0;
 
 void main() {
@@ -53,7 +59,8 @@ void main() {
         float direction = chain_direction;
         if (votes[n].vote.y != 0.0) {
             direction = votes[n].vote.y;
-        } else if (before != kNone && (after == kNone || match_arc(n) - match_arc(before) <= match_arc(after) - match_arc(n))) {
+        } else if (before != kNone && (after == kNone || round_the_loop(match_arc(n) - match_arc(before), flags, length_px) <=
+                                                             round_the_loop(match_arc(after) - match_arc(n), flags, length_px))) {
             direction = votes[before].vote.y;
         } else if (after != kNone) {
             direction = votes[after].vote.y;
@@ -73,10 +80,23 @@ void main() {
         float offset = direction == chain_direction ? chain_offset : 0.0;
         bool has_before = offset_of(before, direction, before_offset);
         bool has_after = offset_of(after, direction, after_offset);
+        // On a closed chain the nearest matched nodes may lie across the head (the seam of the
+        // arc length): measured round the loop, their arc is a loop's length off and so is the
+        // offset they ask for.
+        float here = match_arc(n), a = has_before ? match_arc(before) : here, b = has_after ? match_arc(after) : here;
+        if ((flags & kClosed) != 0u) {
+            if (has_before && a > here) {
+                a -= length_px;
+                before_offset += direction * length_px;
+            }
+            if (has_after && b < here) {
+                b += length_px;
+                after_offset -= direction * length_px;
+            }
+        }
         if (offset_of(n, direction, own_offset)) {
             offset = own_offset;
         } else if (has_before && has_after) {
-            float a = match_arc(before), b = match_arc(after), here = match_arc(n);
             if (b > a && abs(after_offset - before_offset) <= 0.25 * (b - a) + 1.0)
                 offset = mix(before_offset, after_offset, clamp((here - a) / (b - a), 0.0, 1.0));
             else
