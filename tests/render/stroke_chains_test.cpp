@@ -82,6 +82,28 @@ void expect_s_is_arc_length(const DrawnStroke& stroke, const char* what) {
     EXPECT_LE(wraps, 1) << what;
 }
 
+// The frames' strokes as the dump holds them, for the metrics (stroke_metrics.h).
+std::vector<StrokeDump> dumps_of(const std::vector<FrameStrokes>& frames) {
+    std::vector<StrokeDump> dumps;
+    for (const FrameStrokes& frame : frames) {
+        StrokeDump dump;
+        auto add = [&](const char* pass, const std::vector<DrawnStroke>& strokes) {
+            for (const DrawnStroke& drawn : strokes) {
+                Stroke stroke;
+                stroke.pass = pass;
+                stroke.closed = drawn.closed;
+                for (const DrawnStroke::Point& p : drawn.points) stroke.points.push_back({p.x, p.y, p.s, p.seen});
+                dump.strokes.push_back(std::move(stroke));
+            }
+        };
+        add("outline", frame.outline);
+        add("shadow", frame.shadow);
+        add("silhouette", frame.silhouette);
+        dumps.push_back(std::move(dump));
+    }
+    return dumps;
+}
+
 TEST(StrokeChains, ASpheresSilhouetteIsOneClosedStrokeAsLongAsItsCircle) {
     const std::string sphere = file_of("chain_sphere.emesh", make_uv_sphere(128, 64));
     const auto frames = draw_frames_in_process(sphere, with_view(kLook, "0,0"), {0.0f});
@@ -193,6 +215,53 @@ TEST(StrokeChains, AStrokeBehindAnOccluderIsHiddenExactlyThereAndKeepsItsS) {
     expect_s_is_arc_length(circle, "the sphere behind the bar");
 }
 
+// --dump-strokes: the program's file holds the strokes the library draws for the same look, in
+// the format; a name it must not write is refused before anything is drawn.
+TEST(StrokeChains, TheDumpIsTheStrokesAsDrawnAndBadNamesAreRefused) {
+    const std::string sphere = file_of("dump_sphere.emesh", make_uv_sphere(64, 32));
+    const std::vector<std::string> look = {"--size", "256x256", "--ortho", "--view", "0,0", "--passes",
+                                           "fill,outline,smooth-silhouette"};
+    const std::string dump = scratch_dir() + "sphere_strokes.jsonl", png = scratch_dir() + "sphere_strokes.png";
+    std::vector<std::string> args = {sphere, "--headless", "-o", png, "--dump-strokes", dump};
+    args.insert(args.end(), look.begin(), look.end());
+    const RunResult run = run_inkview(args);
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    const StrokeDump file = read_stroke_dump(dump);
+    const auto frames = draw_frames_in_process(sphere, look, {0.0f});
+    ASSERT_EQ(frames.size(), 1u);
+    const StrokeDump drawn = dumps_of(frames)[0];
+    ASSERT_EQ(file.strokes.size(), drawn.strokes.size());
+    size_t outlines = 0, silhouettes = 0;
+    for (size_t i = 0; i < file.strokes.size(); ++i) {
+        EXPECT_EQ(file.strokes[i].pass, drawn.strokes[i].pass);
+        EXPECT_EQ(file.strokes[i].closed, drawn.strokes[i].closed);
+        ASSERT_EQ(file.strokes[i].points.size(), drawn.strokes[i].points.size());
+        for (size_t k = 0; k < file.strokes[i].points.size(); ++k) {
+            EXPECT_NEAR(file.strokes[i].points[k].x, drawn.strokes[i].points[k].x, 1e-3);
+            EXPECT_NEAR(file.strokes[i].points[k].y, drawn.strokes[i].points[k].y, 1e-3);
+            EXPECT_NEAR(file.strokes[i].points[k].s, drawn.strokes[i].points[k].s, 1e-3);
+            EXPECT_EQ(file.strokes[i].points[k].visible, drawn.strokes[i].points[k].visible);
+        }
+        outlines += file.strokes[i].pass == "outline";
+        silhouettes += file.strokes[i].pass == "silhouette";
+    }
+    EXPECT_EQ(silhouettes, 1u);
+    EXPECT_GE(outlines, 1u);
+
+    // Refused by name, nothing written, an existing file kept.
+    const std::string kept = scratch_dir() + "kept.txt";
+    write_file(kept, "keep me");
+    const RunResult txt = run_inkview({sphere, "--headless", "-o", png, "--dump-strokes", kept});
+    EXPECT_EQ(txt.exit_code, 1);
+    EXPECT_NE(txt.stderr_text.find(kept), std::string::npos) << txt.stderr_text;
+    EXPECT_EQ(read_file(kept), "keep me");
+    const RunResult input = run_inkview({sphere, "--headless", "-o", png, "--dump-strokes", sphere});
+    EXPECT_NE(input.exit_code, 0);
+    const RunResult segments = run_inkview({sphere, "--headless", "-o", png, "--dump-strokes", dump, "--strokes", "segments"});
+    EXPECT_EQ(segments.exit_code, 1);
+    EXPECT_NE(segments.stderr_text.find("--strokes segments"), std::string::npos) << segments.stderr_text;
+}
+
 TEST(StrokeChains, TheChainStagesGlCallsDoNotGrowWithTheMesh) {
     const std::string small = file_of("chain_small.emesh", make_icosphere(2));
     const std::string large = file_of("chain_large.emesh", make_uv_sphere(512, 256));
@@ -205,28 +274,6 @@ TEST(StrokeChains, TheChainStagesGlCallsDoNotGrowWithTheMesh) {
     EXPECT_EQ(a[1].chain_gl_calls, b[1].chain_gl_calls);
     EXPECT_EQ(a[0].chain_gl_calls, a[1].chain_gl_calls);
     EXPECT_FALSE(b[1].silhouette.empty());
-}
-
-// The frames' strokes as the dump holds them, for the metrics (stroke_metrics.h).
-std::vector<StrokeDump> dumps_of(const std::vector<FrameStrokes>& frames) {
-    std::vector<StrokeDump> dumps;
-    for (const FrameStrokes& frame : frames) {
-        StrokeDump dump;
-        auto add = [&](const char* pass, const std::vector<DrawnStroke>& strokes) {
-            for (const DrawnStroke& drawn : strokes) {
-                Stroke stroke;
-                stroke.pass = pass;
-                stroke.closed = drawn.closed;
-                for (const DrawnStroke::Point& p : drawn.points) stroke.points.push_back({p.x, p.y, p.s, p.seen});
-                dump.strokes.push_back(std::move(stroke));
-            }
-        };
-        add("outline", frame.outline);
-        add("shadow", frame.shadow);
-        add("silhouette", frame.silhouette);
-        dumps.push_back(std::move(dump));
-    }
-    return dumps;
 }
 
 std::vector<float> degrees(float from, int count) {
