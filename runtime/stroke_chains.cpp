@@ -25,6 +25,8 @@ enum Binding : GLuint {
 };
 // Texture units.
 constexpr GLuint kDepthUnit = 0, kIdsUnit = 1, kStrokeUnit = 2;
+// chain_args.comp's Arguments: 3 uints of groups, 4 of the id lines' draw, then 3 per round.
+constexpr size_t kFirstRoundArgument = 7;
 
 constexpr size_t kNodeBytes = 80, kJumpBytes = 48, kHeadBytes = 48, kVoteBytes = 16;
 // Window depth a stroke point may lie behind the surface drawn at its pixels and still be seen:
@@ -53,7 +55,7 @@ void StrokeChains::attach(uint32_t capacity) {
     votes_ = storage(nodes * kVoteBytes, "the stroke chains' votes");
     for (History& h : history_) h.records = storage(nodes * sizeof(StrokeRecord), "the strokes");
     arguments_ = create_buffer();
-    glNamedBufferStorage(arguments_.get(), 7 * sizeof(GLuint), nullptr, 0);
+    glNamedBufferStorage(arguments_.get(), GLsizeiptr((kFirstRoundArgument + 3 * kJumpRounds) * sizeof(GLuint)), nullptr, 0);
     empty_vertex_array_ = create_vertex_array();
     forget();
 }
@@ -93,9 +95,10 @@ void StrokeChains::make_history(int width, int height) {
     forget();
 }
 
-void StrokeChains::dispatch(GLuint program) {
+void StrokeChains::dispatch(GLuint program, int round) {
     glUseProgram(program);
-    glDispatchComputeIndirect(0);
+    // chain_args.comp's Arguments: the stage's group count first, each round's after the lines'.
+    glDispatchComputeIndirect(round < 0 ? 0 : GLintptr((kFirstRoundArgument + 3 * size_t(round)) * sizeof(GLuint)));
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     gl_calls_ += 3;
 }
@@ -162,13 +165,13 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJumpTo, jumps_[1 - from].get());
         gl_calls_ += 2;
     };
-    auto round = [&](GLuint program) {
+    auto round = [&](GLuint program, int index) {
         bind_jumps();
-        dispatch(program);
+        dispatch(program, index);
         from = 1 - from;
     };
-    round(nodes_.get());
-    for (int i = 0; i < kJumpRounds; ++i) round(rank_.get());
+    round(nodes_.get(), -1);
+    for (int i = 0; i < kJumpRounds; ++i) round(rank_.get(), i);
     bind_jumps();  // chain_length.comp reads the last round's
     dispatch(length_.get());
     dispatch(vote_.get());

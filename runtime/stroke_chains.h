@@ -61,7 +61,8 @@ struct DrawnStroke {
 
 class StrokeChains {
 public:
-    // Chains up to 2^kJumpRounds nodes long are ranked: more than any buffer holds.
+    // Chains up to 2^kJumpRounds nodes long are ranked: more than any buffer holds. Each frame
+    // dispatches them all, those past what its node count needs with no work (chain_args.comp).
     static constexpr int kJumpRounds = 24;
     // The stage's node ids fit 24 bits (the vote packs one with a quality).
     static constexpr uint32_t kMaxSegments = 1u << 23;
@@ -82,7 +83,7 @@ public:
 private:
     void build_programs();
     void make_history(int width, int height);
-    void dispatch(GLuint program);
+    void dispatch(GLuint program, int round = -1);  // round >= 0: that ranking round's group count
 
     uint32_t capacity_ = 0;
     GlProgram args_, nodes_, rank_, length_, vote_, support_, final_, joints_, stroke_, ids_;
