@@ -29,6 +29,9 @@ layout(std430, binding = 9) writeonly buffer Strokes {
 #include "chain_offsets.glsl"
 
 const float kHealPx = 0.25;
+// Offsets this close to the chain's are the stroke's own stretch on the screen, not a seam: they
+// stay, so a stroke's texture does not creep.
+const float kSeamPx = 1.0;
 
 // A distance along a chain, forward: on a closed chain one that runs backward over the head is
 // the rest of the loop.
@@ -112,7 +115,7 @@ void main() {
         if (direction == chain_direction && chain.still == 0) {
             float gap = chain_offset - offset;
             gap -= chain.stroke_period * round(gap / chain.stroke_period);
-            offset += clamp(gap, -kHealPx, kHealPx);
+            if (abs(gap) > kSeamPx) offset += clamp(gap, -kHealPx, kHealPx);
         }
         // On a grid of 1/1024 px: a still picture's offsets, read back through a match with
         // rounding errors far below the step, land on the same value, so its s stays bit for bit.
