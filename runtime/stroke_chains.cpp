@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <map>
+#include <string>
 
 #include "gl_check.h"
+#include "notes.h"
 #include "shader_program.h"
 
 namespace inkfin {
@@ -32,6 +34,8 @@ constexpr size_t kNodeBytes = 80, kJumpBytes = 48, kHeadBytes = 48, kVoteBytes =
 // Window depth a stroke point may lie behind the surface drawn at its pixels and still be seen:
 // the fill is pushed back by its polygon offset, so points on the surface are in front anyway.
 constexpr float kDepthTolerance = 2e-4f;
+// The buffers' first size, in segments: more than most views of most meshes find.
+constexpr uint32_t kFirstSegments = 1u << 14;
 // An open stroke's point rises to the full width over this many line widths.
 constexpr float kEndTaperWidths = 3.0f;
 // Width variation (pressure) changes over this many line widths of s, as the unchained strokes'.
@@ -46,7 +50,21 @@ GlBuffer storage(size_t bytes, const char* what) {
 }  // namespace
 
 void StrokeChains::attach(uint32_t capacity) {
-    capacity_ = std::min(capacity, kMaxSegments);
+    // The largest per-node buffer (a stroke record, 64 bytes, two nodes a segment) must fit one
+    // storage block.
+    GLint block_bytes = 0;
+    glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block_bytes);
+    const size_t fits = size_t(std::max(block_bytes, 0)) / (2 * sizeof(StrokeRecord));
+    most_segments_ = uint32_t(std::min<size_t>({capacity, kMaxSegments, fits}));
+    arguments_ = create_buffer();
+    glNamedBufferStorage(arguments_.get(), GLsizeiptr((kFirstRoundArgument + 3 * kJumpRounds) * sizeof(GLuint)), nullptr, 0);
+    empty_vertex_array_ = create_vertex_array();
+    told_capped_ = false;
+    reserve(std::min(most_segments_, kFirstSegments));
+}
+
+void StrokeChains::reserve(uint32_t segments) {
+    capacity_ = segments;
     const size_t nodes = 2 * size_t(std::max<uint32_t>(capacity_, 1));
     node_buffer_ = storage(nodes * kNodeBytes, "the stroke chains' nodes");
     jumps_[0] = storage(nodes * kJumpBytes, "the stroke chains' ranking");
@@ -54,9 +72,6 @@ void StrokeChains::attach(uint32_t capacity) {
     heads_ = storage(nodes * kHeadBytes, "the stroke chains' heads");
     votes_ = storage(nodes * kVoteBytes, "the stroke chains' votes");
     for (History& h : history_) h.records = storage(nodes * sizeof(StrokeRecord), "the strokes");
-    arguments_ = create_buffer();
-    glNamedBufferStorage(arguments_.get(), GLsizeiptr((kFirstRoundArgument + 3 * kJumpRounds) * sizeof(GLuint)), nullptr, 0);
-    empty_vertex_array_ = create_vertex_array();
     forget();
 }
 
@@ -109,6 +124,19 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     build_programs();
     make_history(width, height);
     gl_calls_ = 0;
+    // The buffers grow to what the frames find (a mesh's possible segments are far more than
+    // any view shows): one 4-byte read of the extraction's count, the pass's one wait for the GPU.
+    GLuint found_vertices = 0;
+    glGetNamedBufferSubData(input.draw_command, 0, sizeof(found_vertices), &found_vertices);
+    gl_calls_ += 1;
+    const uint32_t found = std::min(found_vertices / 6, input.capacity);
+    if (found > capacity_ && capacity_ < most_segments_)
+        reserve(uint32_t(std::min<size_t>(most_segments_, std::max<size_t>(found + found / 4, 2 * size_t(capacity_)))));
+    if (found > capacity_ && !told_capped_) {
+        note("chained strokes: a frame found " + std::to_string(found) + " segments, more than the " +
+             std::to_string(capacity_) + " this GL's storage blocks hold; the rest are not drawn (--strokes segments draws them)");
+        told_capped_ = true;
+    }
     last_draw_command_ = input.draw_command;
     last_segments_capacity_ = std::min(input.capacity, capacity_);
     viewport_x_ = viewport_x;

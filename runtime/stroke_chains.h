@@ -67,7 +67,8 @@ public:
     // The stage's node ids fit 24 bits (the vote packs one with a quality).
     static constexpr uint32_t kMaxSegments = 1u << 23;
 
-    // Sizes the buffers for `capacity` segments and forgets the last frame (a new mesh).
+    // Up to `capacity` segments (the pass's buffer), and forgets the last frame (a new mesh). The
+    // buffers start small and grow to what the frames find, up to that or the GL's block size.
     void attach(uint32_t capacity);
     // Ranks, votes and draws this frame's chains. `depth` is a single-sample copy of the frame's
     // depth so far (0: every point is seen); the viewport is the picture's, in window pixels.
@@ -82,10 +83,13 @@ public:
 
 private:
     void build_programs();
+    void reserve(uint32_t segments);  // (re)makes the buffers for this many segments
     void make_history(int width, int height);
     void dispatch(GLuint program, int round = -1);  // round >= 0: that ranking round's group count
 
-    uint32_t capacity_ = 0;
+    uint32_t capacity_ = 0;       // segments the buffers hold now
+    uint32_t most_segments_ = 0;  // what they may grow to
+    bool told_capped_ = false;
     GlProgram args_, nodes_, rank_, length_, vote_, support_, final_, joints_, stroke_, ids_;
     GlBuffer node_buffer_, jumps_[2], heads_, votes_, arguments_;
     // A frame's strokes as the next frame reads them: its records and its ids picture. Three,
