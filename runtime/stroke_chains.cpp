@@ -1,6 +1,7 @@
 #include "stroke_chains.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -60,7 +61,11 @@ void StrokeChains::attach(uint32_t capacity) {
     glNamedBufferStorage(arguments_.get(), GLsizeiptr((kFirstRoundArgument + 3 * kJumpRounds) * sizeof(GLuint)), nullptr, 0);
     empty_vertex_array_ = create_vertex_array();
     told_capped_ = false;
-    reserve(std::min(most_segments_, kFirstSegments));
+    uint32_t first = kFirstSegments;
+    // Test seam: INKFIN_TEST_CHAIN_SEGMENTS=N starts the buffers at N segments, so a test can
+    // make a small mesh's frame grow them.
+    if (const char* forced = std::getenv("INKFIN_TEST_CHAIN_SEGMENTS")) first = uint32_t(std::strtoul(forced, nullptr, 10));
+    reserve(std::min(most_segments_, std::max(first, 1u)));
 }
 
 void StrokeChains::reserve(uint32_t segments) {

@@ -262,6 +262,25 @@ TEST(StrokeChains, TheDumpIsTheStrokesAsDrawnAndBadNamesAreRefused) {
     EXPECT_NE(segments.stderr_text.find("--strokes segments"), std::string::npos) << segments.stderr_text;
 }
 
+// The chain buffers start small and grow to what a frame finds: started at 16 segments, the
+// first frame's strokes are the same as with room from the start.
+TEST(StrokeChains, BuffersGrowToWhatTheFrameFinds) {
+    const std::string sphere = file_of("grow_sphere.emesh", make_uv_sphere(128, 64));
+    const std::vector<std::string> look = {"--size", "256x256", "--view", "20,30", "--passes", "fill,outline,shadow,smooth-silhouette"};
+    const auto roomy = draw_frames_in_process(sphere, look, {20.0f});
+    setenv("INKFIN_TEST_CHAIN_SEGMENTS", "16", 1);
+    const auto grown = draw_frames_in_process(sphere, look, {20.0f});
+    unsetenv("INKFIN_TEST_CHAIN_SEGMENTS");
+    ASSERT_EQ(roomy.size(), 1u);
+    ASSERT_EQ(grown.size(), 1u);
+    EXPECT_EQ(count_differing(roomy[0].picture, grown[0].picture, 0), 0);
+    const StrokeDump a = dumps_of(roomy)[0], b = dumps_of(grown)[0];
+    ASSERT_EQ(a.strokes.size(), b.strokes.size());
+    size_t points = 0;
+    for (size_t i = 0; i < a.strokes.size(); ++i) points += a.strokes[i].points.size();
+    EXPECT_GT(points, 100u) << "more segments than the 16 the buffers started with";
+}
+
 TEST(StrokeChains, TheChainStagesGlCallsDoNotGrowWithTheMesh) {
     const std::string small = file_of("chain_small.emesh", make_icosphere(2));
     const std::string large = file_of("chain_large.emesh", make_uv_sphere(512, 256));
