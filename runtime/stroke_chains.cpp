@@ -167,6 +167,10 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     block.has_depth = depth ? 1 : 0;
     block.end_taper_px = std::max(kEndTaperWidths * look.line_width_px, 1e-3f);
     block.still = look.still ? 1 : 0;
+    // Test seam: INKFIN_TEST_COUNT_INK=1 draws each stroke fragment as a quarter taken off the
+    // target (reverse-subtract blending), so a pixel inked twice shows darker than one inked once.
+    const char* count_ink = std::getenv("INKFIN_TEST_COUNT_INK");
+    block.count_ink = count_ink && std::string(count_ink) == "1" ? 1 : 0;
     uniforms_.upload(block);
     gl_calls_ += 2;
 
@@ -224,6 +228,11 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
         return samples > 1;
     }();
     if (soft) glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    if (block.count_ink) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);
+        glBlendFunc(GL_ONE, GL_ONE);
+    }
     glBindTextureUnit(kStrokeUnit, stroke_texture);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStrokes, history_[output].records.get());
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, input.draw_command);
@@ -231,6 +240,10 @@ void StrokeChains::draw(const ChainInput& input, const ChainLook& look, GLuint s
     glBindVertexArray(empty_vertex_array_.get());
     glDrawArraysIndirect(GL_TRIANGLES, nullptr);
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    if (block.count_ink) {
+        glDisable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+    }
     gl_calls_ += 12;
 
     // The ids picture for the next frame's vote: the seen centre lines, one pixel wide.

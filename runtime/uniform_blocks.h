@@ -225,6 +225,7 @@ struct alignas(16) ChainBlock {
     int32_t has_depth = 0;
     float end_taper_px = 0.0f;
     int32_t still = 0;
+    int32_t count_ink = 0;
 };
 static_assert(offsetof(ChainBlock, viewport_origin) == 0);
 static_assert(offsetof(ChainBlock, min_stroke) == 8);
@@ -238,6 +239,7 @@ static_assert(offsetof(ChainBlock, has_previous) == 36);
 static_assert(offsetof(ChainBlock, has_depth) == 40);
 static_assert(offsetof(ChainBlock, end_taper_px) == 44);
 static_assert(offsetof(ChainBlock, still) == 48);
+static_assert(offsetof(ChainBlock, count_ink) == 52);
 static_assert(sizeof(ChainBlock) == 64);
 
 }  // namespace inkfin

@@ -17,6 +17,7 @@ layout(std140, binding = INKFIN_CHAIN_BLOCK) uniform ChainBlock {
     int has_depth;          // the depth copy is bound (else every point is visible)
     float end_taper_px;     // pixels over which an open stroke's width rises from its point
     int still;              // the camera and the pose are the last frame's: nothing moves
+    int count_ink;          // test seam: each stroke fragment takes a quarter off the target
 } chain;
 
 #endif

@@ -84,7 +84,10 @@ void main() {
     }
 
     float inside = beyond > 0.0 ? half_width - length(vec2(beyond, across)) : half_width - abs(across);
-    if (frame.soft_edges == 0) {
+    if (chain.count_ink != 0) {  // test seam (StrokeChains): the band alone, a quarter per fragment
+        if (inside < 0.0) discard;
+        out_color = vec4(0.25, 0.25, 0.25, 1.0);
+    } else if (frame.soft_edges == 0) {
         if (inside < 0.0 || ink < 0.5) discard;
         out_color = vec4(frame.ink, 1.0);
     } else {

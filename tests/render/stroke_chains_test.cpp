@@ -410,6 +410,22 @@ TEST(StrokeJoins, AHexagonsCornersAreMitredWithNoNotchAndNoSpill) {
             }
         }
     EXPECT_EQ(notches, 0) << "uncovered pixels inside the stroke's band";
+    // Each pixel inked once: with every stroke fragment taking a quarter off the white paper, a
+    // pixel two nodes both drew (an overlap at a joint) would be at 127, not 191.
+    setenv("INKFIN_TEST_COUNT_INK", "1", 1);
+    const auto counted = draw_frames_in_process(
+        hexagon, {"--size", "256x256", "--ortho", "--view", "0,0", "--passes", "outline", "--line-width", "12"}, {0.0f});
+    unsetenv("INKFIN_TEST_COUNT_INK");
+    ASSERT_EQ(counted.size(), 1u);
+    long once = 0, twice = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const uint8_t level = counted[0].picture.at(x, y)[0];
+            once += level == 191;
+            twice += level < 191;
+        }
+    EXPECT_GT(once, 4000) << "the stroke, inked once";
+    EXPECT_EQ(twice, 0) << "pixels inked by two nodes";
     EXPECT_EQ(spills, 0) << "ink outside the band and the corners' mitres";
     // Each corner is mitred: ink on the outward bisector past where a round join would end.
     for (int k = 0; k < 6; ++k) {

@@ -84,7 +84,8 @@ const std::map<std::string, BlockLayout>& cpp_blocks() {
                          INKFIN_MEMBER(ChainBlock, taper), INKFIN_MEMBER(ChainBlock, taper_period),
                          INKFIN_MEMBER(ChainBlock, depth_tolerance), INKFIN_MEMBER(ChainBlock, capacity),
                          INKFIN_MEMBER(ChainBlock, has_previous), INKFIN_MEMBER(ChainBlock, has_depth),
-                         INKFIN_MEMBER(ChainBlock, end_taper_px), INKFIN_MEMBER(ChainBlock, still)),
+                         INKFIN_MEMBER(ChainBlock, end_taper_px), INKFIN_MEMBER(ChainBlock, still),
+                         INKFIN_MEMBER(ChainBlock, count_ink)),
         };
         std::map<std::string, BlockLayout> by_name;
         for (const BlockLayout& block : all) by_name.emplace(block.name, block);
