@@ -161,6 +161,7 @@ ParseResult parse_options(int argc, char** argv) {
                    "({\"pass\", \"closed\", \"points\": [[x, y, s, v], ...]}: pixels from the top left, the brush "
                    "parameter s in pixels, v 1 where seen); with --turntable or --frames a numbered name "
                    "(strokes_%03d.jsonl), one file per frame")
+        ->type_name("FILE")
         ->group(measure_group);
 
     try {

@@ -276,13 +276,14 @@ std::vector<Setting> make_table() {
     r->slider_low = 0.5f, r->slider_high = 32.0f, r->log_slider = true;
     r->key_down = "-", r->key_up = "=", r->key_step = 0.5f;
     r = row({"--line-taper", "T", "Look", "line taper",
-             "How much the shadow and silhouette strokes' width varies along them", SettingKind::number,
+             "How much the strokes' width follows a brush: chained, pointed ends and pressure along them; "
+             "segments, the shadow and silhouette pressure alone", SettingKind::number,
              Widget::slider, INKFIN_NUMBER_FIELD(line_taper), {0.0, 1.0}});
     r->slider_low = 0.0f, r->slider_high = 1.0f;
     r = row({"--strokes", "chained|segments", "Look", "chained strokes",
-             "chained: the shadow and silhouette lines linked on the GPU into brush strokes (texture along their "
-             "length in pixels, steady as the picture moves; points at the ends with --line-taper); segments: each "
-             "piece on its own, as the paper draws them",
+             "chained: the outline, shadow and silhouette lines linked on the GPU into brush strokes (texture along "
+             "their length in pixels, steady as the picture moves; points at the ends with --line-taper); segments: "
+             "each piece on its own and the outline as fins, as the paper draws them",
              SettingKind::text, Widget::checkbox});
     r->format = [](const RenderSettings& s) { return std::string(s.chained_strokes ? "chained" : "segments"); };
     r->parse = parse_strokes;
@@ -292,8 +293,8 @@ std::vector<Setting> make_table() {
              SettingKind::number, Widget::slider, INKFIN_NUMBER_FIELD(min_stroke_px), {0.0, 4096.0}});
     r->slider_low = 0.0f, r->slider_high = 100.0f;
     r = row({"--fins", "MODE", "Look", "fin mode",
-             "How outline fins reach the GPU: paper (each edge 4 times, the paper's layout), pulled (one per edge, "
-             "vertex pulling), geometry (geometry shader); the same picture",
+             "With --strokes segments, how outline fins reach the GPU: paper (each edge 4 times, the paper's layout), "
+             "pulled (one per edge, vertex pulling), geometry (geometry shader); the same picture",
              SettingKind::text, Widget::combo});
     r->format = [](const RenderSettings& s) { return std::string(fin_mode_name(s.fins)); };
     r->parse = parse_fins;
