@@ -18,7 +18,9 @@ layout(std430, binding = 3) writeonly buffer Arguments {
 
 void main() {
     uint nodes = node_count();
-    uint groups = min((nodes + 63u) / 64u, 4096u);  // the shaders loop with a grid stride
+    // Eight nodes an invocation: llvmpipe pays for every work group it starts, and a GPU still
+    // gets a group per 512 nodes.
+    uint groups = min((nodes + 511u) / 512u, 4096u);  // the shaders loop with a grid stride
     groups_x = groups;
     groups_y = 1u;
     groups_z = 1u;
