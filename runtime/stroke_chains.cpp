@@ -288,7 +288,7 @@ std::vector<DrawnStroke> StrokeChains::read_strokes() const {
     // Each chain's nodes in order along it: grouped by head, sorted by their distance from it.
     std::map<uint32_t, std::vector<const StrokeRecord*>> chains;
     for (const StrokeRecord& r : records)
-        if (r.info.x & kStrokeDrawn) chains[r.info.y].push_back(&r);
+        if (r.info.x & glsl::kDrawn) chains[r.info.y].push_back(&r);
     const float top = float(viewport_y_ + history_height_);
     auto point = [&](float x, float y, float s, bool seen) {
         return DrawnStroke::Point{x - float(viewport_x_), top - y, s, seen};
@@ -297,12 +297,12 @@ std::vector<DrawnStroke> StrokeChains::read_strokes() const {
         std::sort(nodes.begin(), nodes.end(),
                   [](const StrokeRecord* a, const StrokeRecord* b) { return a->param.w < b->param.w; });
         DrawnStroke stroke;
-        stroke.closed = nodes.front()->info.x & kStrokeClosed;
+        stroke.closed = nodes.front()->info.x & glsl::kClosed;
         for (const StrokeRecord* r : nodes)
-            stroke.points.push_back(point(r->ends.x, r->ends.y, r->param.x, r->info.x & kStrokeSeenStart));
+            stroke.points.push_back(point(r->ends.x, r->ends.y, r->param.x, r->info.x & glsl::kSeenStart));
         if (!stroke.closed) {
             const StrokeRecord* last = nodes.back();
-            stroke.points.push_back(point(last->ends.z, last->ends.w, last->param.y, last->info.x & kStrokeSeenEnd));
+            stroke.points.push_back(point(last->ends.z, last->ends.w, last->param.y, last->info.x & glsl::kSeenEnd));
         }
         strokes.push_back(std::move(stroke));
     }

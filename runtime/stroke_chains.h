@@ -24,14 +24,12 @@ namespace inkfin {
 
 // The chain stage's records, declared once for the shaders and C++ (shaders/chain_structs.glsl).
 namespace glsl {
+using uint = uint32_t;  // for the file's constants
 #include "chain_structs.glsl"
 }  // namespace glsl
 using StrokeRecord = glsl::StrokeRecord;
 static_assert(sizeof(StrokeRecord) == 64, "std430 lays the shader's StrokeRecord out in 64 bytes");
 
-// StrokeRecord::info.x (chain_common.glsl's flags).
-constexpr uint32_t kStrokeClosed = 1, kStrokeCanonical = 2, kStrokeDrawn = 4, kStrokeSeenStart = 8,
-                   kStrokeSeenEnd = 16;
 
 // One pass's input: its buffers, filled on the GPU this frame.
 struct ChainInput {

@@ -22,13 +22,6 @@ layout(std430, binding = 2) readonly buffer SegmentCount {
     uint segment_vertex_count;  // the extraction's indirect draw count: 6 per segment
 };
 
-const uint kNone = 0xffffffffu;
-const uint kClosed = 1u;       // ChainNode flags
-const uint kCanonical = 2u;
-const uint kDrawn = 4u;        // canonical, and its chain is at least min_stroke long
-const uint kSeenStart = 8u;    // the start point passes the depth test
-const uint kSeenEnd = 16u;
-const uint kBehindEye = 32u;   // an end is behind the camera: not drawn
 
 uint segment_count() {
     return min(segment_vertex_count / 6u, chain.capacity);

@@ -10,8 +10,6 @@ layout(std430, binding = 9) readonly buffer Strokes {
     StrokeRecord strokes[];
 };
 
-const uint kCanonical = 2u, kDrawn = 4u, kSeenStart = 8u, kSeenEnd = 16u;
-
 flat out uint v_record;
 
 void main() {

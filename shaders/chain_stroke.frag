@@ -8,6 +8,7 @@
 
 #include "frame_block.glsl"
 #include "chain_block.glsl"
+#include "chain_structs.glsl"
 
 #include "chain_visibility.glsl"
 layout(binding = 2) uniform sampler2D u_stroke;  // red: ink density
@@ -22,8 +23,6 @@ flat in vec2 v_direction;
 
 layout(location = 0) out vec4 out_color;
 
-const uint kClosed = 1u, kSeenStart = 8u, kSeenEnd = 16u;
-const float kBevel = 2.0;  // a sharp join is cut this many half widths from its point
 
 float pressure(float s) {
     float x = s / chain.taper_period;
@@ -66,11 +65,11 @@ void main() {
     float beyond = 0.0;
     if (along < 0.0) {
         if (open_start) beyond = -along;
-        else if (dot(q - a, v_joins.xy) < 0.0 || abs(dot(q - a, vec2(-v_joins.y, v_joins.x))) > kBevel * chain.half_width) discard;
+        else if (dot(q - a, v_joins.xy) < 0.0 || abs(dot(q - a, vec2(-v_joins.y, v_joins.x))) > kBevelHalfWidths * chain.half_width) discard;
     }
     if (along > len) {
         if (open_end) beyond = along - len;
-        else if (dot(q - b, v_joins.zw) >= 0.0 || abs(dot(q - b, vec2(-v_joins.w, v_joins.z))) > kBevel * chain.half_width) discard;
+        else if (dot(q - b, v_joins.zw) >= 0.0 || abs(dot(q - b, vec2(-v_joins.w, v_joins.z))) > kBevelHalfWidths * chain.half_width) discard;
     }
     if (along >= 0.0 && !open_start && dot(q - a, v_joins.xy) < 0.0) discard;
     if (along <= len && !open_end && dot(q - b, v_joins.zw) >= 0.0) discard;

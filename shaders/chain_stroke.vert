@@ -17,9 +17,6 @@ layout(std430, binding = 9) readonly buffer Strokes {
     StrokeRecord strokes[];
 };
 
-const uint kNone = 0xffffffffu;
-const uint kClosed = 1u, kCanonical = 2u, kDrawn = 4u, kSeenStart = 8u, kSeenEnd = 16u;
-
 flat out vec4 v_ends;        // start, end (window pixels)
 flat out vec4 v_param;       // s at start, s at end, chain length, arc at start
 flat out vec4 v_joins;       // xy: the start join's tangent (0: an open end), zw: the end's
@@ -29,7 +26,6 @@ flat out float v_period;
 flat out vec2 v_direction;   // the node's direction (direction_of)
 
 const int kCornerOfVertex[6] = int[6](3, 0, 2, 2, 0, 1);
-const float kBevelHalfWidths = 2.0;  // chain_stroke.frag's kBevel: where a sharp join is cut
 
 const float kShortNode = 0.5;  // pixels: shorter nodes take their direction from their neighbours
 

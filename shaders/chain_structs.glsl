@@ -1,6 +1,17 @@
-// The chain stage's storage records, declared once for the shaders and for C++
+// The chain stage's storage records and their codes, declared once for the shaders and for C++
 // (runtime/stroke_chains.h includes this file too): vec4 and uvec4 members only, so std430 and
 // C++ lay them out alike.
+
+const uint kNone = 0xffffffffu;  // no node, no link
+// ChainNode::link.z and StrokeRecord::info.x flags.
+const uint kClosed = 1u;
+const uint kCanonical = 2u;
+const uint kDrawn = 4u;        // canonical, and its chain is at least min_stroke long
+const uint kSeenStart = 8u;    // the start point passes the depth test
+const uint kSeenEnd = 16u;
+const uint kBehindEye = 32u;   // an end is behind the camera: not drawn
+// A sharp join is cut this many half widths from its point (chain_stroke.vert/.frag).
+const float kBevelHalfWidths = 2.0;
 struct ChainNode {
     vec4 ends;   // xy: the start point, zw: the end point, window pixels
     uvec4 link;  // x: the node before this one (kNone at a chain's start), y: after, z: flags, w: head
